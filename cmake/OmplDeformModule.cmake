@@ -20,6 +20,7 @@ function(ompl_deform_add_module name)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   file(GLOB hdrs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-  install(FILES ${hdrs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ompl_deform/${name})
+  install(FILES ${hdrs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ompl_deform/${dir})
 endfunction()

@@ -1,0 +1,12 @@
+# The single command-line tool; each subcommand lives in its own <Name>Command.cpp.
+find_package(yaml-cpp REQUIRED)
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(ompl-deform ${cli_sources})
+target_include_directories(ompl-deform PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(ompl-deform PRIVATE ompl_deform::fem yaml-cpp Threads::Threads)
+foreach(module cost dataset gp)
+  if(TARGET ompl_deform_${module})
+    target_link_libraries(ompl-deform PRIVATE ompl_deform_${module})
+  endif()
+endforeach()
+install(TARGETS ompl-deform RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
