@@ -1,0 +1,102 @@
+#include "ompl_deform/gp/ExactGp.h"
+
+#include <cmath>
+
+#include "ompl_deform/gp/GpError.h"
+
+namespace ompl_deform::gp {
+
+ExactGp::ExactGp(const Kernel& kernel, double logNoise)
+    : kernel_(kernel.clone()), logNoise_(logNoise) {}
+
+double ExactGp::factorise(Eigen::MatrixXd& k, Eigen::LLT<Eigen::MatrixXd>& llt) {
+  llt.compute(k);
+  if (llt.info() == Eigen::Success) return 0.0;
+  const double scale = std::max(k.diagonal().mean(), 1e-300);
+  for (double rel = 1e-10; rel <= 1e-4 * 1.0001; rel *= 100.0) {
+    const double j = rel * scale;
+    k.diagonal().array() += j;
+    llt.compute(k);
+    k.diagonal().array() -= j;
+    if (llt.info() == Eigen::Success) return j;
+  }
+  throw GpError("Cholesky factorisation of the " + std::to_string(k.rows()) + " x " +
+                std::to_string(k.rows()) +
+                " covariance matrix failed even with jitter 1e-4 of its mean diagonal "
+                "(hyperparameters degenerate or inputs non-finite)");
+}
+
+void ExactGp::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd& y) {
+  if (x.rows() != y.size() || x.rows() == 0)
+    throw GpError("ExactGp::fit: " + std::to_string(x.rows()) + " input rows but " +
+                  std::to_string(y.size()) + " targets");
+  prepared_ = kernel_->prepare(x);
+  mean_ = y.mean();
+  Eigen::MatrixXd k;
+  kernel_->gramPrepared(prepared_, k);
+  k.diagonal().array() += std::exp(2.0 * logNoise_);
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  jitter_ = factorise(k, llt);
+  const Eigen::VectorXd yc = y.array() - mean_;
+  alpha_ = llt.solve(yc);
+  lower_ = llt.matrixL();
+  const double n = static_cast<double>(y.size());
+  lml_ = -0.5 * yc.dot(alpha_) - lower_.diagonal().array().log().sum() -
+         0.5 * n * std::log(2.0 * M_PI);
+}
+
+void ExactGp::restore(const Eigen::MatrixXd& x, double mean, const Eigen::MatrixXd& lower,
+                      const Eigen::VectorXd& alpha) {
+  prepared_ = kernel_->prepare(x);
+  mean_ = mean;
+  if (lower.rows() != x.rows() || lower.cols() != x.rows() || alpha.size() != x.rows() ||
+      !(lower.diagonal().array() > 0).all())
+    throw GpError("ExactGp::restore: stored Cholesky factor or alpha does not fit " +
+                  std::to_string(x.rows()) + " training rows");
+  lower_ = lower;
+  alpha_ = alpha;
+}
+
+Prediction ExactGp::predict(const Eigen::VectorXd& x) const {
+  Eigen::MatrixXd row = x.transpose();
+  const RowMatrix q = kernel_->prepare(row);
+  Eigen::VectorXd ks;
+  kernel_->crossPrepared(prepared_, q.data(), ks);
+  Prediction p;
+  p.mean = mean_ + ks.dot(alpha_);
+  lower_.triangularView<Eigen::Lower>().solveInPlace(ks);
+  const double latent =
+      kernel_->selfPrepared(q.data(), static_cast<int>(q.cols())) - ks.squaredNorm();
+  p.variance = std::max(latent, 0.0) + std::exp(2.0 * logNoise_);
+  return p;
+}
+
+double ExactGp::logMarginalLikelihood(const Kernel& kernel, double logNoise,
+                                      const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                                      Eigen::VectorXd* grad) {
+  const int n = static_cast<int>(y.size());
+  Eigen::MatrixXd k = kernel.gram(x);
+  const double sn2 = std::exp(2.0 * logNoise);
+  k.diagonal().array() += sn2;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  factorise(k, llt);
+  const Eigen::VectorXd alpha = llt.solve(y);
+  const double lml = -0.5 * y.dot(alpha) - llt.matrixLLT().diagonal().array().log().sum() -
+                     0.5 * n * std::log(2.0 * M_PI);
+  if (!std::isfinite(lml)) throw GpError("log marginal likelihood is not finite");
+  if (grad) {
+    // W = alpha alpha^T - K^-1, with K^-1 = L^-T L^-1 (Eq. 5.15).
+    Eigen::MatrixXd w = Eigen::MatrixXd::Identity(n, n);
+    llt.matrixL().solveInPlace(w);  // w = L^-1
+    Eigen::MatrixXd kinv = Eigen::MatrixXd::Zero(n, n);
+    kinv.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose());
+    kinv.triangularView<Eigen::StrictlyUpper>() = kinv.transpose();
+    w.noalias() = alpha * alpha.transpose() - kinv;
+    grad->resize(kernel.numParams() + 1);
+    grad->head(kernel.numParams()) = 0.5 * kernel.gradientTrace(x, w);
+    (*grad)[kernel.numParams()] = sn2 * w.trace();
+  }
+  return lml;
+}
+
+}  // namespace ompl_deform::gp

@@ -1,0 +1,55 @@
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "ompl_deform/gp/Kernel.h"
+
+namespace ompl_deform::gp {
+
+/** \brief Options of hyperparameter training. */
+struct TrainOptions {
+  /** \brief Optimiser runs from different starts (the first is the data-driven start). */
+  int restarts = 3;
+  /** \brief Restarts run on a random subset of at most this many rows, then the best is
+      polished on all rows (keeps 1,000-row training to seconds). */
+  int restartSubset = 300;
+  /** \brief L-BFGS-B iterations per restart. */
+  int maxIterations = 150;
+  /** \brief L-BFGS-B iterations of the final polish on all rows. */
+  int polishIterations = 30;
+  /** \brief Seed of restart starts and subsets. */
+  std::uint64_t seed = 1;
+  /** \brief Called with one line per stage (may be empty). */
+  std::function<void(const std::string&)> progress;
+};
+
+/** \brief What training did. */
+struct TrainResult {
+  /** \brief Log marginal likelihood at the data-driven start, on all rows. */
+  double initialLml = 0;
+  /** \brief Log marginal likelihood at the result, on all rows. */
+  double finalLml = 0;
+  /** \brief Objective evaluations in total. */
+  int evaluations = 0;
+  /** \brief Factorisations that failed even with jitter (treated as a bad step). */
+  int failedFactorisations = 0;
+  /** \brief Wall-clock seconds. */
+  double seconds = 0;
+};
+
+/** \brief Maximises the log marginal likelihood (Eq. 5.14) in the log-hyperparameters with
+    LBFGS++'s L-BFGS-B (bounded, so no step leaves the range where the matrices are usable),
+    with random restarts; never returns a result worse than the start. */
+class HyperparameterTrainer {
+ public:
+  /** \brief Train \p kernel and \p logNoise in place on feature rows \p x and zero-mean
+      targets \p y. If \p fixedStart, the current values are the start instead of the
+      data-driven one (local re-optimisation, GPO). */
+  static TrainResult train(Kernel& kernel, double& logNoise, const Eigen::MatrixXd& x,
+                           const Eigen::VectorXd& y, const TrainOptions& options,
+                           bool fixedStart = false);
+};
+
+}  // namespace ompl_deform::gp

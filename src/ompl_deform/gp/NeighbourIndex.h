@@ -1,0 +1,41 @@
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "ompl_deform/gp/Kernel.h"
+
+namespace ompl_deform::gp {
+
+/** \brief Exact Euclidean k-nearest-neighbour search over fixed points, a nanoflann k-d tree
+    (Eq. 5.16). Points are given in the kernel's neighbour geometry
+    (Kernel::neighbourPoints). Searches are const and thread safe. */
+class NeighbourIndex {
+ public:
+  /** \brief Build the tree over the rows of \p points. */
+  explicit NeighbourIndex(RowMatrix points);
+  ~NeighbourIndex();
+  NeighbourIndex(const NeighbourIndex&) = delete;
+  NeighbourIndex& operator=(const NeighbourIndex&) = delete;
+  /** \brief Indices (nearest first) and squared distances of the \p k nearest rows to
+      \p query; returns how many were found (min(k, size())). */
+  int knn(const double* query, int k, int* indices, double* squaredDistances) const;
+  /** \brief Same result by brute force (reference for tests). */
+  int bruteForce(const double* query, int k, int* indices, double* squaredDistances) const;
+  /** \brief Number of points. */
+  int size() const { return static_cast<int>(points_.rows()); }
+  /** \brief Point dimension. */
+  int dim() const { return static_cast<int>(points_.cols()); }
+  /** \brief The points. */
+  const RowMatrix& points() const { return points_; }
+
+ private:
+  struct Tree;
+  RowMatrix points_;
+  std::unique_ptr<Tree> tree_;
+};
+
+/** \brief Shared pointer to a neighbour index. */
+using NeighbourIndexPtr = std::shared_ptr<NeighbourIndex>;
+
+}  // namespace ompl_deform::gp

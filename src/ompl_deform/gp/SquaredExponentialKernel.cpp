@@ -1,0 +1,141 @@
+#include "ompl_deform/gp/SquaredExponentialKernel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ompl_deform/gp/GpError.h"
+
+namespace ompl_deform::gp {
+namespace {
+
+int countGroups(const std::vector<int>& groups) {
+  int g = 0;
+  for (int v : groups) {
+    if (v < 0) throw GpError("SquaredExponentialKernel: negative group index");
+    g = std::max(g, v + 1);
+  }
+  return g;
+}
+
+/* Great-circle angle from the chord length c between two unit vectors: 2 asin(c / 2). */
+double arcSquared(double chord2) {
+  const double a = 2.0 * std::asin(std::min(1.0, 0.5 * std::sqrt(chord2)));
+  return a * a;
+}
+
+}  // namespace
+
+SquaredExponentialKernel::SquaredExponentialKernel(std::vector<int> groups,
+                                                   std::vector<bool> sphere, bool geodesic)
+    : Kernel(static_cast<int>(groups.size()), countGroups(groups) + 1),
+      groups_(std::move(groups)),
+      sphere_(std::move(sphere)),
+      geodesic_(geodesic),
+      numGroups_(countGroups(groups_)) {
+  if (static_cast<int>(sphere_.size()) != numGroups_)
+    throw GpError("SquaredExponentialKernel: sphere flags must have one entry per group");
+  paramsChanged();
+}
+
+std::vector<std::string> SquaredExponentialKernel::paramNames() const {
+  std::vector<std::string> n;
+  for (int g = 0; g < numGroups_; ++g) n.push_back("log_l" + std::to_string(g + 1));
+  n.push_back("log_sigma_f");
+  return n;
+}
+
+void SquaredExponentialKernel::paramsChanged() {
+  invL2_.resize(numGroups_);
+  for (int g = 0; g < numGroups_; ++g) invL2_[g] = std::exp(-2.0 * logParams_[g]);
+  invScale_.resize(featureDim_);
+  for (int j = 0; j < featureDim_; ++j) invScale_[j] = std::exp(-logParams_[groups_[j]]);
+  sf2_ = std::exp(2.0 * logParams_[numGroups_]);
+}
+
+RowMatrix SquaredExponentialKernel::prepare(const Eigen::MatrixXd& x) const {
+  if (x.cols() != featureDim_)
+    throw GpError(name() + ": expected " + std::to_string(featureDim_) + " features, got " +
+                  std::to_string(x.cols()));
+  if (geodesic_) return x;  // distances need the unit vectors themselves
+  return x * invScale_.asDiagonal();
+}
+
+void SquaredExponentialKernel::groupDistances(const double* a, const double* b, double* d) const {
+  std::fill(d, d + numGroups_, 0.0);
+  for (int j = 0; j < featureDim_; ++j) {
+    const double t = a[j] - b[j];
+    d[groups_[j]] += t * t;
+  }
+  if (geodesic_)
+    for (int g = 0; g < numGroups_; ++g)
+      if (sphere_[g]) d[g] = arcSquared(d[g]);
+}
+
+double SquaredExponentialKernel::evalPrepared(const double* a, const double* b, int q) const {
+  double s = 0;
+  if (!geodesic_) {
+    for (int j = 0; j < q; ++j) {
+      const double t = a[j] - b[j];
+      s += t * t;
+    }
+  } else {
+    double d[16];
+    groupDistances(a, b, d);
+    for (int g = 0; g < numGroups_; ++g) s += d[g] * invL2_[g];
+  }
+  return sf2_ * std::exp(-0.5 * s);
+}
+
+Eigen::VectorXd SquaredExponentialKernel::gradientTrace(const Eigen::MatrixXd& x,
+                                                        const Eigen::MatrixXd& w) const {
+  const int n = static_cast<int>(x.rows());
+  const RowMatrix r = x;
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(numParams());
+  double d[16];
+  for (int i = 0; i < n; ++i) {
+    g[numGroups_] += w(i, i) * 2.0 * sf2_;
+    for (int j = i + 1; j < n; ++j) {
+      groupDistances(r.row(i).data(), r.row(j).data(), d);
+      double s = 0;
+      for (int k = 0; k < numGroups_; ++k) s += d[k] * invL2_[k];
+      const double kij = sf2_ * std::exp(-0.5 * s);
+      const double wk = (w(i, j) + w(j, i)) * kij;
+      for (int k = 0; k < numGroups_; ++k) g[k] += wk * d[k] * invL2_[k];
+      g[numGroups_] += 2.0 * wk;
+    }
+  }
+  return g;
+}
+
+Eigen::MatrixXd SquaredExponentialKernel::neighbourPoints(const Eigen::MatrixXd& x) const {
+  // Chordal-scaled points; exact kernel ranking for the chordal form, close for geodesic.
+  return x * invScale_.asDiagonal();
+}
+
+Eigen::VectorXd SquaredExponentialKernel::initialLogParams(const Eigen::MatrixXd& x,
+                                                           const Eigen::VectorXd& y) const {
+  Eigen::VectorXd p(numParams());
+  Eigen::VectorXd spread = Eigen::VectorXd::Zero(numGroups_);
+  if (x.rows() > 1) {
+    const Eigen::RowVectorXd mean = x.colwise().mean();
+    for (int j = 0; j < featureDim_; ++j)
+      spread[groups_[j]] += (x.col(j).array() - mean[j]).square().mean();
+  }
+  for (int g = 0; g < numGroups_; ++g) p[g] = std::log(std::max(0.5 * std::sqrt(spread[g]), 1e-6));
+  const double sy = y.size() > 1 ? std::sqrt((y.array() - y.mean()).square().mean()) : 1.0;
+  p[numGroups_] = std::log(std::max(sy, 1e-12));
+  return p;
+}
+
+KernelPtr SquaredExponentialKernel::clone() const {
+  return std::make_shared<SquaredExponentialKernel>(*this);
+}
+
+nlohmann::json SquaredExponentialKernel::toJson() const {
+  nlohmann::json j = Kernel::toJson();
+  j["geodesic"] = geodesic_;
+  j["groups"] = groups_;
+  return j;
+}
+
+}  // namespace ompl_deform::gp
