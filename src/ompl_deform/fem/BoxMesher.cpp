@@ -55,7 +55,8 @@ TetMesh BoxMesher::meshWithCellSize(const Eigen::Vector3d& size, double cellSize
   if (!(cellSize > 0) || !std::isfinite(cellSize))
     throw FemError("box mesher: cell size must be finite and positive");
   Eigen::Vector3i cells;
-  for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(std::lround(size[a] / cellSize)));
+  for (int a = 0; a < 3; ++a)
+    cells[a] = std::max(1, static_cast<int>(std::lround(size[a] / cellSize)));
   return mesh(size, cells, center);
 }
 

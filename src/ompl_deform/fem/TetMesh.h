@@ -67,7 +67,7 @@ class TetMesh {
 using TetMeshPtr = std::shared_ptr<const TetMesh>;
 
 /** \brief Signed volume of the tet (a, b, c, d): det[b-a, c-a, d-a] / 6. */
-double signedTetVolume(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                       const Eigen::Vector3d& c, const Eigen::Vector3d& d);
+double signedTetVolume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                       const Eigen::Vector3d& d);
 
 }  // namespace ompl_deform::fem

@@ -1,0 +1,196 @@
+#include "ompl_deform/fem/DynamicSimulator.h"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "ompl_deform/fem/FemError.h"
+
+namespace ompl_deform::fem {
+
+void DynamicSettings::validate() const {
+  if (!(timeStep > 0) || !std::isfinite(timeStep))
+    throw FemError("dynamic settings: time_step must be finite and > 0");
+  if (!gravity.allFinite()) throw FemError("dynamic settings: gravity must be finite");
+  if (!(solverTolerance > 0) || !std::isfinite(solverTolerance))
+    throw FemError("dynamic settings: solver_tolerance must be finite and > 0");
+  if (maxSolverIterations < 1)
+    throw FemError("dynamic settings: max_solver_iterations must be >= 1");
+  if (rotationIterations < 1) throw FemError("dynamic settings: rotation_iterations must be >= 1");
+}
+
+DynamicSimulator::DynamicSimulator(FemModelPtr model, const DynamicSettings& settings)
+    : model_(std::move(model)), settings_(settings) {
+  if (!model_) throw FemError("DynamicSimulator: model is null");
+  settings_.validate();
+  x_ = model_->restPositions();
+  v_ = Eigen::VectorXd::Zero(x_.size());
+  xPrev_ = x_;
+  fixed_.assign(model_->mesh().numNodes(), 0);
+  rot_ = model_->identityRotations();
+  A_ = model_->stiffnessPattern();
+  dvGuess_ = Eigen::VectorXd::Zero(x_.size());
+}
+
+void DynamicSimulator::checkNode(int node, const char* what) const {
+  if (node < 0 || node >= model_->mesh().numNodes()) {
+    std::ostringstream s;
+    s << "DynamicSimulator: " << what << " node " << node << " outside [0, "
+      << model_->mesh().numNodes() << ")";
+    throw FemError(s.str());
+  }
+}
+
+void DynamicSimulator::fixNodes(const std::vector<int>& nodes) {
+  for (int i : nodes) {
+    checkNode(i, "fixed");
+    fixed_[i] = 1;
+    x_.segment<3>(3 * i) = model_->restPositions().segment<3>(3 * i);
+    xPrev_.segment<3>(3 * i) = x_.segment<3>(3 * i);
+    v_.segment<3>(3 * i).setZero();
+  }
+}
+
+void DynamicSimulator::setKinematicTarget(int node, const Eigen::Vector3d& position) {
+  checkNode(node, "kinematic");
+  if (!position.allFinite()) throw FemError("DynamicSimulator: kinematic target is not finite");
+  targets_.emplace_back(node, position);
+}
+
+void DynamicSimulator::setExternalForce(int node, const Eigen::Vector3d& force) {
+  checkNode(node, "loaded");
+  if (!force.allFinite()) throw FemError("DynamicSimulator: external force is not finite");
+  forces_.emplace_back(node, force);
+}
+
+void DynamicSimulator::clearExternalForces() { forces_.clear(); }
+
+void DynamicSimulator::setState(const Eigen::VectorXd& positions,
+                                const Eigen::VectorXd& velocities) {
+  if (positions.size() != x_.size() || !positions.allFinite())
+    throw FemError("DynamicSimulator: state positions have the wrong size or are not finite");
+  x_ = positions;
+  v_ = velocities.size() == 0 ? Eigen::VectorXd::Zero(x_.size()) : velocities;
+  if (v_.size() != x_.size() || !v_.allFinite())
+    throw FemError("DynamicSimulator: state velocities have the wrong size or are not finite");
+  xPrev_ = x_ - settings_.timeStep * v_;
+  rot_ = model_->identityRotations();
+  model_->updateRotations(x_, rot_, 50);
+}
+
+Eigen::VectorXd DynamicSimulator::externalForces() const {
+  const Eigen::VectorXd& m = model_->lumpedMass();
+  Eigen::VectorXd f(x_.size());
+  for (int i = 0; i < model_->mesh().numNodes(); ++i)
+    f.segment<3>(3 * i) = m[3 * i] * settings_.gravity;
+  for (const auto& [node, force] : forces_) f.segment<3>(3 * node) += force;
+  return f;
+}
+
+void DynamicSimulator::step() {
+  if (settings_.integrator == Integrator::Verlet)
+    stepVerlet();
+  else
+    stepBackwardEuler();
+  targets_.clear();
+  time_ += settings_.timeStep;
+  if (!x_.allFinite() || !v_.allFinite()) {
+    std::ostringstream s;
+    s << "dynamic simulation became non-finite at t = " << time_
+      << " s; reduce time_step (Verlet needs dt below the highest eigenperiod) or use the "
+         "backward Euler integrator";
+    throw FemError(s.str());
+  }
+}
+
+void DynamicSimulator::stepVerlet() {
+  const double h = settings_.timeStep;
+  const Material& mat = model_->material();
+  model_->updateRotations(x_, rot_, settings_.rotationIterations);
+  Eigen::VectorXd f;
+  model_->elasticForces(x_, rot_, f);
+  f += externalForces();
+  const Eigen::VectorXd& m = model_->lumpedMass();
+  f -= mat.massDamping * m.cwiseProduct(v_);
+  if (mat.stiffnessDamping > 0) model_->addStiffnessProduct(v_, rot_, mat.stiffnessDamping, f);
+  Eigen::VectorXd xNew = 2 * x_ - xPrev_ + (h * h) * f.cwiseQuotient(m);
+  const Eigen::VectorXd& rest = model_->restPositions();
+  for (int i = 0; i < model_->mesh().numNodes(); ++i)
+    if (fixed_[i]) xNew.segment<3>(3 * i) = rest.segment<3>(3 * i);
+  for (const auto& [node, target] : targets_) xNew.segment<3>(3 * node) = target;
+  xPrev_ = x_;
+  x_ = xNew;
+  v_ = (x_ - xPrev_) / h;
+}
+
+void DynamicSimulator::stepBackwardEuler() {
+  // (M + h D + h^2 K) dv = h (f_el + f_ext - D v - h K v), D = a M + b K, then x += h v_new.
+  const double h = settings_.timeStep;
+  const Material& mat = model_->material();
+  const int n = static_cast<int>(x_.size());
+  model_->updateRotations(x_, rot_, settings_.rotationIterations);
+  model_->assembleStiffness(rot_, A_);
+  Eigen::VectorXd f;
+  model_->elasticForces(x_, rot_, f);
+  f += externalForces();
+  const Eigen::VectorXd& m = model_->lumpedMass();
+  const Eigen::VectorXd Kv = A_ * v_;
+  Eigen::VectorXd b =
+      h * (f - mat.massDamping * m.cwiseProduct(v_) - (mat.stiffnessDamping + h) * Kv);
+  const double kScale = h * mat.stiffnessDamping + h * h, mScale = 1 + h * mat.massDamping;
+  double* val = A_.valuePtr();
+  const int* outer = A_.outerIndexPtr();
+  const int* inner = A_.innerIndexPtr();
+  for (int k = 0; k < A_.nonZeros(); ++k) val[k] *= kScale;
+  for (int r = 0; r < n; ++r) {
+    const int* pos = std::lower_bound(inner + outer[r], inner + outer[r + 1], r);
+    val[pos - inner] += mScale * m[r];
+  }
+  // Constrained DOFs: known dv; move their columns to the right-hand side, then make their
+  // rows and columns identity so CG solves only for the free DOFs.
+  std::vector<char> constrained(n, 0);
+  Eigen::VectorXd dvc = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < model_->mesh().numNodes(); ++i)
+    if (fixed_[i]) {
+      for (int k = 0; k < 3; ++k) constrained[3 * i + k] = 1;
+      dvc.segment<3>(3 * i) = -v_.segment<3>(3 * i);
+    }
+  for (const auto& [node, target] : targets_) {
+    for (int k = 0; k < 3; ++k) constrained[3 * node + k] = 1;
+    dvc.segment<3>(3 * node) = (target - x_.segment<3>(3 * node)) / h - v_.segment<3>(3 * node);
+  }
+  if (std::find(constrained.begin(), constrained.end(), 1) != constrained.end()) {
+    b -= A_ * dvc;
+    for (int r = 0; r < n; ++r)
+      for (int k = outer[r]; k < outer[r + 1]; ++k)
+        if (constrained[r] || constrained[inner[k]]) val[k] = (inner[k] == r) ? 1.0 : 0.0;
+    for (int r = 0; r < n; ++r)
+      if (constrained[r]) {
+        b[r] = dvc[r];
+        dvGuess_[r] = dvc[r];
+      }
+  }
+  Eigen::ConjugateGradient<FemModel::SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
+  cg.setTolerance(settings_.solverTolerance);
+  cg.setMaxIterations(settings_.maxSolverIterations);
+  cg.compute(A_);
+  Eigen::VectorXd dv = cg.solveWithGuess(b, dvGuess_);
+  lastIterations_ = static_cast<int>(cg.iterations());
+  dvGuess_ = dv;
+  v_ += dv;
+  x_ += h * v_;
+  xPrev_ = x_ - h * v_;
+}
+
+double DynamicSimulator::elasticEnergy(std::vector<double>* perElement) const {
+  RotationState rot = rot_;
+  model_->updateRotations(x_, rot, 50);
+  return model_->energy(x_, rot, perElement);
+}
+
+double DynamicSimulator::kineticEnergy() const {
+  return 0.5 * v_.dot(model_->lumpedMass().cwiseProduct(v_));
+}
+
+}  // namespace ompl_deform::fem

@@ -1,0 +1,97 @@
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "ompl_deform/fem/FemModel.h"
+
+namespace ompl_deform::fem {
+
+/** \brief Time integration scheme for M Q'' + D Q' + K Q = F (Eq. 3.30). */
+enum class Integrator {
+  /** \brief Position Verlet of Eq. 3.10 with lumped masses; explicit, needs dt below the
+      highest eigenperiod (about h_min / wave speed). */
+  Verlet,
+  /** \brief Linearised backward Euler (one Newton step per time step, Baraff & Witkin 1998)
+      solved with conjugate gradients; stable for stiff materials at planner time steps. */
+  BackwardEuler
+};
+
+/** \brief Settings of a dynamic simulation. */
+struct DynamicSettings {
+  /** \brief Time step in s. */
+  double timeStep = 1e-3;
+  /** \brief Integration scheme. */
+  Integrator integrator = Integrator::BackwardEuler;
+  /** \brief Body acceleration (gravity) in m/s^2. */
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  /** \brief Relative residual at which CG stops (backward Euler). */
+  double solverTolerance = 1e-6;
+  /** \brief Maximum CG iterations per step (backward Euler). */
+  int maxSolverIterations = 200;
+  /** \brief Maximum iterations of the warm-started rotation extraction per step. */
+  int rotationIterations = 8;
+  /** \brief Throw FemError in validate() naming the field if a value is invalid. */
+  void validate() const;
+};
+
+/** \brief Dynamic FEM simulation of one object with fixed, kinematic and loaded nodes.
+
+    Fixed nodes stay at their rest positions. Kinematic nodes reach a prescribed position at
+    the end of the next step (used for robot contact); targets apply to one step only. */
+class DynamicSimulator {
+ public:
+  /** \brief Simulator at rest for \p model. */
+  DynamicSimulator(FemModelPtr model, const DynamicSettings& settings = {});
+  /** \brief Fix nodes at their rest positions for the rest of the simulation. */
+  void fixNodes(const std::vector<int>& nodes);
+  /** \brief Prescribe where \p node is after the next step(). */
+  void setKinematicTarget(int node, const Eigen::Vector3d& position);
+  /** \brief Constant external point force (N) on \p node until cleared. */
+  void setExternalForce(int node, const Eigen::Vector3d& force);
+  /** \brief Remove all external point forces. */
+  void clearExternalForces();
+  /** \brief Advance one time step. Throws FemError if the state becomes non-finite. */
+  void step();
+  /** \brief Current positions (3n). */
+  const Eigen::VectorXd& positions() const { return x_; }
+  /** \brief Current velocities (3n). */
+  const Eigen::VectorXd& velocities() const { return v_; }
+  /** \brief Overwrite the state; velocities default to zero. */
+  void setState(const Eigen::VectorXd& positions, const Eigen::VectorXd& velocities = {});
+  /** \brief Positions minus rest positions. */
+  Eigen::VectorXd displacement() const { return x_ - model_->restPositions(); }
+  /** \brief Elastic energy of the current state (the deformation cost, thesis 5.1). */
+  double elasticEnergy(std::vector<double>* perElement = nullptr) const;
+  /** \brief Kinetic energy 0.5 v^T M v. */
+  double kineticEnergy() const;
+  /** \brief Simulated time in s. */
+  double time() const { return time_; }
+  /** \brief CG iterations of the last backward Euler step. */
+  int lastSolverIterations() const { return lastIterations_; }
+  /** \brief The model. */
+  const FemModel& model() const { return *model_; }
+  /** \brief The settings. */
+  const DynamicSettings& settings() const { return settings_; }
+  /** \brief True for nodes fixed by fixNodes(). */
+  bool isFixed(int node) const { return fixed_[node] != 0; }
+
+ private:
+  void stepVerlet();
+  void stepBackwardEuler();
+  void checkNode(int node, const char* what) const;
+  Eigen::VectorXd externalForces() const;
+
+  FemModelPtr model_;
+  DynamicSettings settings_;
+  Eigen::VectorXd x_, v_, xPrev_;
+  std::vector<char> fixed_;
+  std::vector<std::pair<int, Eigen::Vector3d>> targets_;
+  std::vector<std::pair<int, Eigen::Vector3d>> forces_;
+  RotationState rot_;
+  FemModel::SparseMatrix A_;
+  Eigen::VectorXd dvGuess_;
+  double time_ = 0;
+  int lastIterations_ = 0;
+};
+
+}  // namespace ompl_deform::fem

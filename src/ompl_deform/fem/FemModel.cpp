@@ -1,0 +1,213 @@
+#include "ompl_deform/fem/FemModel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ompl_deform/fem/FemError.h"
+
+namespace ompl_deform::fem {
+
+using Vector12d = Eigen::Matrix<double, 12, 1>;
+
+void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIterations) {
+  for (int it = 0; it < maxIterations; ++it) {
+    const Eigen::Matrix3d R = q.toRotationMatrix();
+    const Eigen::Vector3d omega =
+        (R.col(0).cross(A.col(0)) + R.col(1).cross(A.col(1)) + R.col(2).cross(A.col(2))) /
+        (std::abs(R.col(0).dot(A.col(0)) + R.col(1).dot(A.col(1)) + R.col(2).dot(A.col(2))) +
+         1e-12);
+    const double w = omega.norm();
+    if (w < 1e-15) break;
+    q = Eigen::Quaterniond(Eigen::AngleAxisd(w, omega / w)) * q;
+    q.normalize();
+  }
+}
+
+FemModel::FemModel(TetMeshPtr mesh, const Material& material, Formulation formulation)
+    : mesh_(std::move(mesh)), material_(material), formulation_(formulation) {
+  if (!mesh_) throw FemError("FemModel: mesh is null");
+  material_.validate();
+  const int n = mesh_->numNodes();
+  rest_.resize(3 * n);
+  for (int i = 0; i < n; ++i) rest_.segment<3>(3 * i) = mesh_->nodes()[i];
+  mass_ = Eigen::VectorXd::Zero(3 * n);
+  const Eigen::Matrix<double, 6, 6> C = elasticityMatrix();
+  elements_.resize(mesh_->numTets());
+  for (int e = 0; e < mesh_->numTets(); ++e) {
+    Element& el = elements_[e];
+    el.nodes = mesh_->tets()[e];
+    const auto& p = mesh_->nodes();
+    Eigen::Matrix3d Dm;
+    for (int k = 0; k < 3; ++k) Dm.col(k) = p[el.nodes[k + 1]] - p[el.nodes[0]];
+    el.volume = Dm.determinant() / 6.0;
+    el.restInverse = Dm.inverse();
+    for (int a = 0; a < 4; ++a) el.rest.segment<3>(3 * a) = p[el.nodes[a]];
+    // Shape-function gradients: rows of Dm^-1 for nodes 1..3, node 0 is minus their sum.
+    Eigen::Matrix<double, 4, 3> grad;
+    grad.bottomRows<3>() = el.restInverse;
+    grad.row(0) = -el.restInverse.colwise().sum();
+    el.B.setZero();
+    for (int a = 0; a < 4; ++a) {
+      const double bx = grad(a, 0), by = grad(a, 1), bz = grad(a, 2);
+      const int c = 3 * a;
+      el.B(0, c) = bx;
+      el.B(1, c + 1) = by;
+      el.B(2, c + 2) = bz;
+      el.B(3, c + 1) = bz;
+      el.B(3, c + 2) = by;
+      el.B(4, c) = bz;
+      el.B(4, c + 2) = bx;
+      el.B(5, c) = by;
+      el.B(5, c + 1) = bx;
+    }
+    el.K = el.volume * el.B.transpose() * C * el.B;
+    const double nodeMass = material_.density * el.volume / 4.0;
+    for (int a = 0; a < 4; ++a) mass_.segment<3>(3 * el.nodes[a]).array() += nodeMass;
+  }
+  buildPattern();
+}
+
+Eigen::Matrix<double, 6, 6> FemModel::elasticityMatrix() const {
+  const double E = material_.youngsModulus, nu = material_.poissonRatio;
+  const double f = E / ((1 + nu) * (1 - 2 * nu));
+  Eigen::Matrix<double, 6, 6> C = Eigen::Matrix<double, 6, 6>::Zero();
+  C.topLeftCorner<3, 3>().setConstant(nu);
+  C.topLeftCorner<3, 3>().diagonal().setConstant(1 - nu);
+  C.bottomRightCorner<3, 3>().diagonal().setConstant(0.5 - nu);
+  return f * C;
+}
+
+void FemModel::buildPattern() {
+  const int n = mesh_->numNodes();
+  std::vector<std::vector<int>> adjacency(n);
+  for (const Element& el : elements_)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) adjacency[el.nodes[a]].push_back(el.nodes[b]);
+  std::vector<Eigen::Triplet<double>> triplets;
+  rowStride_.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
+    auto& adj = adjacency[i];
+    std::sort(adj.begin(), adj.end());
+    adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+    rowStride_[i] = 3 * static_cast<int>(adj.size());
+    for (int j : adj)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) triplets.emplace_back(3 * i + r, 3 * j + c, 0.0);
+  }
+  pattern_.resize(3 * n, 3 * n);
+  pattern_.setFromTriplets(triplets.begin(), triplets.end());
+  pattern_.makeCompressed();
+  const int* outer = pattern_.outerIndexPtr();
+  const int* inner = pattern_.innerIndexPtr();
+  for (Element& el : elements_)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        const int row = 3 * el.nodes[a], col = 3 * el.nodes[b];
+        const int* pos = std::lower_bound(inner + outer[row], inner + outer[row + 1], col);
+        el.blockOffset[4 * a + b] = static_cast<int>(pos - inner);
+      }
+}
+
+RotationState FemModel::identityRotations() const {
+  RotationState s;
+  s.rotations.assign(elements_.size(), Eigen::Quaterniond::Identity());
+  return s;
+}
+
+Vector12d FemModel::gather(const Eigen::VectorXd& x, const Element& el) const {
+  Vector12d xe;
+  for (int a = 0; a < 4; ++a) xe.segment<3>(3 * a) = x.segment<3>(3 * el.nodes[a]);
+  return xe;
+}
+
+Vector12d FemModel::corotatedDisplacement(const Eigen::VectorXd& x, const Element& el,
+                                          const Eigen::Matrix3d& R) const {
+  // Relative to node 0: K_e annihilates translations, and subtracting them first avoids
+  // cancellation when the element sits far from the origin.
+  Vector12d u;
+  const Eigen::Vector3d x0 = x.segment<3>(3 * el.nodes[0]);
+  u.segment<3>(0).setZero();
+  for (int a = 1; a < 4; ++a)
+    u.segment<3>(3 * a) = R.transpose() * (x.segment<3>(3 * el.nodes[a]) - x0) -
+                          (el.rest.segment<3>(3 * a) - el.rest.segment<3>(0));
+  return u;
+}
+
+void FemModel::updateRotations(const Eigen::VectorXd& x, RotationState& state,
+                               int maxIterations) const {
+  if (state.rotations.size() != elements_.size()) state = identityRotations();
+  if (formulation_ == Formulation::Linear) return;
+  for (size_t e = 0; e < elements_.size(); ++e) {
+    const Element& el = elements_[e];
+    Eigen::Matrix3d Ds;
+    const Eigen::Vector3d x0 = x.segment<3>(3 * el.nodes[0]);
+    for (int k = 0; k < 3; ++k) Ds.col(k) = x.segment<3>(3 * el.nodes[k + 1]) - x0;
+    extractRotation(Ds * el.restInverse, state.rotations[e], maxIterations);
+  }
+}
+
+void FemModel::elasticForces(const Eigen::VectorXd& x, const RotationState& state,
+                             Eigen::VectorXd& f) const {
+  f.setZero(numDofs());
+  for (size_t e = 0; e < elements_.size(); ++e) {
+    const Element& el = elements_[e];
+    const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
+    const Vector12d g = el.K * corotatedDisplacement(x, el, R);
+    for (int a = 0; a < 4; ++a) f.segment<3>(3 * el.nodes[a]) -= R * g.segment<3>(3 * a);
+  }
+}
+
+void FemModel::addStiffnessProduct(const Eigen::VectorXd& v, const RotationState& state,
+                                   double scale, Eigen::VectorXd& f) const {
+  for (size_t e = 0; e < elements_.size(); ++e) {
+    const Element& el = elements_[e];
+    const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
+    Vector12d ve;
+    for (int a = 0; a < 4; ++a)
+      ve.segment<3>(3 * a) = R.transpose() * v.segment<3>(3 * el.nodes[a]);
+    const Vector12d g = el.K * ve;
+    for (int a = 0; a < 4; ++a) f.segment<3>(3 * el.nodes[a]) -= scale * (R * g.segment<3>(3 * a));
+  }
+}
+
+double FemModel::elementEnergy(int e, const Eigen::VectorXd& x, const RotationState& state) const {
+  const Element& el = elements_.at(e);
+  const Vector12d u = corotatedDisplacement(x, el, state.rotations[e].toRotationMatrix());
+  return 0.5 * u.dot(el.K * u);
+}
+
+double FemModel::energy(const Eigen::VectorXd& x, const RotationState& state,
+                        std::vector<double>* perElement) const {
+  if (perElement) perElement->resize(elements_.size());
+  double total = 0;
+  for (int e = 0; e < static_cast<int>(elements_.size()); ++e) {
+    const double w = elementEnergy(e, x, state);
+    if (perElement) (*perElement)[e] = w;
+    total += w;
+  }
+  return total;
+}
+
+void FemModel::assembleStiffness(const RotationState& state, SparseMatrix& K) const {
+  if (K.nonZeros() != pattern_.nonZeros() || K.rows() != pattern_.rows())
+    throw FemError("assembleStiffness: matrix does not carry the stiffness pattern");
+  double* values = K.valuePtr();
+  std::fill(values, values + K.nonZeros(), 0.0);
+  const bool rotate = formulation_ == Formulation::Corotational;
+  for (size_t e = 0; e < elements_.size(); ++e) {
+    const Element& el = elements_[e];
+    const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
+    for (int a = 0; a < 4; ++a) {
+      const int stride = rowStride_[el.nodes[a]];
+      for (int b = 0; b < 4; ++b) {
+        Eigen::Matrix3d block = el.K.block<3, 3>(3 * a, 3 * b);
+        if (rotate) block = R * block * R.transpose();
+        double* dst = values + el.blockOffset[4 * a + b];
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) dst[r * stride + c] += block(r, c);
+      }
+    }
+  }
+}
+
+}  // namespace ompl_deform::fem

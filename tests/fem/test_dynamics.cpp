@@ -1,0 +1,100 @@
+// Dynamics: damped settling to the static solution, long-run stability of stiff materials.
+#include <gtest/gtest.h>
+
+#include "FemTestUtil.h"
+#include "ompl_deform/fem/DynamicSimulator.h"
+
+namespace ompl_deform::fem {
+namespace {
+
+struct Beam {
+  TetMeshPtr mesh = test::bar(1.0, 0.1, 0.1, {10, 1, 1});
+  std::vector<int> root = test::nodesOnPlane(*mesh, 0, 0.0);
+};
+
+Material dampedFoam() {
+  Material m = test::material(5e5, 0.3, 100);
+  m.massDamping = 20.0;
+  m.stiffnessDamping = 1e-3;
+  return m;
+}
+
+void expectSettlesToStatic(Integrator integrator, double dt, int steps) {
+  Beam b;
+  auto model = std::make_shared<FemModel>(b.mesh, dampedFoam(), Formulation::Corotational);
+  const Eigen::Vector3d gravity(0, 0, -9.81);
+  StaticSolver stat(model);
+  stat.fixNodes(b.root);
+  stat.setGravity(gravity);
+  const auto ref = stat.solve();
+  DynamicSettings s;
+  s.timeStep = dt;
+  s.integrator = integrator;
+  s.gravity = gravity;
+  s.solverTolerance = 1e-10;
+  DynamicSimulator sim(model, s);
+  sim.fixNodes(b.root);
+  for (int i = 0; i < steps; ++i) sim.step();
+  const double sag = ref.displacement.cwiseAbs().maxCoeff();
+  ASSERT_GT(sag, 1e-3) << "the beam must bend visibly";
+  EXPECT_LT((sim.displacement() - ref.displacement).cwiseAbs().maxCoeff(), 0.01 * sag);
+  EXPECT_NEAR(sim.elasticEnergy(), ref.energy, 0.02 * ref.energy);
+}
+
+TEST(Dynamics, ReleasedBeamSettlesToStaticSagBackwardEuler) {
+  expectSettlesToStatic(Integrator::BackwardEuler, 2e-3, 2000);
+}
+
+TEST(Dynamics, ReleasedBeamSettlesToStaticSagVerlet) {
+  expectSettlesToStatic(Integrator::Verlet, 2e-5, 200000);
+}
+
+TEST(Dynamics, StiffMaterialTenThousandImplicitStepsStayBounded) {
+  Beam b;
+  Material steel = test::material(2e11, 0.3, 7800);
+  auto model = std::make_shared<FemModel>(b.mesh, steel, Formulation::Corotational);
+  DynamicSettings s;
+  s.timeStep = 1e-2;  // orders of magnitude above the explicit limit (~1e-6 s)
+  DynamicSimulator sim(model, s);
+  sim.fixNodes(b.root);
+  // Start from a bent, moving state: kinematically drag the tip for a few steps.
+  const auto tip = test::nodesOnPlane(*b.mesh, 0, 1.0);
+  for (int k = 0; k < 5; ++k) {
+    for (int v : tip)
+      sim.setKinematicTarget(v, b.mesh->nodes()[v] + Eigen::Vector3d(0, 0, 0.002 * (k + 1)));
+    sim.step();
+  }
+  double energy = sim.elasticEnergy() + sim.kineticEnergy();
+  ASSERT_GT(energy, 0);
+  const double start = energy;
+  for (int i = 0; i < 10000; ++i) {
+    sim.step();
+    ASSERT_TRUE(sim.positions().allFinite()) << "step " << i;
+    const double e = sim.elasticEnergy() + sim.kineticEnergy();
+    ASSERT_LE(e, energy * (1 + 1e-6) + 1e-12 * start) << "energy grew at step " << i;
+    energy = e;
+  }
+  EXPECT_LT(energy, start);
+}
+
+TEST(Dynamics, KinematicTargetIsReachedExactly) {
+  Beam b;
+  auto model = std::make_shared<FemModel>(b.mesh, dampedFoam());
+  for (Integrator integ : {Integrator::BackwardEuler, Integrator::Verlet}) {
+    DynamicSettings s;
+    s.integrator = integ;
+    s.timeStep = integ == Integrator::Verlet ? 1e-5 : 1e-3;
+    DynamicSimulator sim(model, s);
+    sim.fixNodes(b.root);
+    const int v = test::nodesOnPlane(*b.mesh, 0, 1.0).front();
+    const Eigen::Vector3d target = b.mesh->nodes()[v] + Eigen::Vector3d(0, 0.001, 0);
+    sim.setKinematicTarget(v, target);
+    sim.step();
+    EXPECT_LT((sim.positions().segment<3>(3 * v) - target).norm(), 1e-12);
+    for (int r : b.root)
+      EXPECT_LT((sim.positions().segment<3>(3 * r) - b.mesh->nodes()[r]).norm(), 1e-15);
+  }
+}
+
+}  // namespace
+}  // namespace ompl_deform::fem
