@@ -1,0 +1,49 @@
+#include "ompl_deform/fem/AtomicFileWriter.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <locale>
+
+#include "ompl_deform/fem/FemError.h"
+
+namespace ompl_deform::fem {
+
+AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path), tmp_(path + ".tmp") {
+  out_.imbue(std::locale::classic());
+  out_.open(tmp_, std::ios::out | std::ios::trunc | std::ios::binary);
+  if (!out_)
+    throw FemError(path_ + ": cannot open '" + tmp_ + "' for writing: " + std::strerror(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (committed_) return;
+  if (out_.is_open()) out_.close();
+  std::remove(tmp_.c_str());
+}
+
+void AtomicFileWriter::close() {
+  if (closed_) return;
+  out_.flush();
+  bool ok = static_cast<bool>(out_);
+  out_.close();
+  ok = ok && !out_.fail();
+  if (!ok) {
+    int err = errno;
+    std::remove(tmp_.c_str());
+    throw FemError(path_ + ": writing '" + tmp_ + "' failed: " + std::strerror(err));
+  }
+  closed_ = true;
+}
+
+void AtomicFileWriter::commit() {
+  close();
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    int err = errno;
+    std::remove(tmp_.c_str());
+    throw FemError(path_ + ": cannot rename '" + tmp_ + "' to the target: " + std::strerror(err));
+  }
+  committed_ = true;
+}
+
+}  // namespace ompl_deform::fem

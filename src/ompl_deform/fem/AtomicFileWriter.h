@@ -1,0 +1,38 @@
+#pragma once
+#include <fstream>
+#include <string>
+
+namespace ompl_deform::fem {
+
+/** \brief Writes a file atomically: output goes to "<path>.tmp", which commit() renames to
+    \p path. If commit() is never reached (an exception, a failed stream) the temporary file is
+    removed, so no half-written file is left and an existing file at \p path is untouched. */
+class AtomicFileWriter {
+ public:
+  /** \brief Open "<path>.tmp" for writing (classic locale); throws FemError naming \p path. */
+  explicit AtomicFileWriter(const std::string& path);
+  /** \brief Remove the temporary file unless commit() succeeded. */
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  /** \brief The stream to write the contents to. */
+  std::ostream& stream() { return out_; }
+  /** \brief Flush and close the temporary file, checking that every write succeeded; throws
+      FemError naming the path (and removes the temporary file) on failure. Idempotent. */
+  void close();
+  /** \brief close(), then rename the temporary file to the target path; throws FemError
+      naming the path (and removes the temporary file) on any failure. */
+  void commit();
+  /** \brief The target path. */
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::string tmp_;
+  std::ofstream out_;
+  bool closed_ = false;
+  bool committed_ = false;
+};
+
+}  // namespace ompl_deform::fem
