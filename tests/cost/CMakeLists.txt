@@ -1,0 +1,4 @@
+# Tests of the cost module. Targets list their sources explicitly (no file(GLOB *.cpp)) so that
+# a test file never ends up in two executables; add new cost tests as their own target or to
+# an existing target's list.
+ompl_deform_add_test(test_cost_objects cost test_object_library.cpp)
