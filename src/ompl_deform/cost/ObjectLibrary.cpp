@@ -158,9 +158,9 @@ DeformableObject makeRubberDuck() {
 DeformableObject makeTeddy() {
   // Thesis 4.4.2: plush teddy about 50 cm high; Table 5.1 D5 Teddy: 940 tets. Sitting, facing
   // -y, on a flat base.
-  SurfaceMesh s = SurfaceMesh::ellipsoid({0.13, 0.11, 0.16}, 3, {0, 0, 0.16});  // body
-  s.append(SurfaceMesh::icosphere(0.095, 3, {0, 0, 0.39}));                     // head
-  s.append(SurfaceMesh::ellipsoid({0.04, 0.035, 0.03}, 2, {0, -0.085, 0.37}));  // muzzle
+  SurfaceMesh s = SurfaceMesh::ellipsoid({0.125, 0.105, 0.16}, 3, {0, 0, 0.16});  // body
+  s.append(SurfaceMesh::icosphere(0.095, 3, {0, 0, 0.39}));                       // head
+  s.append(SurfaceMesh::ellipsoid({0.04, 0.035, 0.03}, 2, {0, -0.085, 0.37}));    // muzzle
   for (double side : {-1.0, 1.0}) {
     s.append(SurfaceMesh::icosphere(0.035, 2, {side * 0.075, 0, 0.47}));                    // ear
     s.append(SurfaceMesh::ellipsoid({0.045, 0.045, 0.10}, 2, {side * 0.14, -0.02, 0.21}));  // arm
