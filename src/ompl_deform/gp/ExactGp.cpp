@@ -27,11 +27,15 @@ double ExactGp::factorise(Eigen::MatrixXd& k, Eigen::LLT<Eigen::MatrixXd>& llt) 
 }
 
 void ExactGp::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd& y) {
+  fit(x, y, y.size() ? y.mean() : 0.0);
+}
+
+void ExactGp::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double mean) {
   if (x.rows() != y.size() || x.rows() == 0)
     throw GpError("ExactGp::fit: " + std::to_string(x.rows()) + " input rows but " +
                   std::to_string(y.size()) + " targets");
   prepared_ = kernel_->prepare(x);
-  mean_ = y.mean();
+  mean_ = mean;
   Eigen::MatrixXd k;
   kernel_->gramPrepared(prepared_, k);
   k.diagonal().array() += std::exp(2.0 * logNoise_);

@@ -21,6 +21,8 @@ class ExactGp {
   ExactGp(const Kernel& kernel, double logNoise);
   /** \brief Condition on feature rows \p x and targets \p y. */
   void fit(const Eigen::MatrixXd& x, const Eigen::VectorXd& y);
+  /** \brief Condition on \p x and \p y with the given constant prior mean. */
+  void fit(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double mean);
   /** \brief Predictive distribution at one feature row (unclamped mean). */
   Prediction predict(const Eigen::VectorXd& x) const;
   /** \brief Log marginal likelihood of the fitted data (Eq. 5.14). */

@@ -82,7 +82,7 @@ TrainResult HyperparameterTrainer::train(Kernel& kernel, double& logNoise, const
   Eigen::VectorXd theta0(p + 1), lb(p + 1), ub(p + 1);
   Eigen::VectorXd klb, kub;
   kernel.logParamBounds(x, y, klb, kub);
-  lb << klb, std::log(1e-4 * sy);
+  lb << klb, std::log(1e-3 * sy);  // a small nugget keeps K well conditioned
   ub << kub, std::log(sy);
   if (fixedStart)
     theta0 << kernel.logParams(), logNoise;

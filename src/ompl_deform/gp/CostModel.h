@@ -1,0 +1,120 @@
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/gp/ExactGp.h"
+#include "ompl_deform/gp/HyperparameterTrainer.h"
+#include "ompl_deform/gp/Kernel.h"
+#include "ompl_deform/gp/NeighbourIndex.h"
+#include "ompl_deform/gp/Prediction.h"
+#include "ompl_deform/gp/Strategy.h"
+
+namespace ompl_deform::gp {
+
+/** \brief How a cost model is built. */
+struct CostModelOptions {
+  /** \brief "se" (trajectory SE, chordal), "se_geodesic" (great circle, not guaranteed PD),
+      "se_ard" or "nn". */
+  std::string kernel = "nn";
+  /** \brief Prediction strategy. */
+  Strategy strategy = Strategy::Decomposition;
+  /** \brief M, the neighbours of a local GP (GPD, GPO) or of IDW. */
+  int neighbors = 50;
+  /** \brief Hyperparameters are trained on a random subset of at most this many rows. */
+  int maxTrainSamples = 1000;
+  /** \brief GPF conditions on a random subset of at most this many rows. */
+  int maxFullSamples = 3000;
+  /** \brief Leave zero-cost rows out (thesis 5.5.1). */
+  bool excludeZeroCosts = true;
+  /** \brief L-BFGS-B iterations of each GPO local re-optimisation. */
+  int localIterations = 20;
+  /** \brief Hyperparameter training options (restarts, seed, progress). */
+  TrainOptions train;
+};
+
+class CostModel;
+/** \brief Shared pointer to a cost model. */
+using CostModelPtr = std::shared_ptr<CostModel>;
+
+/** \brief Deformation cost function of one object learnt from a data set (thesis 5.3-5.5):
+    predicts the cost of a trajectory input [theta_s, (phi_s,) theta_e, (phi_e,) l] with a
+    predictive variance, by one of the strategies GPF, GPD, GPO or IDW.
+
+    Means are clamped to be >= 0. predict() and predictBatch() are const and thread safe.
+    Models are saved to a versioned, self-describing file: line 1 `ompl_deform_gp_model 1`,
+    line 2 a one-line JSON header (object, dataset_checksum, dim, radius, strategy, kernel with
+    its log-hyperparameters, log_noise, neighbors, rows, payload_doubles, payload_checksum, ...),
+    then payload_doubles little-endian doubles (raw inputs row by row, costs, and for GPF the
+    column-major Cholesky factor and alpha), then a line `end`. */
+class CostModel {
+ public:
+  /** \brief Train on \p data (zero-cost rows left out unless told otherwise). */
+  static CostModelPtr fit(const cost::DataSet& data, const CostModelOptions& options);
+  /** \brief Predict one raw input (inputDim() values). */
+  Prediction predict(const double* input) const;
+  /** \brief Predict one raw input. */
+  Prediction predict(const Eigen::VectorXd& input) const;
+  /** \brief Predict the rows of \p inputs with \p threads threads (0: all cores). */
+  void predictBatch(const Eigen::MatrixXd& inputs, Eigen::VectorXd& mean, Eigen::VectorXd& variance,
+                    int threads = 0) const;
+
+  /** \brief Save atomically to \p path. */
+  void save(const std::string& path) const;
+  /** \brief Load from \p path; rejects other formats, versions, truncated files and, if
+      \p expectedObject is not empty, models of another object. Errors name the file. */
+  static CostModelPtr load(const std::string& path, const std::string& expectedObject = "");
+
+  /** \brief Strategy. */
+  Strategy strategy() const { return strategy_; }
+  /** \brief Kernel with its trained hyperparameters (unused by IDW). */
+  const Kernel& kernel() const { return *kernel_; }
+  /** \brief Kernel option name ("se", "se_geodesic", "se_ard", "nn"). */
+  const std::string& kernelOption() const { return kernelOption_; }
+  /** \brief log sigma_n. */
+  double logNoise() const { return logNoise_; }
+  /** \brief M. */
+  int neighbors() const { return neighbors_; }
+  /** \brief Object the source data set describes. */
+  const std::string& object() const { return object_; }
+  /** \brief Checksum of the source data set. */
+  const std::string& dataChecksum() const { return checksum_; }
+  /** \brief Data-set dimension (2 or 3). */
+  int dim() const { return dim_; }
+  /** \brief Raw input dimension (3 or 5). */
+  int inputDim() const { return dim_ == 2 ? 3 : 5; }
+  /** \brief Training rows held by the model. */
+  int size() const { return static_cast<int>(y_.size()); }
+  /** \brief Mean and variance of the training costs (the trivial model of Eq. 5.20). */
+  double trainingMean() const { return mean_; }
+  /** \brief Variance of the training costs. */
+  double trainingVariance() const { return var_; }
+  /** \brief What hyperparameter training did. */
+  const TrainResult& trainResult() const { return train_; }
+
+ private:
+  CostModel() = default;
+  void build();  // derived state from inputs_, y_, kernel_: features, tree, full GP
+  Prediction predictLocal(const double* feature, bool optimise) const;
+  Prediction predictIdw(const double* feature) const;
+
+  Strategy strategy_ = Strategy::Decomposition;
+  std::string kernelOption_ = "nn", object_, checksum_;
+  KernelPtr kernel_;
+  double logNoise_ = 0, mean_ = 0, var_ = 1, radius_ = 1;
+  int dim_ = 2, neighbors_ = 50, localIterations_ = 20;
+  Eigen::MatrixXd inputs_;  // raw training inputs
+  Eigen::VectorXd y_;
+  Eigen::MatrixXd features_;
+  RowMatrix prepared_;
+  std::unique_ptr<NeighbourIndex> index_;
+  std::unique_ptr<ExactGp> full_;
+  TrainResult train_;
+};
+
+/** \brief Kernel for option \p name ("se", "se_geodesic", "se_ard", "nn") and data-set
+    dimension \p dim; throws GpError for an unknown name. */
+KernelPtr makeKernel(const std::string& name, int dim);
+
+}  // namespace ompl_deform::gp
