@@ -1,0 +1,16 @@
+# Cantilever 1 m x 0.1 m x 0.1 m under a tip load, static corotational solve.
+# Beam theory (nu = 0): tip deflection P L^3 / (3 E I) = 0.04 m for P = 1 N, E = 1e6 Pa.
+mesh:
+  box: {size: [1.0, 0.1, 0.1], cells: [40, 4, 4], center: [0.5, 0, 0]}
+material:
+  youngs_modulus: 1.0e6
+  poisson_ratio: 0.0
+  density: 100
+formulation: corotational
+fixed:
+  - plane: {axis: x, value: 0.0}
+loads:
+  - plane: {axis: x, value: 1.0}
+    force: [0, 0, -1.0]
+solve:
+  mode: static
