@@ -1,4 +1,6 @@
 # Tests of the cost module. Targets list their sources explicitly (no file(GLOB *.cpp)) so that
 # a test file never ends up in two executables; add new cost tests as their own target or to
 # an existing target's list.
-ompl_deform_add_test(test_cost_objects cost test_object_library.cpp)
+ompl_deform_add_test(test_cost_objects cost test_object_library.cpp
+  test_parametrisation.cpp)
+ompl_deform_add_test(test_cost_contact cost test_contact.cpp)

@@ -1,0 +1,105 @@
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/cost/RobotShape.h"
+#include "ompl_deform/fem/DynamicSimulator.h"
+
+namespace ompl_deform::cost {
+
+/** \brief Settings of the robot-object contact simulation. */
+struct ContactSettings {
+  /** \brief Robot advance per discrete step in m (thesis 5.1: configurations zeta_i). Halving
+      it from the 1 cm default changes a cost by less than 3 % (tests/cost/test_contact.cpp,
+      foam cube, 4 cm sphere robot); the robot should be wider than the mesh's elements. */
+  double stepLength = 0.01;
+  /** \brief Step length the cost is normalised to: cost = (stepLength / referenceStep) *
+      sum_i Lambda(zeta_i). With stepLength == referenceStep this is exactly Eq. 5.1; for
+      smaller steps it converges to the path integral of the energy divided by referenceStep. */
+  double referenceStep = 0.01;
+  /** \brief Robot speed in m/s. */
+  double speed = 0.25;
+  /** \brief Largest FEM time step in s; each robot step is split into
+      ceil(stepLength / (speed * maxTimeStep)) FEM steps, so the time discretisation stays
+      fixed while the step length shrinks. */
+  double maxTimeStep = 0.005;
+  /** \brief Rayleigh mass damping (1/s) used for the object; negative keeps the material's. */
+  double massDamping = 2.0;
+  /** \brief Rayleigh stiffness damping (s) used for the object; negative keeps the material's.
+      It damps the element-scale vibrations that would otherwise make the sampled energy
+      depend on the step length. */
+  double stiffnessDamping = 0.01;
+  /** \brief CG tolerance of the implicit step. */
+  double solverTolerance = 1e-5;
+  /** \brief Once the robot cannot touch the object any more, stop when elastic plus kinetic
+      energy fell below this fraction of its peak (the rest of the sum is negligible); 0
+      simulates to the end of the trajectory. */
+  double settleTolerance = 1e-6;
+  /** \brief Throws std::invalid_argument naming the field if a value is invalid. */
+  void validate() const;
+};
+
+/** \brief Result of simulating one straight trajectory. */
+struct TrajectoryResult {
+  /** \brief Distance travelled from the start after each step (m). */
+  std::vector<double> arcLength;
+  /** \brief Deformation cost accumulated up to each step (J, normalised as in ContactSettings). */
+  std::vector<double> cumulativeCost;
+  /** \brief Total deformation cost of the trajectory. */
+  double cost = 0;
+  /** \brief Steps in which at least one node was pushed by the robot. */
+  int contactSteps = 0;
+  /** \brief Largest elastic energy seen (J). */
+  double peakEnergy = 0;
+  /** \brief FEM steps actually simulated (steps before first possible contact are skipped). */
+  int simulatedSteps = 0;
+  /** \brief Cost accumulated up to distance \p l (steps with arc length <= l). */
+  double costAt(double l) const;
+};
+
+/** \brief Simulates a kinematic rigid robot moving on a straight line through a deformable
+    object, and its deformation cost (thesis 3.1, 5.1).
+
+    Per FEM step: nodes are hashed (SpatialHash); nodes inside the robot are moved to the
+    closest point of its surface and held there as kinematic nodes for this step (with a
+    kinematic robot the contact response acts on the object only, thesis 3.1.2); then the
+    implicit FEM step runs. Limits: only nodes are tested, so a robot thinner than the mesh's
+    elements can slip between nodes; there is no friction and no self-collision of the object.
+    simulate() is const and thread safe. */
+class ContactSimulator {
+ public:
+  /** \brief Simulator for \p object pushed by \p robot. */
+  ContactSimulator(DeformableObjectPtr object, const RobotShape& robot,
+                   const ContactSettings& settings = {});
+  /** \brief Conservative geometric test: false only if the robot moving from \p a to \p b
+      (object frame) cannot touch the object, whose cost is then exactly 0. */
+  bool mayTouch(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  /** \brief Simulate the robot moving from \p a to \p b (object frame); optional \p frames
+      receives the node positions after every step. */
+  TrajectoryResult simulate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                            std::vector<Eigen::VectorXd>* frames = nullptr) const;
+  /** \brief The object. */
+  const DeformableObject& object() const { return *object_; }
+  /** \brief The robot. */
+  const RobotShape& robot() const { return robot_; }
+  /** \brief The settings. */
+  const ContactSettings& settings() const { return settings_; }
+  /** \brief The FEM model of the object. */
+  const fem::FemModelPtr& model() const { return model_; }
+
+ private:
+  bool robotNearObject(const Eigen::Vector3d& p, double margin) const;
+  DeformableObjectPtr object_;
+  RobotShape robot_;
+  ContactSettings settings_;
+  fem::FemModelPtr model_;
+  Eigen::Vector3d lo_, hi_;  // rest bounding box of the object
+  double maxEdge_ = 0;       // longest surface edge
+};
+
+/** \brief Shared pointer to a contact simulator. */
+using ContactSimulatorPtr = std::shared_ptr<const ContactSimulator>;
+
+}  // namespace ompl_deform::cost

@@ -1,0 +1,138 @@
+#include "ompl_deform/cost/RobotShape.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace ompl_deform::cost {
+
+namespace {
+void requirePositive(double v, const std::string& what) {
+  if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(what + " must be finite and > 0");
+}
+}  // namespace
+
+RobotShape RobotShape::sphere(double radius) {
+  requirePositive(radius, "robot sphere radius");
+  RobotShape s;
+  s.type_ = Type::Sphere;
+  s.radius_ = radius;
+  return s;
+}
+
+RobotShape RobotShape::cylinder(double radius, double zMin, double zMax) {
+  requirePositive(radius, "robot cylinder radius");
+  if (!(zMax > zMin) || !std::isfinite(zMin) || !std::isfinite(zMax))
+    throw std::invalid_argument("robot cylinder needs finite zMin < zMax");
+  RobotShape s;
+  s.type_ = Type::Cylinder;
+  s.radius_ = radius;
+  s.zMin_ = zMin;
+  s.zMax_ = zMax;
+  return s;
+}
+
+RobotShape RobotShape::box(const Eigen::Vector3d& halfExtents) {
+  for (int a = 0; a < 3; ++a) requirePositive(halfExtents[a], "robot box half extent");
+  RobotShape s;
+  s.type_ = Type::Box;
+  s.half_ = halfExtents;
+  return s;
+}
+
+RobotShape RobotShape::parse(const std::string& spec, const std::string& field) {
+  std::vector<std::string> parts;
+  std::stringstream ss(spec);
+  for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+  auto num = [&](size_t i) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(parts.at(i), &used);
+      if (used != parts[i].size()) throw std::invalid_argument("trailing");
+      return v;
+    } catch (const std::exception&) {
+      throw std::invalid_argument(field + ": '" + spec + "': expected a number in position " +
+                                  std::to_string(i));
+    }
+  };
+  try {
+    if (!parts.empty() && parts[0] == "sphere" && parts.size() == 2) return sphere(num(1));
+    if (!parts.empty() && parts[0] == "cylinder" && parts.size() == 4)
+      return cylinder(num(1), num(2), num(3));
+    if (!parts.empty() && parts[0] == "box" && parts.size() == 4)
+      return box({num(1), num(2), num(3)});
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    throw std::invalid_argument(what.rfind(field, 0) == 0 ? what : field + ": " + what);
+  }
+  throw std::invalid_argument(field + ": unknown robot shape '" + spec +
+                              "' (use sphere:R, cylinder:R:ZMIN:ZMAX or box:HX:HY:HZ)");
+}
+
+std::string RobotShape::toString() const {
+  std::ostringstream s;
+  s.precision(17);
+  if (type_ == Type::Sphere) s << "sphere:" << radius_;
+  if (type_ == Type::Cylinder) s << "cylinder:" << radius_ << ":" << zMin_ << ":" << zMax_;
+  if (type_ == Type::Box) s << "box:" << half_.x() << ":" << half_.y() << ":" << half_.z();
+  return s.str();
+}
+
+double RobotShape::boundingRadius() const {
+  if (type_ == Type::Sphere) return radius_;
+  if (type_ == Type::Cylinder)
+    return std::hypot(radius_, std::max(std::abs(zMin_), std::abs(zMax_)));
+  return half_.norm();
+}
+
+Eigen::Vector3d RobotShape::halfExtents() const {
+  if (type_ == Type::Sphere) return Eigen::Vector3d::Constant(radius_);
+  if (type_ == Type::Cylinder)
+    return {radius_, radius_, std::max(std::abs(zMin_), std::abs(zMax_))};
+  return half_;
+}
+
+std::pair<double, double> RobotShape::zRange() const {
+  if (type_ == Type::Cylinder) return {zMin_, zMax_};
+  const double h = halfExtents().z();
+  return {-h, h};
+}
+
+double RobotShape::planarRadius() const {
+  if (type_ == Type::Box) return half_.head<2>().norm();
+  return radius_;
+}
+
+bool RobotShape::pushOut(Eigen::Vector3d& p) const {
+  if (type_ == Type::Sphere) {
+    const double d = p.norm();
+    if (d >= radius_) return false;
+    p = d > 1e-12 ? Eigen::Vector3d(p * (radius_ / d)) : Eigen::Vector3d(radius_, 0, 0);
+    return true;
+  }
+  if (type_ == Type::Cylinder) {
+    if (p.z() <= zMin_ || p.z() >= zMax_) return false;
+    const double r = p.head<2>().norm();
+    if (r >= radius_) return false;
+    // Leave through the nearest of the mantle, the top and the bottom cap.
+    const double side = radius_ - r, top = zMax_ - p.z(), bottom = p.z() - zMin_;
+    if (side <= top && side <= bottom) {
+      if (r > 1e-12)
+        p.head<2>() *= radius_ / r;
+      else
+        p.x() = radius_;
+    } else {
+      p.z() = top < bottom ? zMax_ : zMin_;
+    }
+    return true;
+  }
+  const Eigen::Vector3d gap = half_ - p.cwiseAbs();
+  if ((gap.array() <= 0).any()) return false;
+  int axis;
+  gap.minCoeff(&axis);
+  p[axis] = p[axis] >= 0 ? half_[axis] : -half_[axis];
+  return true;
+}
+
+}  // namespace ompl_deform::cost

@@ -1,0 +1,49 @@
+#pragma once
+#include <Eigen/Core>
+#include <string>
+
+namespace ompl_deform::cost {
+
+/** \brief Rigid robot body that translates (no rotation) through a deformable object.
+
+    Shapes: a sphere (end effector in 3D), a vertical cylinder (wheeled base in 2D: a disc in
+    the xy plane extruded over [zMin, zMax]) and an axis-aligned box. Geometry is relative to
+    the body's reference point, its position on the trajectory. */
+class RobotShape {
+ public:
+  /** \brief Shape type. */
+  enum class Type { Sphere, Cylinder, Box };
+
+  /** \brief Sphere of \p radius. */
+  static RobotShape sphere(double radius);
+  /** \brief Vertical cylinder of \p radius spanning z in [zMin, zMax] relative to the body. */
+  static RobotShape cylinder(double radius, double zMin, double zMax);
+  /** \brief Axis-aligned box of \p halfExtents. */
+  static RobotShape box(const Eigen::Vector3d& halfExtents);
+  /** \brief Parse "sphere:R", "cylinder:R:ZMIN:ZMAX" or "box:HX:HY:HZ"; errors name \p field. */
+  static RobotShape parse(const std::string& spec, const std::string& field = "robot");
+
+  /** \brief The shape type. */
+  Type type() const { return type_; }
+  /** \brief Textual form accepted by parse(). */
+  std::string toString() const;
+  /** \brief Radius of a ball around the reference point containing the shape. */
+  double boundingRadius() const;
+  /** \brief Half extents of the axis-aligned box around the reference point. */
+  Eigen::Vector3d halfExtents() const;
+  /** \brief Lower and upper z offsets of the shape relative to the reference point. */
+  std::pair<double, double> zRange() const;
+  /** \brief Horizontal (xy) radius for sphere and cylinder, half diagonal for a box. */
+  double planarRadius() const;
+  /** \brief If \p p (relative to the reference point) is strictly inside, move it to the
+      closest point of the surface and return true; otherwise leave it and return false. */
+  bool pushOut(Eigen::Vector3d& p) const;
+
+ private:
+  Type type_ = Type::Sphere;
+  double radius_ = 0.1;
+  double zMin_ = 0, zMax_ = 0;
+  Eigen::Vector3d half_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace ompl_deform::cost

@@ -1,0 +1,146 @@
+// Robot-object contact simulation: zero cost on a miss, monotonic in depth and stiffness,
+// symmetric, convergent in the step length; spatial hash and push-out against brute force.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "ompl_deform/cost/ContactSimulator.h"
+#include "ompl_deform/cost/SpatialHash.h"
+
+namespace ompl_deform::cost {
+namespace {
+
+DeformableObjectPtr cube(double scaleE = 1.0) {
+  auto obj = ObjectLibrary::make("foam_cube");
+  obj.material.youngsModulus *= scaleE;
+  return std::make_shared<DeformableObject>(std::move(obj));
+}
+
+double top(const DeformableObject& o) { return o.mesh.bounds().second.z(); }
+
+// Sphere robot sweeping along +y over the cube at depth d below its top face.
+double sweepCost(const ContactSimulator& sim, double depth, double x = 0.0) {
+  const double r = sim.robot().boundingRadius();
+  const double z = top(sim.object()) + r - depth;
+  return sim.simulate({x, -0.3, z}, {x, 0.3, z}).cost;
+}
+
+TEST(Contact, MissingTrajectoryCostsExactlyZero) {
+  ContactSimulator sim(cube(), RobotShape::sphere(0.04));
+  // Far away, and close enough to pass the bounding-box pre-check but above the top face.
+  EXPECT_FALSE(sim.mayTouch({1, -1, 1}, {1, 1, 1}));
+  EXPECT_EQ(sim.simulate({1, -1, 1}, {1, 1, 1}).cost, 0.0);
+  EXPECT_EQ(sweepCost(sim, -0.005), 0.0);
+  EXPECT_GT(sweepCost(sim, 0.02), 0.0);
+}
+
+TEST(Contact, CostGrowsWithPenetrationDepthAndStiffness) {
+  ContactSimulator soft(cube(), RobotShape::sphere(0.04)),
+      stiff(cube(3.0), RobotShape::sphere(0.04));
+  double prev = 0;
+  for (double d : {0.01, 0.02, 0.04}) {
+    const double c = sweepCost(soft, d);
+    EXPECT_GT(c, prev) << "depth " << d;
+    prev = c;
+  }
+  EXPECT_GT(sweepCost(stiff, 0.02), 2.0 * sweepCost(soft, 0.02));
+}
+
+TEST(Contact, MirrorSymmetricTrajectoriesCostTheSame) {
+  ContactSimulator sim(cube(), RobotShape::sphere(0.04));
+  const double left = sweepCost(sim, 0.03, -0.04), right = sweepCost(sim, 0.03, 0.04);
+  ASSERT_GT(left, 0);
+  // The 5-tet split is not mirror symmetric, so agreement is up to discretisation error.
+  EXPECT_NEAR(left, right, 0.1 * left);
+  // Reversing the direction of a path through the centre plane is an exact mirror image
+  // of the mesh only up to the same split; it must agree to the same tolerance.
+  const double z = top(sim.object()) + 0.04 - 0.03;
+  EXPECT_NEAR(sim.simulate({0, 0.3, z}, {0, -0.3, z}).cost,
+              sim.simulate({0, -0.3, z}, {0, 0.3, z}).cost, 0.1 * left);
+}
+
+TEST(Contact, HalvingTheStepLengthChangesTheCostByLessThanThreePercent) {
+  // Documented bound (ContactSettings::stepLength): from the 1 cm default down to 2.5 mm each
+  // halving moves the normalised cost by less than 3 %.
+  double prev = -1;
+  for (double step : {0.01, 0.005, 0.0025}) {
+    ContactSettings s;
+    s.stepLength = step;
+    ContactSimulator sim(cube(), RobotShape::sphere(0.04), s);
+    const double c = sweepCost(sim, 0.03);
+    if (prev > 0) EXPECT_NEAR(c, prev, 0.03 * prev) << "step " << step;
+    prev = c;
+  }
+}
+
+TEST(Contact, CurtainIsPushedByACylinderRobotAndRelaxes) {
+  auto curtain = std::make_shared<DeformableObject>(ObjectLibrary::make("curtain"));
+  const auto [lo, hi] = curtain->mesh.bounds();
+  ContactSimulator sim(curtain, RobotShape::cylinder(0.15, lo.z() - 0.1, hi.z() - 0.3));
+  std::vector<Eigen::VectorXd> frames;
+  const auto r = sim.simulate({0, -0.6, 0}, {0, 0.6, 0}, &frames);
+  EXPECT_GT(r.cost, 0);
+  EXPECT_GT(r.contactSteps, 5);
+  // No free node ends inside the robot at any step's end position (beyond solver tolerance).
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const Eigen::Vector3d p(0, -0.6 + r.arcLength[k], 0);
+    for (int i = 0; i < curtain->mesh.numNodes(); ++i) {
+      Eigen::Vector3d local = frames[k].segment<3>(3 * i) - p;
+      const Eigen::Vector3d before = local;
+      if (sim.robot().pushOut(local)) EXPECT_LT((local - before).norm(), 0.03) << "step " << k;
+    }
+  }
+  // Cumulative costs never decrease and the partial cost is the prefix sum.
+  for (size_t k = 1; k < r.cumulativeCost.size(); ++k)
+    EXPECT_GE(r.cumulativeCost[k], r.cumulativeCost[k - 1]);
+  EXPECT_DOUBLE_EQ(r.costAt(1.2), r.cost);
+  EXPECT_EQ(r.costAt(0.1), 0.0);
+}
+
+TEST(SpatialHash, BoxQueriesMatchBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd pts(3 * 2000);
+  for (int i = 0; i < pts.size(); ++i) pts[i] = u(rng);
+  SpatialHash hash(0.1, 997);
+  hash.build(pts);
+  for (int q = 0; q < 200; ++q) {
+    Eigen::Vector3d c(u(rng), u(rng), u(rng)),
+        h = 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseAbs();
+    if (q % 50 == 0) h *= 10;  // covers more cells than buckets
+    std::vector<int> got, want;
+    hash.query(c - h, c + h, got);
+    for (int i = 0; i < 2000; ++i) {
+      const Eigen::Vector3d p = pts.segment<3>(3 * i);
+      if (((p - c).cwiseAbs().array() <= h.array()).all()) want.push_back(i);
+    }
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, want);
+  }
+}
+
+TEST(RobotShape, PushOutLandsOnTheSurfaceAndParsesSpecs) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (const auto& shape : {RobotShape::sphere(0.3), RobotShape::cylinder(0.2, -0.4, 0.3),
+                            RobotShape::box({0.3, 0.2, 0.1})}) {
+    EXPECT_EQ(RobotShape::parse(shape.toString()).toString(), shape.toString());
+    for (int t = 0; t < 500; ++t) {
+      Eigen::Vector3d p(u(rng), u(rng), u(rng)), q = p;
+      if (!shape.pushOut(q)) {
+        EXPECT_EQ(q, p);
+        continue;
+      }
+      // On the surface: a tiny step outward leaves the body, a tiny step inward is inside.
+      Eigen::Vector3d out = p + (q - p) * 1.001, in = p + (q - p) * 0.999;
+      EXPECT_FALSE(shape.pushOut(out));
+      EXPECT_TRUE(shape.pushOut(in));
+      EXPECT_LE((q - p).norm(), shape.boundingRadius() + 1e-12);
+    }
+  }
+  EXPECT_THROW(RobotShape::parse("cone:1"), std::invalid_argument);
+  EXPECT_THROW(RobotShape::parse("sphere:-1"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ompl_deform::cost
