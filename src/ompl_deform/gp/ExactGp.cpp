@@ -92,9 +92,8 @@ double ExactGp::logMarginalLikelihood(const Kernel& kernel, double logNoise,
     // W = alpha alpha^T - K^-1, with K^-1 = L^-T L^-1 (Eq. 5.15).
     Eigen::MatrixXd w = Eigen::MatrixXd::Identity(n, n);
     llt.matrixL().solveInPlace(w);  // w = L^-1
-    Eigen::MatrixXd kinv = Eigen::MatrixXd::Zero(n, n);
-    kinv.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose());
-    kinv.triangularView<Eigen::StrictlyUpper>() = kinv.transpose();
+    Eigen::MatrixXd kinv(n, n);
+    kinv.noalias() = w.transpose().triangularView<Eigen::Upper>() * w;
     w.noalias() = alpha * alpha.transpose() - kinv;
     grad->resize(kernel.numParams() + 1);
     grad->head(kernel.numParams()) = 0.5 * kernel.gradientTrace(x, w);

@@ -18,7 +18,7 @@ struct TrainOptions {
   /** \brief L-BFGS-B iterations per restart. */
   int maxIterations = 150;
   /** \brief L-BFGS-B iterations of the final polish on all rows. */
-  int polishIterations = 30;
+  int polishIterations = 8;
   /** \brief Seed of restart starts and subsets. */
   std::uint64_t seed = 1;
   /** \brief Called with one line per stage (may be empty). */

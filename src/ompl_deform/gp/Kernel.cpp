@@ -27,10 +27,12 @@ void Kernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
   const int n = static_cast<int>(p.rows()), q = static_cast<int>(p.cols());
   k.resize(n, n);
   for (int j = 0; j < n; ++j) {
-    k(j, j) = selfPrepared(p.row(j).data(), q);
-    for (int i = j + 1; i < n; ++i)
-      k(j, i) = k(i, j) = evalPrepared(p.row(i).data(), p.row(j).data(), q);
+    double* col = k.col(j).data();
+    const double* b = p.row(j).data();
+    col[j] = selfPrepared(b, q);
+    for (int i = j + 1; i < n; ++i) col[i] = evalPrepared(p.row(i).data(), b, q);
   }
+  k.triangularView<Eigen::StrictlyUpper>() = k.transpose();
 }
 
 void Kernel::crossPrepared(const RowMatrix& p, const double* q, Eigen::VectorXd& k) const {

@@ -53,29 +53,30 @@ double NeuralNetworkKernel::evalPrepared(const double* a, const double* b, int q
 
 Eigen::VectorXd NeuralNetworkKernel::gradientTrace(const Eigen::MatrixXd& x,
                                                    const Eigen::MatrixXd& w) const {
+  // Pairwise loop over the lower triangle (W symmetric, read column by column); it needs no
+  // n x n temporaries, which matters more than vectorisation for n ~ 1000.
+  // With r = A / sqrt(N_i N_j): dr = dA / sqrt(N_i N_j) - r / 2 (dN_i / N_i + dN_j / N_j).
   const int n = static_cast<int>(x.rows()), d = featureDim_;
-  RowMatrix t = x * invL2_.cwiseSqrt().asDiagonal();  // t = x / l
+  const RowMatrix t = x * invL2_.cwiseSqrt().asDiagonal();  // t = x / l
   Eigen::VectorXd nrm(n);
   for (int i = 0; i < n; ++i) nrm[i] = 1.0 + beta_ + 2.0 * t.row(i).squaredNorm();
   Eigen::VectorXd g = Eigen::VectorXd::Zero(numParams());
-  for (int i = 0; i < n; ++i) {
-    const double* ti = t.row(i).data();
-    for (int j = i; j < n; ++j) {
-      const double* tj = t.row(j).data();
-      const double wij = i == j ? w(i, i) : w(i, j) + w(j, i);
+  for (int j = 0; j < n; ++j) {
+    const double* tj = t.row(j).data();
+    const double* col = w.col(j).data();
+    for (int i = j; i < n; ++i) {
+      const double* ti = t.row(i).data();
+      const double wij = i == j ? col[i] : 2.0 * col[i];
       double dot = 0;
       for (int k = 0; k < d; ++k) dot += ti[k] * tj[k];
-      const double a = beta_ + 2.0 * dot, sq = std::sqrt(nrm[i] * nrm[j]);
-      const double r = a / sq;
-      const double kij = sf2_ * std::asin(std::clamp(r, -1.0, 1.0));
+      const double sq = std::sqrt(nrm[i] * nrm[j]);
+      const double r = std::clamp((beta_ + 2.0 * dot) / sq, -1.0, 1.0);
       const double c = wij * sf2_ / std::sqrt(std::max(1.0 - r * r, 1e-300));
-      for (int k = 0; k < d; ++k) {
-        const double dA = -4.0 * ti[k] * tj[k];
-        const double dNi = -4.0 * ti[k] * ti[k], dNj = -4.0 * tj[k] * tj[k];
-        g[k] += c * (dA / sq - 0.5 * r * (dNi / nrm[i] + dNj / nrm[j]));
-      }
-      g[d] += c * (beta_ / sq - 0.5 * r * (beta_ / nrm[i] + beta_ / nrm[j]));
-      g[d + 1] += wij * 2.0 * kij;
+      const double hi = 0.5 * r / nrm[i], hj = 0.5 * r / nrm[j];
+      for (int k = 0; k < d; ++k)
+        g[k] += c * (-4.0 * ti[k] * tj[k] / sq + 4.0 * (hi * ti[k] * ti[k] + hj * tj[k] * tj[k]));
+      g[d] += c * beta_ * (1.0 / sq - hi - hj);
+      g[d + 1] += wij * 2.0 * sf2_ * std::asin(r);
     }
   }
   return g;

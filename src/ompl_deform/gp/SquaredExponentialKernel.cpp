@@ -86,20 +86,50 @@ double SquaredExponentialKernel::evalPrepared(const double* a, const double* b, 
   return sf2_ * std::exp(-0.5 * s);
 }
 
+void SquaredExponentialKernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
+  if (geodesic_ || p.rows() < 64) {
+    Kernel::gramPrepared(p, k);
+    return;
+  }
+  // Large matrices: |a - b|^2 = |a|^2 + |b|^2 - 2 a.b through one product and Eigen's
+  // vectorised exp (several times faster than pairwise scalar evaluation).
+  const Eigen::VectorXd sq = p.rowwise().squaredNorm();
+  k.noalias() = -2.0 * p * p.transpose();
+  k.colwise() += sq;
+  k.rowwise() += sq.transpose();
+  k = (-0.5 * k.array().max(0.0)).exp() * sf2_;
+  k.diagonal().setConstant(sf2_);
+}
+
 Eigen::VectorXd SquaredExponentialKernel::gradientTrace(const Eigen::MatrixXd& x,
                                                         const Eigen::MatrixXd& w) const {
-  const int n = static_cast<int>(x.rows());
-  const RowMatrix r = x;
   Eigen::VectorXd g = Eigen::VectorXd::Zero(numParams());
+  const int n = static_cast<int>(x.rows());
+  if (!geodesic_) {
+    // M = W o K; sum_ij M_ij D^g_ij = 2 s_g . (M 1) - 2 sum((M X_g) o X_g), s_g = |x_i,g|^2.
+    Eigen::MatrixXd m;
+    gramPrepared(prepare(x), m);
+    g[numGroups_] = 2.0 * (w.array() * m.array()).sum();
+    m.array() *= w.array();
+    const Eigen::VectorXd m1 = m.rowwise().sum();
+    const Eigen::MatrixXd mx = m * x;
+    for (int j = 0; j < featureDim_; ++j) {
+      const double t =
+          2.0 * x.col(j).array().square().matrix().dot(m1) - 2.0 * mx.col(j).dot(x.col(j));
+      g[groups_[j]] += t * invL2_[groups_[j]];
+    }
+    return g;
+  }
+  const RowMatrix r = x;
   double d[16];
-  for (int i = 0; i < n; ++i) {
-    g[numGroups_] += w(i, i) * 2.0 * sf2_;
-    for (int j = i + 1; j < n; ++j) {
-      groupDistances(r.row(i).data(), r.row(j).data(), d);
+  for (int j = 0; j < n; ++j) {
+    g[numGroups_] += w(j, j) * 2.0 * sf2_;
+    const double* b = r.row(j).data();
+    for (int i = j + 1; i < n; ++i) {
+      groupDistances(r.row(i).data(), b, d);
       double s = 0;
       for (int k = 0; k < numGroups_; ++k) s += d[k] * invL2_[k];
-      const double kij = sf2_ * std::exp(-0.5 * s);
-      const double wk = (w(i, j) + w(j, i)) * kij;
+      const double wk = (w(i, j) + w(j, i)) * sf2_ * std::exp(-0.5 * s);
       for (int k = 0; k < numGroups_; ++k) g[k] += wk * d[k] * invL2_[k];
       g[numGroups_] += 2.0 * wk;
     }
