@@ -96,7 +96,13 @@ CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& o
   m->var_ = std::max((m->y_.array() - m->mean_).square().mean(), 1e-300);
   m->features_ = TrajectoryFeatures::embed(m->inputs_, m->dim_);
 
-  if (opt.strategy != Strategy::InverseDistance) {
+  if (opt.presetKernel) {
+    if (opt.presetKernel->featureDim() != m->kernel_->featureDim())
+      throw GpError("preset kernel has " + std::to_string(opt.presetKernel->featureDim()) +
+                    " features, data set needs " + std::to_string(m->kernel_->featureDim()));
+    m->kernel_ = opt.presetKernel->clone();
+    m->logNoise_ = opt.presetLogNoise;
+  } else if (opt.strategy != Strategy::InverseDistance) {
     const auto sub = randomSubset(n, opt.maxTrainSamples, opt.train.seed);
     Eigen::MatrixXd xs(sub.size(), m->features_.cols());
     Eigen::VectorXd ys(sub.size());

@@ -32,6 +32,11 @@ struct CostModelOptions {
   int localIterations = 20;
   /** \brief Hyperparameter training options (restarts, seed, progress). */
   TrainOptions train;
+  /** \brief If set, use this kernel's hyperparameters and presetLogNoise instead of
+      training (experiments that vary M or the strategy with fixed hyperparameters). */
+  KernelPtr presetKernel;
+  /** \brief log sigma_n used with presetKernel. */
+  double presetLogNoise = 0;
 };
 
 class CostModel;

@@ -1,0 +1,356 @@
+// `ompl-deform evaluate`: cross-validated accuracy of the GP strategies (thesis 5.5): MAE, sMSE
+// and MSLL with 95 % intervals per kernel and strategy (Figure 5.11), timings, the curves of
+// Figures 5.7 (error vs training size) and 5.8 (error vs M) as CSV, and for 2D data an SVG
+// heat map of the predicted cost over (theta_s, theta_e) like Figure 5.5.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/gp/CostModel.h"
+#include "ompl_deform/gp/HyperparameterTrainer.h"
+#include "ompl_deform/gp/Metrics.h"
+#include "ompl_deform/gp/TrajectoryFeatures.h"
+
+namespace ompl_deform::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using gp::Strategy;
+
+struct EvalArgs {
+  std::string data, curveSize, curveNeighbors, svg, svgKernel = "nn";
+  std::vector<std::string> kernels{"se", "nn"}, strategies{"gpd", "gpo", "gpf", "idw"};
+  int folds = 10, neighbors = 0, idwNeighbors = 10, maxTrain = 1000, maxFull = 1000;
+  int maxTest = 300, gpoMaxTest = 50, restarts = 2, threads = 1;
+  std::uint64_t seed = 1;
+};
+
+double seconds(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+cost::DataSet subset(const cost::DataSet& d, const std::vector<int>& rows) {
+  cost::DataSet s;
+  s.info = d.info;
+  s.inputs.resize(rows.size(), d.inputDim());
+  s.costs.resize(rows.size());
+  s.trajectoryIds.resize(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    s.inputs.row(i) = d.inputs.row(rows[i]);
+    s.costs[i] = d.costs[rows[i]];
+    s.trajectoryIds[i] = d.trajectoryIds[rows[i]];
+  }
+  return s;
+}
+
+/* Non-zero rows split into folds by trajectory id (all rows of one trajectory together). */
+std::vector<std::vector<int>> makeFolds(const cost::DataSet& d, int folds, std::uint64_t seed) {
+  std::map<std::int64_t, int> foldOf;
+  std::vector<std::int64_t> ids(d.trajectoryIds.begin(), d.trajectoryIds.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::mt19937_64 rng(seed);
+  std::shuffle(ids.begin(), ids.end(), rng);
+  for (size_t i = 0; i < ids.size(); ++i) foldOf[ids[i]] = static_cast<int>(i % folds);
+  std::vector<std::vector<int>> out(folds);
+  for (int i = 0; i < d.size(); ++i)
+    if (d.costs[i] > 0) out[foldOf[d.trajectoryIds[i]]].push_back(i);
+  return out;
+}
+
+std::vector<int> sample(std::vector<int> rows, int n, std::mt19937_64& rng) {
+  std::shuffle(rows.begin(), rows.end(), rng);
+  if (static_cast<int>(rows.size()) > n) rows.resize(n);
+  return rows;
+}
+
+struct Run {
+  gp::Scores scores;
+  double trainS = 0, predictUs = 0;
+};
+
+/* Hyperparameters trained once per kernel and training set, shared by GPD, GPO and GPF. */
+struct Trained {
+  gp::KernelPtr kernel;
+  double logNoise = 0, seconds = 0;
+};
+
+Trained trainKernel(const cost::DataSet& train, const std::string& kernel, const EvalArgs& a) {
+  gp::CostModelOptions o;
+  o.kernel = kernel;
+  o.strategy = Strategy::Decomposition;
+  o.neighbors = 1;
+  o.maxTrainSamples = a.maxTrain;
+  o.train.restarts = a.restarts;
+  o.train.seed = a.seed;
+  const auto t = Clock::now();
+  const auto m = gp::CostModel::fit(train, o);
+  return {m->kernel().clone(), m->logNoise(), seconds(t)};
+}
+
+Run runOne(const cost::DataSet& train, const cost::DataSet& test, const std::string& kernel,
+           Strategy s, int m, const Trained* hyper, const EvalArgs& a) {
+  gp::CostModelOptions o;
+  o.kernel = kernel;
+  o.strategy = s;
+  o.neighbors = m;
+  o.maxFullSamples = a.maxFull;
+  o.maxTrainSamples = a.maxTrain;
+  if (hyper) {
+    o.presetKernel = hyper->kernel;
+    o.presetLogNoise = hyper->logNoise;
+  }
+  Run r;
+  auto t = Clock::now();
+  const auto model = gp::CostModel::fit(train, o);
+  r.trainS = seconds(t) + (hyper ? hyper->seconds : 0.0);
+  Eigen::VectorXd mean, var;
+  t = Clock::now();
+  model->predictBatch(test.inputs, mean, var, a.threads);
+  r.predictUs = 1e6 * seconds(t) / std::max(1, test.size());
+  r.scores =
+      gp::Metrics::score(test.costs, mean, var, model->trainingMean(), model->trainingVariance());
+  return r;
+}
+
+std::string label(Strategy s, const std::string& kernel) {
+  std::string l = gp::toString(s);
+  std::transform(l.begin(), l.end(), l.begin(), ::toupper);
+  return s == Strategy::InverseDistance ? l
+                                        : l + "-" +
+                                              (kernel == "nn"   ? "NN"
+                                               : kernel == "se" ? "SE"
+                                                                : kernel);
+}
+
+void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
+  const auto folds = makeFolds(d, a.folds, a.seed);
+  std::map<std::string, std::vector<Run>> runs;
+  std::vector<std::string> order;
+  std::mt19937_64 rng(a.seed + 1);
+  for (int f = 0; f < a.folds; ++f) {
+    std::vector<int> trainRows, testRows = sample(folds[f], a.maxTest, rng);
+    for (int g = 0; g < a.folds; ++g)
+      if (g != f) trainRows.insert(trainRows.end(), folds[g].begin(), folds[g].end());
+    const cost::DataSet train = subset(d, trainRows), test = subset(d, testRows);
+    const cost::DataSet testGpo = subset(d, sample(testRows, a.gpoMaxTest, rng));
+    std::cerr << "evaluate: fold " << f + 1 << "/" << a.folds << ": " << train.size()
+              << " training rows, " << test.size() << " test rows\n";
+    for (const auto& sname : a.strategies) {
+      const Strategy s = gp::strategyFromString(sname);
+      if (s == Strategy::InverseDistance) {
+        const std::string l = label(s, "");
+        if (!runs.count(l)) order.push_back(l);
+        runs[l].push_back(runOne(train, test, "se", s, a.idwNeighbors, nullptr, a));
+      }
+    }
+    for (const auto& k : a.kernels) {
+      const auto t = Clock::now();
+      const Trained hyper = trainKernel(train, k, a);
+      std::cerr << "  " << k << " hyperparameters trained in " << std::fixed << std::setprecision(2)
+                << seconds(t) << " s\n";
+      for (const auto& sname : a.strategies) {
+        const Strategy s = gp::strategyFromString(sname);
+        if (s == Strategy::InverseDistance) continue;
+        const std::string l = label(s, k);
+        if (!runs.count(l)) order.push_back(l);
+        runs[l].push_back(
+            runOne(train, s == Strategy::LocalOptimisation ? testGpo : test, k, s, m, &hyper, a));
+        std::cerr << "  " << l << ": sMSE " << std::setprecision(3) << runs[l].back().scores.smse
+                  << "\n";
+      }
+    }
+  }
+  std::cout << "data set " << a.data << " (object '" << d.info.object << "', dim " << d.info.dim
+            << "): " << a.folds << "-fold cross-validation by trajectory, M = " << m << " (IDW "
+            << a.idwNeighbors << "), mean +- 95 % interval over folds\n";
+  std::cout << std::left << std::setw(10) << "strategy" << std::setw(22) << "MAE" << std::setw(22)
+            << "sMSE" << std::setw(22) << "MSLL" << std::setw(12) << "train s"
+            << "predict us\n";
+  for (const auto& l : order) {
+    auto ci = [&](auto get) {
+      std::vector<double> v;
+      for (const Run& r : runs[l]) v.push_back(get(r));
+      const gp::Interval i = gp::Metrics::interval(v);
+      std::ostringstream os;
+      os << std::setprecision(4) << std::defaultfloat << i.mean << " +- " << i.halfWidth;
+      return os.str();
+    };
+    std::cout << std::setw(10) << l << std::setw(22)
+              << ci([](const Run& r) { return r.scores.mae; }) << std::setw(22)
+              << ci([](const Run& r) { return r.scores.smse; }) << std::setw(22)
+              << ci([](const Run& r) { return r.scores.msll; }) << std::setw(12)
+              << ci([](const Run& r) { return r.trainS; }).substr(0, 8)
+              << ci([](const Run& r) { return r.predictUs; }) << "\n";
+  }
+}
+
+/* Figures 5.7 and 5.8 on one 80/20 split by trajectory. */
+void curves(const cost::DataSet& d, const EvalArgs& a) {
+  const auto folds = makeFolds(d, 5, a.seed + 3);
+  std::vector<int> trainAll;
+  for (int g = 1; g < 5; ++g) trainAll.insert(trainAll.end(), folds[g].begin(), folds[g].end());
+  std::mt19937_64 rng(a.seed + 4);
+  const cost::DataSet test = subset(d, sample(folds[0], a.maxTest, rng));
+  const cost::DataSet testGpo = subset(d, sample(folds[0], a.gpoMaxTest, rng));
+  auto write = [&](std::ofstream& out, const std::string& x, const std::string& l, const Run& r) {
+    out << x << "," << l << "," << r.scores.mae << "," << r.scores.smse << "," << r.scores.msll
+        << "," << r.trainS << "," << r.predictUs << "\n";
+  };
+  if (!a.curveSize.empty()) {
+    std::ofstream out(a.curveSize);
+    if (!out) throw std::runtime_error(a.curveSize + ": cannot open for writing");
+    out << "training_samples,strategy,mae,smse,msll,train_seconds,predict_us\n";
+    std::vector<int> sizes;
+    for (int n : {100, 250, 500, 1000, 2000, 5000, 10000, 20000})
+      if (n <= static_cast<int>(trainAll.size())) sizes.push_back(n);
+    sizes.push_back(static_cast<int>(trainAll.size()));
+    sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
+    for (int n : sizes) {
+      std::cerr << "curve (Figure 5.7): " << n << " training rows\n";
+      const cost::DataSet train = subset(d, sample(trainAll, n, rng));
+      write(out, std::to_string(n), "IDW",
+            runOne(train, test, "se", Strategy::InverseDistance, a.idwNeighbors, nullptr, a));
+      for (const auto& k : a.kernels) {
+        const Trained h = trainKernel(train, k, a);
+        for (Strategy s : {Strategy::Decomposition, Strategy::LocalOptimisation, Strategy::Full}) {
+          if (s == Strategy::Full && n > 2 * a.maxFull) continue;
+          write(out, std::to_string(n), label(s, k),
+                runOne(train, s == Strategy::LocalOptimisation ? testGpo : test, k, s, 10, &h, a));
+        }
+      }
+      out.flush();
+    }
+    std::cout << "wrote " << a.curveSize << "\n";
+  }
+  if (!a.curveNeighbors.empty()) {
+    std::ofstream out(a.curveNeighbors);
+    if (!out) throw std::runtime_error(a.curveNeighbors + ": cannot open for writing");
+    out << "neighbors,strategy,mae,smse,msll,train_seconds,predict_us\n";
+    const int n = d.info.dim == 2 ? 1000 : 2000;  // thesis 5.5.3
+    const cost::DataSet train = subset(d, sample(trainAll, n, rng));
+    for (const auto& k : a.kernels) {
+      const Trained h = trainKernel(train, k, a);
+      write(out, std::to_string(train.size()), label(Strategy::Full, k),
+            runOne(train, test, k, Strategy::Full, 1, &h, a));
+      for (int m : {5, 10, 25, 50, 75, 100}) {
+        std::cerr << "curve (Figure 5.8): kernel " << k << ", M = " << m << "\n";
+        for (Strategy s : {Strategy::Decomposition, Strategy::LocalOptimisation})
+          write(out, std::to_string(m), label(s, k),
+                runOne(train, s == Strategy::LocalOptimisation ? testGpo : test, k, s, m, &h, a));
+      }
+    }
+    std::cout << "wrote " << a.curveNeighbors << "\n";
+  }
+}
+
+/* Viridis-like colour ramp from 5 anchor colours. */
+std::string colour(double t) {
+  static const double c[5][3] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  t = std::clamp(t, 0.0, 1.0) * 4.0;
+  const int i = std::min(3, static_cast<int>(t));
+  const double f = t - i;
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x",
+                static_cast<int>(c[i][0] + f * (c[i + 1][0] - c[i][0])),
+                static_cast<int>(c[i][1] + f * (c[i + 1][1] - c[i][1])),
+                static_cast<int>(c[i][2] + f * (c[i + 1][2] - c[i][2])));
+  return buf;
+}
+
+/* Figure 5.5: predicted cost over (theta_s, theta_e) at full length, the chord from start to
+   end, l = 2 r |sin((theta_e - theta_s) / 2)|. Written by hand: an SVG grid is a few lines. */
+void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
+  if (d.info.dim != 2) throw std::runtime_error("--svg needs a 2D data set (dim 2)");
+  gp::CostModelOptions o;
+  o.kernel = a.svgKernel;
+  o.strategy = Strategy::Decomposition;
+  o.neighbors = m;
+  o.maxTrainSamples = a.maxTrain;
+  o.train.restarts = a.restarts;
+  std::cerr << "svg: training GPD-" << a.svgKernel << " on all rows\n";
+  const auto model = gp::CostModel::fit(d, o);
+  const int g = 120;
+  const double r = d.info.radius > 0 ? d.info.radius : 1.0;
+  Eigen::MatrixXd q(g * g, 3);
+  for (int i = 0; i < g; ++i)
+    for (int j = 0; j < g; ++j) {
+      const double ts = 2 * M_PI * (i + 0.5) / g, te = 2 * M_PI * (j + 0.5) / g;
+      q.row(i * g + j) << ts, te, 2 * r * std::abs(std::sin(0.5 * (te - ts)));
+    }
+  Eigen::VectorXd mean, var;
+  model->predictBatch(q, mean, var, 0);
+  const double mx = std::max(mean.maxCoeff(), 1e-300);
+  std::ofstream out(a.svg);
+  if (!out) throw std::runtime_error(a.svg + ": cannot open for writing");
+  const int px = 4, off = 60, w = g * px;
+  out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w + off + 110 << "' height='"
+      << w + off + 40 << "' font-family='sans-serif' font-size='12'>\n"
+      << "<text x='" << off << "' y='20'>Predicted deformation cost (GPD-" << a.svgKernel
+      << ", M = " << m << ") of '" << d.info.object << "', full length</text>\n";
+  for (int i = 0; i < g; ++i)
+    for (int j = 0; j < g; ++j)
+      out << "<rect x='" << off + i * px << "' y='" << 30 + (g - 1 - j) * px << "' width='" << px
+          << "' height='" << px << "' fill='" << colour(mean[i * g + j] / mx) << "'/>\n";
+  out << "<text x='" << off + w / 2 - 40 << "' y='" << w + 60 << "'>theta_s [0, 2 pi)</text>\n"
+      << "<text x='15' y='" << 30 + w / 2 << "' transform='rotate(-90 15 " << 30 + w / 2
+      << ")'>theta_e [0, 2 pi)</text>\n";
+  for (int k = 0; k <= 20; ++k)
+    out << "<rect x='" << off + w + 20 << "' y='" << 30 + (20 - k) * w / 21
+        << "' width='20' height='" << w / 21 + 1 << "' fill='" << colour(k / 20.0) << "'/>\n";
+  out << "<text x='" << off + w + 45 << "' y='40'>" << mx << " J</text>\n"
+      << "<text x='" << off + w + 45 << "' y='" << 30 + w << "'>0 J</text>\n</svg>\n";
+  std::cout << "wrote " << a.svg << "\n";
+}
+
+void runEvaluate(const EvalArgs& a) {
+  const cost::DataSet d = cost::DataSet::load(a.data);
+  const int m = a.neighbors > 0 ? a.neighbors : (d.info.dim == 2 ? 25 : 50);
+  if (a.folds >= 2) crossValidate(d, a, m);
+  if (!a.curveSize.empty() || !a.curveNeighbors.empty()) curves(d, a);
+  if (!a.svg.empty()) heatMap(d, a, m);
+}
+
+}  // namespace
+
+void addEvaluateCommand(CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  CLI::App* c = app.add_subcommand("evaluate",
+                                   "Cross-validate GP cost models on a data set (MAE, sMSE, MSLL)");
+  c->add_option("--data", a->data, "Data set file")->required()->check(CLI::ExistingFile);
+  c->add_option("--folds", a->folds, "Cross-validation folds (0: skip)")->capture_default_str();
+  c->add_option("--kernels", a->kernels, "Kernels to compare")
+      ->delimiter(',')
+      ->capture_default_str();
+  c->add_option("--strategies", a->strategies, "Strategies to compare")
+      ->delimiter(',')
+      ->capture_default_str();
+  c->add_option("--neighbors", a->neighbors, "M for GPD/GPO (default 25 in 2D, 50 in 3D)");
+  c->add_option("--idw-neighbors", a->idwNeighbors, "M for IDW")->capture_default_str();
+  c->add_option("--max-train", a->maxTrain, "Rows for hyperparameter training")
+      ->capture_default_str();
+  c->add_option("--max-full", a->maxFull, "Rows a full GP conditions on")->capture_default_str();
+  c->add_option("--max-test", a->maxTest, "Test rows per fold")->capture_default_str();
+  c->add_option("--gpo-max-test", a->gpoMaxTest, "Test rows per fold for GPO (slow)")
+      ->capture_default_str();
+  c->add_option("--restarts", a->restarts, "Optimiser restarts")->capture_default_str();
+  c->add_option("--threads", a->threads, "Prediction threads (timings are per query)")
+      ->capture_default_str();
+  c->add_option("--seed", a->seed, "Seed of folds and subsets")->capture_default_str();
+  c->add_option("--curve-size", a->curveSize, "Write Figure 5.7 (error vs training size) CSV");
+  c->add_option("--curve-neighbors", a->curveNeighbors, "Write Figure 5.8 (error vs M) CSV");
+  c->add_option("--svg", a->svg, "Write Figure 5.5 heat map (2D data sets) as SVG");
+  c->add_option("--svg-kernel", a->svgKernel, "Kernel of the heat map")->capture_default_str();
+  c->callback([a] { runEvaluate(*a); });
+}
+
+}  // namespace ompl_deform::cli

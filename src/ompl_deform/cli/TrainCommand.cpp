@@ -1,0 +1,102 @@
+// `ompl-deform train`: learn a GP deformation cost function from a data set (thesis 5.3-5.5)
+// and save it as a model file.
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/gp/CostModel.h"
+
+namespace ompl_deform::cli {
+namespace {
+
+struct TrainArgs {
+  std::string data, out, kernel = "nn", strategy = "gpd";
+  int neighbors = 0, maxTrain = 1000, maxFull = 3000, restarts = 3, localIterations = 20;
+  std::uint64_t seed = 1;
+  bool keepZeros = false, quiet = false;
+};
+
+void runTrain(const TrainArgs& a) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const cost::DataSet data = cost::DataSet::load(a.data);
+  const double loadS = std::chrono::duration<double>(Clock::now() - t0).count();
+  gp::CostModelOptions o;
+  o.kernel = a.kernel;
+  o.strategy = gp::strategyFromString(a.strategy);
+  // Thesis 5.5.5: M = 25 neighbours in 2D, 50 in 3D; IDW uses 10.
+  o.neighbors =
+      a.neighbors > 0
+          ? a.neighbors
+          : (o.strategy == gp::Strategy::InverseDistance ? 10 : (data.info.dim == 2 ? 25 : 50));
+  o.maxTrainSamples = a.maxTrain;
+  o.maxFullSamples = a.maxFull;
+  o.excludeZeroCosts = !a.keepZeros;
+  o.localIterations = a.localIterations;
+  o.train.restarts = a.restarts;
+  o.train.seed = a.seed;
+  if (!a.quiet) o.train.progress = [](const std::string& s) { std::cerr << "  " << s << "\n"; };
+  std::cerr << "train: " << a.data << ": object '" << data.info.object << "', dim " << data.info.dim
+            << ", " << data.size() << " rows (loaded in " << std::fixed << std::setprecision(3)
+            << loadS << " s)\n";
+  const auto t1 = Clock::now();
+  const gp::CostModelPtr m = gp::CostModel::fit(data, o);
+  const double fitS = std::chrono::duration<double>(Clock::now() - t1).count();
+  m->save(a.out);
+  const auto t2 = Clock::now();
+  const gp::CostModelPtr check = gp::CostModel::load(a.out, data.info.object);
+  const double reloadMs = std::chrono::duration<double, std::milli>(Clock::now() - t2).count();
+
+  std::cout << "model      " << a.out << " (" << std::filesystem::file_size(a.out) / 1024
+            << " KiB, reloads in " << std::setprecision(1) << reloadMs << " ms)\n"
+            << "strategy   " << gp::toString(m->strategy()) << ", M = " << m->neighbors()
+            << ", kernel " << m->kernelOption() << "\n"
+            << "rows       " << m->size() << " used (" << data.size() - m->size()
+            << " zero-cost rows left out)\n";
+  if (m->strategy() != gp::Strategy::InverseDistance) {
+    std::cout << "hyperparam";
+    const auto names = m->kernel().paramNames();
+    for (int i = 0; i < m->kernel().numParams(); ++i)
+      std::cout << " " << names[i].substr(4) << "=" << std::setprecision(4)
+                << std::exp(m->kernel().logParams()[i]);
+    std::cout << " sigma_n=" << std::exp(m->logNoise()) << "\n"
+              << "log ML     " << std::setprecision(2) << m->trainResult().initialLml << " -> "
+              << m->trainResult().finalLml << " (" << m->trainResult().evaluations
+              << " evaluations)\n";
+  }
+  std::cout << "time       " << std::setprecision(2) << fitS << " s\n";
+}
+
+}  // namespace
+
+void addTrainCommand(CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  CLI::App* c = app.add_subcommand("train", "Learn a GP deformation cost function from a data set");
+  c->add_option("--data", a->data, "Data set file (ompl_deform_dataset)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--out", a->out, "Model file to write")->required();
+  c->add_option("--kernel", a->kernel,
+                "Covariance: se (trajectory SE, chordal), nn, se_ard, se_geodesic")
+      ->check(CLI::IsMember({"se", "nn", "se_ard", "se_geodesic"}));
+  c->add_option("--strategy", a->strategy,
+                "gpd (local GPs), gpo (locally optimised), gpf (full), idw")
+      ->check(CLI::IsMember({"gpd", "gpo", "gpf", "idw"}));
+  c->add_option("--neighbors", a->neighbors,
+                "M nearest neighbours (default 25 in 2D, 50 in 3D, 10 for idw)");
+  c->add_option("--max-train", a->maxTrain, "Rows used to train hyperparameters")
+      ->capture_default_str();
+  c->add_option("--max-full", a->maxFull, "Rows a full GP conditions on")->capture_default_str();
+  c->add_option("--restarts", a->restarts, "Optimiser restarts")->capture_default_str();
+  c->add_option("--local-iterations", a->localIterations, "GPO iterations per query")
+      ->capture_default_str();
+  c->add_option("--seed", a->seed, "Seed of subsets and restarts")->capture_default_str();
+  c->add_flag("--keep-zeros", a->keepZeros, "Train on zero-cost rows too");
+  c->add_flag("--quiet", a->quiet, "No progress output");
+  c->callback([a] { runTrain(*a); });
+}
+
+}  // namespace ompl_deform::cli
