@@ -107,7 +107,7 @@ void DynamicSimulator::step() {
 void DynamicSimulator::stepVerlet() {
   const double h = settings_.timeStep;
   const Material& mat = model_->material();
-  model_->updateRotations(x_, rot_, settings_.rotationIterations);
+  model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
   Eigen::VectorXd f;
   model_->elasticForces(x_, rot_, f);
   f += externalForces();
@@ -129,7 +129,7 @@ void DynamicSimulator::stepBackwardEuler() {
   const double h = settings_.timeStep;
   const Material& mat = model_->material();
   const int n = static_cast<int>(x_.size());
-  model_->updateRotations(x_, rot_, settings_.rotationIterations);
+  model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
   model_->assembleStiffness(rot_, A_);
   Eigen::VectorXd f;
   model_->elasticForces(x_, rot_, f);

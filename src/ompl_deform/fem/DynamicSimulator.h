@@ -30,6 +30,8 @@ struct DynamicSettings {
   int maxSolverIterations = 200;
   /** \brief Maximum iterations of the warm-started rotation extraction per step. */
   int rotationIterations = 8;
+  /** \brief Rotation update (rad) below which the rotation extraction stops early. */
+  double rotationTolerance = 1e-9;
   /** \brief Throw FemError in validate() naming the field if a value is invalid. */
   void validate() const;
 };

@@ -9,7 +9,16 @@ namespace ompl_deform::fem {
 
 using Vector12d = Eigen::Matrix<double, 12, 1>;
 
-void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIterations) {
+namespace {
+// Adds a 3x3 block whose rows start at dst, dst + stride, dst + 2 stride (row-major storage).
+inline void addBlock(double* dst, int stride, const Eigen::Matrix3d& block) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) dst[r * stride + c] += block(r, c);
+}
+}  // namespace
+
+void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIterations,
+                     double tolerance) {
   for (int it = 0; it < maxIterations; ++it) {
     const Eigen::Matrix3d R = q.toRotationMatrix();
     const Eigen::Vector3d omega =
@@ -17,7 +26,7 @@ void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIte
         (std::abs(R.col(0).dot(A.col(0)) + R.col(1).dot(A.col(1)) + R.col(2).dot(A.col(2))) +
          1e-12);
     const double w = omega.norm();
-    if (w < 1e-15) break;
+    if (w < tolerance) break;
     q = Eigen::Quaterniond(Eigen::AngleAxisd(w, omega / w)) * q;
     q.normalize();
   }
@@ -133,8 +142,8 @@ Vector12d FemModel::corotatedDisplacement(const Eigen::VectorXd& x, const Elemen
   return u;
 }
 
-void FemModel::updateRotations(const Eigen::VectorXd& x, RotationState& state,
-                               int maxIterations) const {
+void FemModel::updateRotations(const Eigen::VectorXd& x, RotationState& state, int maxIterations,
+                               double tolerance) const {
   if (state.rotations.size() != elements_.size()) state = identityRotations();
   if (formulation_ == Formulation::Linear) return;
   for (size_t e = 0; e < elements_.size(); ++e) {
@@ -142,7 +151,7 @@ void FemModel::updateRotations(const Eigen::VectorXd& x, RotationState& state,
     Eigen::Matrix3d Ds;
     const Eigen::Vector3d x0 = x.segment<3>(3 * el.nodes[0]);
     for (int k = 0; k < 3; ++k) Ds.col(k) = x.segment<3>(3 * el.nodes[k + 1]) - x0;
-    extractRotation(Ds * el.restInverse, state.rotations[e], maxIterations);
+    extractRotation(Ds * el.restInverse, state.rotations[e], maxIterations, tolerance);
   }
 }
 
@@ -197,16 +206,15 @@ void FemModel::assembleStiffness(const RotationState& state, SparseMatrix& K) co
   for (size_t e = 0; e < elements_.size(); ++e) {
     const Element& el = elements_[e];
     const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
-    for (int a = 0; a < 4; ++a) {
-      const int stride = rowStride_[el.nodes[a]];
-      for (int b = 0; b < 4; ++b) {
+    // K_e is symmetric: rotate the 10 blocks with a <= b and mirror the others.
+    for (int a = 0; a < 4; ++a)
+      for (int b = a; b < 4; ++b) {
         Eigen::Matrix3d block = el.K.block<3, 3>(3 * a, 3 * b);
         if (rotate) block = R * block * R.transpose();
-        double* dst = values + el.blockOffset[4 * a + b];
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) dst[r * stride + c] += block(r, c);
+        addBlock(values + el.blockOffset[4 * a + b], rowStride_[el.nodes[a]], block);
+        if (b != a)
+          addBlock(values + el.blockOffset[4 * b + a], rowStride_[el.nodes[b]], block.transpose());
       }
-    }
   }
 }
 

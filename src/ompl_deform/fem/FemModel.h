@@ -64,9 +64,10 @@ class FemModel {
   RotationState identityRotations() const;
   /** \brief Extract per-tet rotations of positions \p x into \p state, warm-started from its
       contents; no-op for the linear formulation. \p maxIterations bounds the iterative polar
+      decomposition, which stops once its rotation update is below \p tolerance (rad).
       decomposition. */
-  void updateRotations(const Eigen::VectorXd& x, RotationState& state,
-                       int maxIterations = 20) const;
+  void updateRotations(const Eigen::VectorXd& x, RotationState& state, int maxIterations = 20,
+                       double tolerance = 1e-15) const;
   /** \brief Restoring elastic forces f = -dLambda/dx at \p x into \p f (resized to 3n). */
   void elasticForces(const Eigen::VectorXd& x, const RotationState& state,
                      Eigen::VectorXd& f) const;
@@ -118,6 +119,7 @@ using FemModelPtr = std::shared_ptr<const FemModel>;
     Iterative method of Mueller et al. 2016 ("A robust method to extract the rotational part of
     deformations"): hand-written because it warm-starts from the previous step's rotation,
     which makes it several times cheaper than an SVD per tet per step. */
-void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIterations);
+void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIterations,
+                     double tolerance = 1e-15);
 
 }  // namespace ompl_deform::fem
