@@ -63,7 +63,7 @@ void runTrain(const TrainArgs& a) {
       std::cout << " " << names[i].substr(4) << "=" << std::setprecision(4)
                 << std::exp(m->kernel().logParams()[i]);
     std::cout << " sigma_n=" << std::exp(m->logNoise()) << "\n"
-              << "log ML     " << std::setprecision(2) << m->trainResult().initialLml << " -> "
+              << "log ML     " << std::fixed << std::setprecision(2) << m->trainResult().initialLml << " -> "
               << m->trainResult().finalLml << " (" << m->trainResult().evaluations
               << " evaluations)\n";
   }
