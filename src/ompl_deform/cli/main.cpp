@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "ompl-deform 0.1.0");
   ompl_deform::cli::addSimulateCommand(app);
+  ompl_deform::cli::addGenerateCommand(app);
   ompl_deform::cli::addTrainCommand(app);
   ompl_deform::cli::addEvaluateCommand(app);
   try {

@@ -1,0 +1,249 @@
+// Data-set generation throughput: trajectories simulated per second for the curtain (2D) and
+// the foam mat (3D), serial and on 2 threads, with the same trajectories (same seed), and a
+// phase profile of one contact simulation (where the time goes).
+//
+//   bench_generate [--count N] [--reps R] [--step-length M] [--objects curtain,foam_mat]
+//
+// Thesis anchor (Table 5.1): curtain 4,693 trajectories in 10 h (0.13/s), foam 22,950 in 24 h
+// (0.27/s). Target on a 2-core machine: full curtain set < 5 min, full foam set < 30 min.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "ompl_deform/cost/DataSetGenerator.h"
+#include "ompl_deform/cost/SpatialHash.h"
+
+using namespace ompl_deform;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+/** CPU seconds of the whole process (all threads). */
+double cpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Phases {
+  double hash = 0, contact = 0, fem = 0, energy = 0, skipped = 0, total = 0;
+  long femSteps = 0, idleSteps = 0;
+};
+
+/** The loop of ContactSimulator::simulate with timers around its phases (same calls, same
+    order), for one trajectory. */
+Phases profile(const cost::ContactSimulator& sim, const Eigen::Vector3d& a,
+               const Eigen::Vector3d& b) {
+  Phases ph;
+  const auto t0 = Clock::now();
+  const auto& st = sim.settings();
+  const auto& robot = sim.robot();
+  const auto& obj = sim.object();
+  const double length = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / st.stepLength - 1e-9)));
+  const double step = length / steps;
+  const int substeps =
+      std::max(1, static_cast<int>(std::ceil(step / (st.speed * st.maxTimeStep) - 1e-9)));
+  fem::DynamicSettings dyn;
+  dyn.timeStep = step / st.speed / substeps;
+  dyn.solverTolerance = st.solverTolerance;
+  fem::DynamicSimulator fs(sim.model(), dyn);
+  fs.fixNodes(obj.fixedNodes);
+  double maxEdge = 0;
+  const auto& p = obj.mesh.nodes();
+  for (const auto& t : obj.mesh.surface())
+    for (int k = 0; k < 3; ++k) maxEdge = std::max(maxEdge, (p[t[k]] - p[t[(k + 1) % 3]]).norm());
+  cost::SpatialHash hash(std::max(robot.boundingRadius(), maxEdge), 4 * obj.mesh.numNodes() + 1);
+  std::vector<int> cand;
+  const auto [lo, hi] = obj.mesh.bounds();
+  const Eigen::Vector3d h = robot.halfExtents();
+  const auto [zLo, zHi] = robot.zRange();
+  double peak = 0;
+  bool started = false, later = true;
+  for (int k = 0; k < steps; ++k) {
+    const Eigen::Vector3d p0 = a + (b - a) * (double(k) / steps);
+    const Eigen::Vector3d p1 = a + (b - a) * (double(k + 1) / steps);
+    if (!started) {
+      const Eigen::Vector3d rlo(p1.x() - h.x(), p1.y() - h.y(), p1.z() + zLo);
+      const Eigen::Vector3d rhi(p1.x() + h.x(), p1.y() + h.y(), p1.z() + zHi);
+      if (!((rlo.array() <= hi.array()).all() && (rhi.array() >= lo.array()).all())) {
+        ++ph.idleSteps;
+        continue;
+      }
+      started = true;
+    }
+    for (int s = 1; s <= substeps; ++s) {
+      const Eigen::Vector3d q = p0 + (p1 - p0) * (double(s) / substeps);
+      auto c0 = Clock::now();
+      hash.build(fs.positions());
+      cand.clear();
+      hash.query(Eigen::Vector3d(q.x() - h.x(), q.y() - h.y(), q.z() + zLo),
+                 Eigen::Vector3d(q.x() + h.x(), q.y() + h.y(), q.z() + zHi), cand);
+      auto c1 = Clock::now();
+      for (int i : cand) {
+        if (fs.isFixed(i)) continue;
+        Eigen::Vector3d local = fs.positions().segment<3>(3 * i) - q;
+        if (robot.pushOut(local)) fs.setKinematicTarget(i, q + local);
+      }
+      auto c2 = Clock::now();
+      fs.step();
+      auto c3 = Clock::now();
+      ph.hash += seconds(c0, c1);
+      ph.contact += seconds(c1, c2);
+      ph.fem += seconds(c2, c3);
+      ++ph.femSteps;
+    }
+    auto e0 = Clock::now();
+    const double e = fs.elasticEnergy();
+    peak = std::max(peak, e);
+    if (later && k > 0 && !sim.mayTouch(p1, b)) later = false;
+    const double kin = fs.kineticEnergy();
+    ph.energy += seconds(e0, Clock::now());
+    if (!later && st.settleTolerance > 0 && e + kin <= st.settleTolerance * peak) break;
+  }
+  ph.total = seconds(t0, Clock::now());
+  return ph;
+}
+
+struct Row {
+  std::string name;
+  int dim, tets, threads;
+  double rate, thesisRate;
+  std::uint64_t fullCount;
+  double targetMinutes;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int count = 6, reps = 3;
+  double stepLength = 0.01;
+  std::vector<std::string> objects{"curtain", "foam_mat"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--count")
+      count = std::stoi(next());
+    else if (a == "--reps")
+      reps = std::stoi(next());
+    else if (a == "--step-length")
+      stepLength = std::stod(next());
+    else if (a == "--objects") {
+      objects.clear();
+      std::string s = next();
+      for (size_t p = 0, q; p <= s.size(); p = q + 1) {
+        q = s.find(',', p);
+        if (q == std::string::npos) q = s.size();
+        objects.push_back(s.substr(p, q - p));
+      }
+    } else {
+      std::printf(
+          "usage: bench_generate [--count N (6)] [--reps R (3)] [--step-length M (0.01)] "
+          "[--objects curtain,foam_mat]\n");
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  std::vector<Row> rows;
+  for (const auto& name : objects) {
+    const bool curtain = name.rfind("curtain", 0) == 0;
+    const int dim = curtain ? 2 : 3;
+    auto obj = std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make(name));
+    cost::GeneratorSettings s;
+    s.dim = dim;
+    s.count = count;
+    s.seed = 1;
+    s.contact.stepLength = stepLength;
+    const auto c0 = Clock::now();
+    cost::DataSetGenerator gen(obj, s);
+    const double select = seconds(c0, Clock::now());
+    // Selection cost of the full thesis-sized set (mayTouch over all candidates).
+    auto sFull = s;
+    sFull.count = curtain ? 4693 : 22950;
+    const auto f0 = Clock::now();
+    cost::DataSetGenerator full(obj, sFull);
+    const double selectFull = seconds(f0, Clock::now());
+    std::printf(
+        "\n%s (dim %d): %d tets, %d nodes, robot %s, radius %.3f m, step %.3g m\n"
+        "  candidate selection: %.3f s for %d kept; %.2f s for the thesis-sized set of %llu "
+        "(%llu drawn, %.1f%% discarded)\n",
+        name.c_str(), dim, obj->mesh.numTets(), obj->mesh.numNodes(),
+        gen.settings().robot->toString().c_str(), gen.settings().radius, stepLength, select, count,
+        selectFull, static_cast<unsigned long long>(sFull.count),
+        static_cast<unsigned long long>(full.trajectoriesDrawn()),
+        100.0 * full.trajectoriesDiscarded() / full.trajectoriesDrawn());
+    // Phase profile over the benchmark trajectories.
+    Phases sum;
+    for (auto id : gen.keptIds()) {
+      const auto c = gen.sampler().candidate(id);
+      const Phases p = profile(gen.simulator(), c.start, c.end);
+      sum.hash += p.hash;
+      sum.contact += p.contact;
+      sum.fem += p.fem;
+      sum.energy += p.energy;
+      sum.total += p.total;
+      sum.femSteps += p.femSteps;
+      sum.idleSteps += p.idleSteps;
+    }
+    const double other = sum.total - sum.hash - sum.contact - sum.fem - sum.energy;
+    std::printf(
+        "  phases over %d trajectories (%.1f FEM steps/trajectory, %.1f robot steps skipped "
+        "before contact):\n"
+        "    FEM step %.1f%% (%.2f ms/step), spatial hash %.1f%%, push-out %.1f%%, energy + "
+        "settle test %.1f%%, other %.1f%%; %.3f s/trajectory\n",
+        count, double(sum.femSteps) / count, double(sum.idleSteps) / count,
+        100 * sum.fem / sum.total, 1e3 * sum.fem / std::max(1L, sum.femSteps),
+        100 * sum.hash / sum.total, 100 * sum.contact / sum.total, 100 * sum.energy / sum.total,
+        100 * other / sum.total, sum.total / count);
+    for (int threads : {1, 2}) {
+      std::vector<double> rates, cpuRates;
+      for (int r = 0; r < reps; ++r) {
+        auto st = s;
+        st.threads = threads;
+        cost::DataSetGenerator g(obj, st);
+        const auto t0 = Clock::now();
+        const double cpu0 = cpuSeconds();
+        const auto res = g.run();
+        rates.push_back(res.simulated / seconds(t0, Clock::now()));
+        cpuRates.push_back(res.simulated / (cpuSeconds() - cpu0));
+      }
+      rows.push_back({name, dim, obj->mesh.numTets(), threads, median(rates),
+                      curtain ? 4693.0 / 36000 : 22950.0 / 86400, sFull.count,
+                      curtain ? 5.0 : 30.0});
+      std::printf(
+          "  %d thread(s): median %.3f trajectories/s (wall) over %d reps; %.3f per CPU-second "
+          "(load-independent)\n",
+          threads, median(rates), reps, median(cpuRates));
+    }
+  }
+  std::printf("\n%-10s %3s %5s %7s %10s %9s %8s %12s %10s %7s\n", "object", "dim", "tets",
+              "threads", "traj/s", "thesis/s", "speedup", "full set", "est. time", "target");
+  for (const auto& r : rows) {
+    const double minutes = r.fullCount / r.rate / 60;
+    std::printf("%-10s %3d %5d %7d %10.3f %9.3f %7.1fx %12llu %8.1f m %5.0f m%s\n", r.name.c_str(),
+                r.dim, r.tets, r.threads, r.rate, r.thesisRate, r.rate / r.thesisRate,
+                static_cast<unsigned long long>(r.fullCount), minutes, r.targetMinutes,
+                minutes <= r.targetMinutes ? "" : "  (missed)");
+  }
+  return 0;
+}

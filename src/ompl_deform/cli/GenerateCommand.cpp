@@ -1,0 +1,383 @@
+// `ompl-deform generate`: deformation-cost data sets (thesis 5.5) - deterministic, parallel,
+// resumable, shardable (--shard i/n plus --merge) and, when built with MPI, run under mpirun.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/cli/ProgressBar.h"
+#include "ompl_deform/cost/DataSetGenerator.h"
+#include "ompl_deform/cost/ObjectLibrary.h"
+
+#ifdef OMPL_DEFORM_WITH_MPI
+#include <mpi.h>
+#endif
+
+namespace ompl_deform::cli {
+namespace {
+
+using cost::DataSet;
+using cost::DataSetGenerator;
+
+struct GenerateOptions {
+  std::string object, out, shard, robot, anchor = "bottom", merge;
+  std::vector<std::string> shardFiles;
+  int dim = 0, rows = 5, threads = 0, voxelCells = 16;
+  long long count = 0;
+  std::uint64_t seed = 0;
+  double radius = 0, stepLength = 0, maxTimeStep = 0;
+  double youngsModulus = 0, poissonRatio = 0, density = 0;
+  bool seedGiven = false, threadsGiven = false, quiet = false;
+};
+
+std::atomic<bool> gInterrupted{false};
+
+extern "C" void onSignal(int sig) {
+  gInterrupted = true;
+  std::signal(sig, SIG_DFL);  // a second Ctrl-C kills at once (the checkpoint stays valid)
+}
+
+[[noreturn]] void optionError(const std::string& option, const std::string& what) {
+  throw std::runtime_error(option + ": " + what);
+}
+
+cost::DeformableObjectPtr loadObject(const GenerateOptions& o) {
+  if (cost::ObjectLibrary::has(o.object))
+    return std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make(o.object));
+  if (!std::filesystem::is_regular_file(o.object)) {
+    std::string names;
+    for (const auto& n : cost::ObjectLibrary::names()) names += (names.empty() ? "" : ", ") + n;
+    optionError("--object", "'" + o.object + "' is neither a built-in object (" + names +
+                                ") nor an existing mesh file");
+  }
+  fem::Material mat;
+  if (o.youngsModulus > 0) mat.youngsModulus = o.youngsModulus;
+  if (o.poissonRatio > 0) mat.poissonRatio = o.poissonRatio;
+  if (o.density > 0) mat.density = o.density;
+  mat.validate("--youngs-modulus/--poisson-ratio/--density");
+  cost::AnchorRule rule = cost::AnchorRule::Bottom;
+  if (o.anchor == "top")
+    rule = cost::AnchorRule::Top;
+  else if (o.anchor == "none")
+    rule = cost::AnchorRule::None;
+  else if (o.anchor != "bottom")
+    optionError("--anchor", "must be bottom, top or none, is '" + o.anchor + "'");
+  return std::make_shared<cost::DeformableObject>(
+      cost::ObjectLibrary::fromFile(o.object, mat, rule, 0.02, o.voxelCells));
+}
+
+cost::GeneratorSettings makeSettings(const GenerateOptions& o, const cost::DeformableObject& obj) {
+  if (o.object.empty()) optionError("--object", "is required");
+  if (o.out.empty()) optionError("--out", "is required");
+  if (o.dim != 2 && o.dim != 3) optionError("--dim", "is required and must be 2 or 3");
+  if (o.count < 1) optionError("--count", "is required and must be >= 1");
+  if (!o.seedGiven) optionError("--seed", "is required");
+  if (o.rows < 1) optionError("--rows", "must be >= 1");
+  if (o.threads < 0) optionError("--threads", "must be >= 0 (0: all cores)");
+  cost::GeneratorSettings s;
+  s.dim = o.dim;
+  s.count = static_cast<std::uint64_t>(o.count);
+  s.seed = o.seed;
+  s.rowsPerTrajectory = o.rows;
+  s.threads = o.threads;
+  if (o.radius < 0) optionError("--radius", "must be > 0 (or 0 for the default)");
+  s.radius = o.radius;
+  if (!o.robot.empty()) s.robot = cost::RobotShape::parse(o.robot, "--robot");
+  if (o.stepLength < 0) optionError("--step-length", "must be > 0");
+  if (o.stepLength > 0) s.contact.stepLength = o.stepLength;
+  if (o.maxTimeStep < 0) optionError("--max-time-step", "must be > 0");
+  if (o.maxTimeStep > 0) s.contact.maxTimeStep = o.maxTimeStep;
+  if (!o.shard.empty()) {
+    const size_t slash = o.shard.find('/');
+    bool ok = slash != std::string::npos;
+    try {
+      size_t a = 0, b = 0;
+      if (ok) {
+        s.shardIndex = std::stoi(o.shard.substr(0, slash), &a);
+        s.shardCount = std::stoi(o.shard.substr(slash + 1), &b);
+        ok = a == slash && b == o.shard.size() - slash - 1;
+      }
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    if (!ok || s.shardCount < 1 || s.shardIndex < 0 || s.shardIndex >= s.shardCount)
+      optionError("--shard", "expected i/n with 0 <= i < n, got '" + o.shard + "'");
+  }
+  (void)obj;
+  return s;
+}
+
+void describe(const DataSetGenerator& gen, const cost::DeformableObject& obj, std::size_t todo) {
+  const auto& s = gen.settings();
+  std::cout << "object " << obj.name << " (" << obj.mesh.numTets() << " tets, "
+            << obj.mesh.numNodes() << " nodes), dim " << s.dim << ", radius " << s.radius
+            << " m, robot " << s.robot->toString() << ", step " << s.contact.stepLength << " m\n"
+            << "candidates drawn " << gen.trajectoriesDrawn() << ", discarded "
+            << gen.trajectoriesDiscarded() << " (cannot touch), kept " << gen.keptIds().size();
+  if (s.shardCount > 1) std::cout << "; shard " << s.shardIndex << "/" << s.shardCount;
+  std::cout << "; simulating " << todo << " trajectories on " << s.threads << " thread(s)\n"
+            << std::flush;
+}
+
+void runMerge(const GenerateOptions& o) {
+  if (o.shardFiles.empty()) optionError("--merge", "needs the shard files after OUT");
+  std::vector<std::pair<std::string, DataSet>> shards;
+  for (const auto& f : o.shardFiles) shards.emplace_back(f, DataSet::load(f));
+  const DataSet merged = DataSetGenerator::merge(shards);
+  merged.save(o.merge);
+  std::cout << "merged " << shards.size() << " shards into " << o.merge << ": " << merged.size()
+            << " rows of " << merged.info.trajectoriesDrawn - merged.info.trajectoriesDiscarded
+            << " trajectories, checksum " << merged.checksum() << "\n";
+}
+
+std::string interruptedMessage(const std::string& checkpoint, std::size_t done, std::size_t total) {
+  return "interrupted after " + std::to_string(done) + "/" + std::to_string(total) +
+         " trajectories; they are kept in " + checkpoint + " - rerun the same command to resume";
+}
+
+#ifdef OMPL_DEFORM_WITH_MPI
+/** True if this process was started by mpirun/mpiexec (Open MPI, MPICH/PMI or PMIx). */
+bool launchedByMpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+/** MPI_Init / MPI_Finalize. */
+struct MpiSession {
+  int rank = 0, size = 1;
+  MpiSession() {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+  ~MpiSession() { MPI_Finalize(); }
+};
+
+/** Rank r simulates shard r/size; rank 0 gathers the rows and writes the merged file. */
+void runMpi(const GenerateOptions& o, const MpiSession& mpi) {
+  // status: 1 complete, 0 interrupted, -1 failed (every rank takes part in every collective).
+  int status = 1;
+  std::string error;
+  DataSet shard;
+  std::unique_ptr<DataSetGenerator> gen;
+  std::string checkpoint =
+      o.out + ".rank" + std::to_string(mpi.rank) + "of" + std::to_string(mpi.size) + ".partial";
+  try {
+    if (!o.shard.empty()) optionError("--shard", "cannot be combined with mpirun (ranks shard)");
+    const auto obj = loadObject(o);
+    auto s = makeSettings(o, *obj);
+    s.shardIndex = mpi.rank;
+    s.shardCount = mpi.size;
+    if (!o.threadsGiven) s.threads = 1;
+    gen = std::make_unique<DataSetGenerator>(obj, s);
+    const std::size_t total = gen->shardIds().size();
+    std::unique_ptr<ProgressBar> bar;
+    if (mpi.rank == 0) {
+      describe(*gen, *obj, total);
+      std::cout << "MPI: " << mpi.size << " ranks, each simulates one shard (progress: rank 0)\n"
+                << std::flush;
+      if (!o.quiet)
+        bar = std::make_unique<ProgressBar>(total, "rank 0/" + std::to_string(mpi.size));
+    }
+    auto res = gen->run(checkpoint, [&](const cost::GenerationProgress& p) {
+      if (bar) {
+        if (p.done == p.resumed) bar->start(p.resumed);
+        bar->update(p.done);
+      }
+      return !gInterrupted.load();
+    });
+    if (bar) bar->finish();
+    status = res.complete ? 1 : 0;
+    if (!res.complete) error = interruptedMessage(checkpoint, res.data.size() / o.rows, total);
+    shard = std::move(res.data);
+  } catch (const std::exception& e) {
+    status = -1;
+    error = e.what();
+  }
+  int worst = status;
+  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (worst < 1) {
+    if (status < 1) std::cerr << "ompl-deform: rank " << mpi.rank << ": " << error << "\n";
+    throw std::runtime_error(worst == 0 ? "MPI run interrupted; rerun the same mpirun command "
+                                          "to resume"
+                                        : "MPI run failed on at least one rank");
+  }
+  // Gather the rows: counts, then ids, inputs (row-major) and costs.
+  const int d = shard.inputDim();
+  int n = shard.size();
+  std::vector<int> counts(mpi.size), offsets(mpi.size);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<std::int64_t> ids(shard.trajectoryIds.begin(), shard.trajectoryIds.end());
+  std::vector<double> x(static_cast<size_t>(n) * d), y(shard.costs.data(), shard.costs.data() + n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < d; ++j) x[static_cast<size_t>(i) * d + j] = shard.inputs(i, j);
+  int total = 0;
+  for (int r = 0; r < mpi.size; ++r) {
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<std::int64_t> allIds(mpi.rank == 0 ? total : 0);
+  std::vector<double> allX(mpi.rank == 0 ? static_cast<size_t>(total) * d : 0),
+      allY(mpi.rank == 0 ? total : 0);
+  MPI_Gatherv(ids.data(), n, MPI_INT64_T, allIds.data(), counts.data(), offsets.data(), MPI_INT64_T,
+              0, MPI_COMM_WORLD);
+  MPI_Gatherv(y.data(), n, MPI_DOUBLE, allY.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
+              MPI_COMM_WORLD);
+  std::vector<int> countsX(mpi.size), offsetsX(mpi.size);
+  for (int r = 0; r < mpi.size; ++r) {
+    countsX[r] = counts[r] * d;
+    offsetsX[r] = offsets[r] * d;
+  }
+  MPI_Gatherv(x.data(), n * d, MPI_DOUBLE, allX.data(), countsX.data(), offsetsX.data(), MPI_DOUBLE,
+              0, MPI_COMM_WORLD);
+  int saved = 1;
+  if (mpi.rank == 0) {
+    try {
+      std::vector<std::pair<std::string, DataSet>> shards;
+      for (int r = 0; r < mpi.size; ++r) {
+        DataSet ds;
+        ds.info = shard.info;
+        ds.info.simulation["shard"] = std::to_string(r) + "/" + std::to_string(mpi.size);
+        ds.inputs.resize(counts[r], d);
+        ds.costs.resize(counts[r]);
+        for (int i = 0; i < counts[r]; ++i) {
+          const size_t k = static_cast<size_t>(offsets[r] + i);
+          ds.trajectoryIds.push_back(allIds[k]);
+          ds.costs[i] = allY[k];
+          for (int j = 0; j < d; ++j) ds.inputs(i, j) = allX[k * d + j];
+        }
+        shards.emplace_back("rank " + std::to_string(r), std::move(ds));
+      }
+      const DataSet merged = DataSetGenerator::merge(shards);
+      merged.save(o.out);
+      std::cout << "wrote " << o.out << ": " << merged.size() << " rows of "
+                << gen->keptIds().size() << " trajectories from " << mpi.size << " ranks, checksum "
+                << merged.checksum() << "\n";
+    } catch (const std::exception& e) {
+      error = e.what();
+      saved = 0;
+    }
+  }
+  MPI_Bcast(&saved, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (!saved) {
+    if (mpi.rank == 0) throw std::runtime_error(error);
+    throw std::runtime_error("rank 0 could not write " + o.out);
+  }
+  std::remove(checkpoint.c_str());
+}
+#endif
+
+void runGenerate(const GenerateOptions& o) {
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  if (!o.merge.empty()) {
+    runMerge(o);
+    return;
+  }
+  if (!o.shardFiles.empty())
+    optionError("generate", "shard files are only accepted with --merge OUT");
+#ifdef OMPL_DEFORM_WITH_MPI
+  if (launchedByMpi()) {
+    MpiSession mpi;
+    if (mpi.size > 1) {
+      runMpi(o, mpi);
+      return;
+    }
+  }
+#endif
+  if (o.object.empty()) optionError("--object", "is required");
+  const auto obj = loadObject(o);
+  const auto settings = makeSettings(o, *obj);
+  const auto t0 = std::chrono::steady_clock::now();
+  DataSetGenerator gen(obj, settings);
+  const std::size_t total = gen.shardIds().size();
+  describe(gen, *obj, total);
+  std::unique_ptr<ProgressBar> bar;
+  const std::string label = settings.shardCount > 1 ? obj->name + " " + o.shard : obj->name;
+  if (!o.quiet) bar = std::make_unique<ProgressBar>(total, label);
+  const std::string checkpoint = DataSetGenerator::checkpointPath(o.out);
+  std::size_t resumed = 0, done = 0;
+  const bool complete = gen.generate(o.out, [&](const cost::GenerationProgress& p) {
+    if (p.done == p.resumed) {
+      resumed = p.resumed;
+      if (resumed)
+        std::cout << "resuming: " << resumed << " trajectories read from " << checkpoint << "\n"
+                  << std::flush;
+      if (bar) bar->start(p.resumed);
+    }
+    done = p.done;
+    if (bar) bar->update(p.done);
+    return !gInterrupted.load();
+  });
+  if (bar) bar->finish();
+  if (!complete) throw std::runtime_error(interruptedMessage(checkpoint, done, total));
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::size_t simulated = total - resumed;
+  std::cout << "wrote " << o.out << ": " << total * settings.rowsPerTrajectory << " rows of "
+            << total << " trajectories (" << simulated << " simulated in " << secs << " s, "
+            << (secs > 0 ? simulated / secs : 0.0) << " per s)\n";
+}
+
+}  // namespace
+
+void addGenerateCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "generate",
+      "Generate a deformation-cost data set (thesis 5.5): random straight trajectories between "
+      "points of the bounding circle (dim 2, 1 deg) or sphere (dim 3, 5,473-point spiral); the "
+      "ones that cannot touch the object are discarded and counted, the others simulated. "
+      "Deterministic for a seed and identical for any --threads, --shard split or MPI rank "
+      "count; resumable (finished trajectories are kept in OUT.partial; rerun the same command "
+      "after an interruption). Merge shards with: generate --merge OUT SHARD...");
+  auto o = std::make_shared<GenerateOptions>();
+  cmd->add_option("--object", o->object,
+                  "built-in object (ball, curtain, foam_cube, foam_mat, rubber_duck, teddy) or a "
+                  "mesh file (.obj/.stl/.node/.ele/.msh)");
+  cmd->add_option("--dim", o->dim, "2: planar trajectories (z = 0 plane), 3: spatial");
+  cmd->add_option("--count", o->count, "number N of simulated (kept) trajectories");
+  cmd->add_option("--seed", o->seed, "seed of the trajectory sampler")
+      ->each([o](const std::string&) { o->seedGiven = true; });
+  cmd->add_option("--out", o->out, "output data-set file (docs/dataset-format.md)");
+  cmd->add_option("--rows", o->rows,
+                  "rows per trajectory: cumulative cost at random lengths l, the last the whole "
+                  "chord")
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "worker threads (0: all cores; 1 per rank under MPI)")
+      ->each([o](const std::string&) { o->threadsGiven = true; });
+  cmd->add_option("--shard", o->shard,
+                  "i/n: simulate only the kept trajectories k with k % n == i (merge the n shard "
+                  "files with --merge)");
+  cmd->add_option("--robot", o->robot,
+                  "robot body: sphere:R, cylinder:R:ZMIN:ZMAX or box:HX:HY:HZ (default: dim 2 "
+                  "cylinder:0.15 over the object's height, dim 3 sphere:0.05)");
+  cmd->add_option("--radius", o->radius,
+                  "radius of the bounding circle/sphere in m (default: object's bounding radius "
+                  "+ robot radius + 0.02)");
+  cmd->add_option("--step-length", o->stepLength, "robot advance per simulation step in m (0.01)");
+  cmd->add_option("--max-time-step", o->maxTimeStep, "largest FEM time step in s (0.005)");
+  cmd->add_option("--youngs-modulus", o->youngsModulus, "Young's modulus in Pa (mesh files)");
+  cmd->add_option("--poisson-ratio", o->poissonRatio, "Poisson ratio (mesh files)");
+  cmd->add_option("--density", o->density, "density in kg/m^3 (mesh files)");
+  cmd->add_option("--anchor", o->anchor, "fixed nodes of a mesh file: bottom, top or none")
+      ->capture_default_str();
+  cmd->add_option("--voxel-cells", o->voxelCells, "voxel cells along the longest axis (.obj/.stl)")
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", o->quiet, "no progress bar");
+  cmd->add_option("--merge", o->merge,
+                  "merge mode: write the data set OUT from the shard files given as arguments "
+                  "(checks they come from one run and are complete)");
+  cmd->add_option("shards", o->shardFiles, "shard files (with --merge)");
+  cmd->callback([o] { runGenerate(*o); });
+}
+
+}  // namespace ompl_deform::cli

@@ -1,0 +1,39 @@
+# Tests that run the built ompl-deform binary.
+if(NOT TARGET ompl-deform)
+  return()
+endif()
+set(gen_script ${CMAKE_CURRENT_SOURCE_DIR}/GenerateIdentity.cmake)
+# Serial, --threads 2, --shard 0/2 + 1/2 + --merge, and a killed-then-resumed run: identical files.
+add_test(NAME cli_generate_identity
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generate_identity -DMODE=local -P ${gen_script})
+set_tests_properties(cli_generate_identity PROPERTIES LABELS cli TIMEOUT 300)
+# mpirun -np 2 writes the same file (only when ompl-deform was built with MPI).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli_generate_mpi
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generate_mpi -DMODE=mpi
+      -DMPIEXEC=${MPIEXEC_EXECUTABLE} -P ${gen_script})
+  set_tests_properties(cli_generate_mpi PROPERTIES LABELS "cli;mpi" TIMEOUT 300)
+endif()
+# Errors name the offending option.
+foreach(case
+    "dim|--dim|--object;foam_cube;--dim;4;--count;2;--seed;1;--out;x.ds"
+    "count|--count|--object;foam_cube;--dim;3;--count;0;--seed;1;--out;x.ds"
+    "seed|--seed|--object;foam_cube;--dim;3;--count;2;--out;x.ds"
+    "shard|--shard|--object;foam_cube;--dim;3;--count;2;--seed;1;--out;x.ds;--shard;2/2"
+    "object|--object|--object;no_such_thing;--dim;3;--count;2;--seed;1;--out;x.ds"
+    "robot|--robot|--object;foam_cube;--dim;3;--count;2;--seed;1;--out;x.ds;--robot;cone:1")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(SUBLIST parts 2 -1 args)
+  add_test(NAME cli_generate_error_${name} COMMAND $<TARGET_FILE:ompl-deform> generate ${args}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cli_generate_error_${name} PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "error: ${regex}")
+endforeach()
+add_test(NAME cli_generate_help COMMAND $<TARGET_FILE:ompl-deform> generate --help)
+set_tests_properties(cli_generate_help PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--shard.*--merge")
