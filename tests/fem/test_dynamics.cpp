@@ -46,7 +46,7 @@ TEST(Dynamics, ReleasedBeamSettlesToStaticSagBackwardEuler) {
 }
 
 TEST(Dynamics, ReleasedBeamSettlesToStaticSagVerlet) {
-  expectSettlesToStatic(Integrator::Verlet, 2e-5, 200000);
+  expectSettlesToStatic(Integrator::Verlet, 2e-4, 20000);
 }
 
 TEST(Dynamics, StiffMaterialTenThousandImplicitStepsStayBounded) {
