@@ -657,13 +657,17 @@ int main(int argc, char** argv) {
   std::printf("targets: >= 1 M tet-steps/s: %s; >= 5x Bullet: %s; thesis anchor 3,390 tets at "
               "17 Hz = 0.058 M tet-steps/s\n",
               ours >= 1e6 ? "met" : "NOT met", ours >= 5 * bullet ? "met" : "NOT met");
-  std::printf("\n| mesh | dt (s) | tip sag ours / Bullet / static (mm) | ours (M tet-steps/s) | "
-              "CG it/step ours / Bullet | Bullet %.2f %s (M tet-steps/s) | ours/Bullet |\n",
+  const double oursCpu = median(cs[0].cpuRate), bulletCpu = median(cs[1].cpuRate);
+  std::printf("\n| mesh | dt (s) | tip sag ours / Bullet / static (mm) | CG it/step ours / Bullet | "
+              "ours (M tet-steps/s, wall / CPU) | Bullet %.2f %s (M tet-steps/s, wall / CPU) | "
+              "ours/Bullet (wall / CPU) |\n",
               BT_BULLET_VERSION / 100.0, precision);
   std::printf("|---|---|---|---|---|---|---|\n");
-  std::printf("| %d tets | %.6g | %.2f / %.2f / %.2f | %.3f | %.0f / %.0f | %.3f | %.2f x |\n",
-              tets, o.dt, -1e3 * sagOurs, -1e3 * sagBullet, -1e3 * sagStatic, ours * 1e-6,
-              median(cgAll), median(cs[1].iterations), bullet * 1e-6, ours / bullet);
+  std::printf("| %d tets | %.6g | %.2f / %.2f / %.2f | %.0f / %.0f | %.3f / %.3f | %.3f / %.3f | "
+              "%.2f x / %.2f x |\n",
+              tets, o.dt, -1e3 * sagOurs, -1e3 * sagBullet, -1e3 * sagStatic, median(cgAll),
+              median(cs[1].iterations), ours * 1e-6, oursCpu * 1e-6, bullet * 1e-6,
+              bulletCpu * 1e-6, ours / bullet, oursCpu / bulletCpu);
   std::printf("\ncommand: %s\n", command.c_str());
   return 0;
 }
