@@ -111,7 +111,14 @@ Phases profile(const cost::ContactSimulator& sim, const Eigen::Vector3d& a,
     auto e0 = Clock::now();
     const double e = fs.elasticEnergy();
     peak = std::max(peak, e);
-    if (later && k > 0 && !sim.mayTouch(p1, b)) later = false;
+    if (later && k > 0) {
+      // ContactSimulator's order: the cheap box test (margin: longest surface edge) first.
+      const Eigen::Vector3d m = h + Eigen::Vector3d::Constant(maxEdge);
+      const Eigen::Vector3d rlo(p1.x() - m.x(), p1.y() - m.y(), p1.z() + zLo - maxEdge);
+      const Eigen::Vector3d rhi(p1.x() + m.x(), p1.y() + m.y(), p1.z() + zHi + maxEdge);
+      const bool near = (rlo.array() <= hi.array()).all() && (rhi.array() >= lo.array()).all();
+      if (!near && !sim.mayTouch(p1, b)) later = false;
+    }
     const double kin = fs.kineticEnergy();
     ph.energy += seconds(e0, Clock::now());
     if (!later && st.settleTolerance > 0 && e + kin <= st.settleTolerance * peak) break;
