@@ -372,6 +372,7 @@ void profilePhases(const Scene& scene, const Options& o) {
   auto sim = makeOurs(scene, o, o.tol);
   const fem::FemModel& model = *scene.model;
   const int rotIt = sim->settings().rotationIterations;
+  const double rotTol = sim->settings().rotationTolerance;
   fem::RotationState rot = model.identityRotations();
   fem::FemModel::SparseMatrix K = model.stiffnessPattern();
   Eigen::VectorXd f, y;
@@ -383,7 +384,7 @@ void profilePhases(const Scene& scene, const Options& o) {
     const Eigen::VectorXd x = sim->positions(), v = sim->velocities();
     fem::RotationState r1 = rot, r2 = rot;
     auto t0 = Clock::now();
-    model.updateRotations(x, rot, rotIt);
+    model.updateRotations(x, rot, rotIt, rotTol);
     auto t1 = Clock::now();
     model.assembleStiffness(rot, K);
     auto t2 = Clock::now();
@@ -393,9 +394,9 @@ void profilePhases(const Scene& scene, const Options& o) {
     auto t4 = Clock::now();
     sim->step();
     auto t5 = Clock::now();
-    model.updateRotations(x, r1, 1);
+    model.updateRotations(x, r1, 1, rotTol);
     auto t6 = Clock::now();
-    model.updateRotations(x, r2, 2);
+    model.updateRotations(x, r2, 2, rotTol);
     auto t7 = Clock::now();
     for (size_t e = 0; e < rot.rotations.size(); ++e) {
       rotErr1 = std::max(rotErr1, rot.rotations[e].angularDistance(r1.rotations[e]));
@@ -424,8 +425,8 @@ void profilePhases(const Scene& scene, const Options& o) {
     std::printf("| %s | %.3f | %.0f %% |\n", name, ms, 100 * ms / step);
   };
   char rotName[96];
-  std::snprintf(rotName, sizeof rotName, "rotation extraction (updateRotations, max %d it.)",
-                rotIt);
+  std::snprintf(rotName, sizeof rotName,
+                "rotation extraction (updateRotations, max %d it., tol %.0e rad)", rotIt, rotTol);
   row(rotName, rotMs);
   row("stiffness assembly (assembleStiffness)", asmMs);
   row("elastic forces (elasticForces)", forceMs);
