@@ -41,7 +41,7 @@ double median(std::vector<double> v) {
 }
 
 struct Phases {
-  double hash = 0, contact = 0, fem = 0, energy = 0, skipped = 0, total = 0;
+  double hash = 0, contact = 0, fem = 0, energy = 0, settle = 0, skipped = 0, total = 0;
   long femSteps = 0, idleSteps = 0;
 };
 
@@ -111,6 +111,8 @@ Phases profile(const cost::ContactSimulator& sim, const Eigen::Vector3d& a,
     auto e0 = Clock::now();
     const double e = fs.elasticEnergy();
     peak = std::max(peak, e);
+    const double kin = fs.kineticEnergy();
+    auto e1 = Clock::now();
     if (later && k > 0) {
       // ContactSimulator's order: the cheap box test (margin: longest surface edge) first.
       const Eigen::Vector3d m = h + Eigen::Vector3d::Constant(maxEdge);
@@ -119,8 +121,8 @@ Phases profile(const cost::ContactSimulator& sim, const Eigen::Vector3d& a,
       const bool near = (rlo.array() <= hi.array()).all() && (rhi.array() >= lo.array()).all();
       if (!near && !sim.mayTouch(p1, b)) later = false;
     }
-    const double kin = fs.kineticEnergy();
-    ph.energy += seconds(e0, Clock::now());
+    ph.energy += seconds(e0, e1);
+    ph.settle += seconds(e1, Clock::now());
     if (!later && st.settleTolerance > 0 && e + kin <= st.settleTolerance * peak) break;
   }
   ph.total = seconds(t0, Clock::now());
@@ -130,16 +132,56 @@ Phases profile(const cost::ContactSimulator& sim, const Eigen::Vector3d& a,
 struct Row {
   std::string name;
   int dim, tets, threads;
-  double rate, thesisRate;
+  double rate, cpuRate, thesisRate;
   std::uint64_t fullCount;
   double targetMinutes;
 };
+
+/** Cost error and CPU throughput of coarser discretisations against the defaults. */
+int runSweep(const std::vector<std::string>& objects, int count) {
+  const std::vector<std::pair<double, double>> variants{{0.01, 0.005}, {0.01, 0.01}, {0.01, 0.02},
+                                                        {0.01, 0.04},  {0.02, 0.01}, {0.02, 0.08}};
+  for (const auto& name : objects) {
+    const bool curtain = name.rfind("curtain", 0) == 0;
+    auto obj = std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make(name));
+    std::printf("\n%s (dim %d), %d trajectories, serial\n%12s %14s %12s %14s %14s %12s\n",
+                name.c_str(), curtain ? 2 : 3, count, "step_length", "max_time_step", "traj/CPU-s",
+                "median |rel|", "max |rel|", "total rel");
+    Eigen::VectorXd reference;
+    for (const auto& [step, dt] : variants) {
+      cost::GeneratorSettings s;
+      s.dim = curtain ? 2 : 3;
+      s.count = count;
+      s.seed = 1;
+      s.rowsPerTrajectory = 1;  // the whole chord
+      s.contact.stepLength = step;
+      s.contact.maxTimeStep = dt;
+      cost::DataSetGenerator g(obj, s);
+      const double cpu0 = cpuSeconds();
+      const auto res = g.run();
+      const double rate = res.simulated / (cpuSeconds() - cpu0);
+      const Eigen::VectorXd c = res.data.costs;
+      if (reference.size() == 0) reference = c;
+      std::vector<double> rel;
+      const double floor = 0.01 * reference.maxCoeff();
+      for (int i = 0; i < c.size(); ++i)
+        if (reference[i] > floor) rel.push_back(std::abs(c[i] / reference[i] - 1));
+      std::printf("%12.3g %14.3g %12.3f %13.2f%% %13.2f%% %11.2f%%\n", step, dt, rate,
+                  rel.empty() ? 0.0 : 100 * median(rel),
+                  rel.empty() ? 0.0 : 100 * *std::max_element(rel.begin(), rel.end()),
+                  100 * (c.sum() / reference.sum() - 1));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   int count = 6, reps = 3;
-  double stepLength = 0.01;
+  double stepLength = 0.01, maxTimeStep = 0.005;
+  bool sweep = false;
   std::vector<std::string> objects{"curtain", "foam_mat"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -156,6 +198,10 @@ int main(int argc, char** argv) {
       reps = std::stoi(next());
     else if (a == "--step-length")
       stepLength = std::stod(next());
+    else if (a == "--max-time-step")
+      maxTimeStep = std::stod(next());
+    else if (a == "--sweep")
+      sweep = true;
     else if (a == "--objects") {
       objects.clear();
       std::string s = next();
@@ -167,10 +213,13 @@ int main(int argc, char** argv) {
     } else {
       std::printf(
           "usage: bench_generate [--count N (6)] [--reps R (3)] [--step-length M (0.01)] "
-          "[--objects curtain,foam_mat]\n");
+          "[--max-time-step S (0.005)] [--objects curtain,foam_mat] [--sweep]\n"
+          "  --sweep: cost error and speed of coarser step lengths / FEM time steps against "
+          "the defaults, on the same trajectories\n");
       return a == "--help" ? 0 : 2;
     }
   }
+  if (sweep) return runSweep(objects, count);
   std::vector<Row> rows;
   for (const auto& name : objects) {
     const bool curtain = name.rfind("curtain", 0) == 0;
@@ -181,6 +230,7 @@ int main(int argc, char** argv) {
     s.count = count;
     s.seed = 1;
     s.contact.stepLength = stepLength;
+    s.contact.maxTimeStep = maxTimeStep;
     const auto c0 = Clock::now();
     cost::DataSetGenerator gen(obj, s);
     const double select = seconds(c0, Clock::now());
@@ -208,20 +258,21 @@ int main(int argc, char** argv) {
       sum.contact += p.contact;
       sum.fem += p.fem;
       sum.energy += p.energy;
+      sum.settle += p.settle;
       sum.total += p.total;
       sum.femSteps += p.femSteps;
       sum.idleSteps += p.idleSteps;
     }
-    const double other = sum.total - sum.hash - sum.contact - sum.fem - sum.energy;
+    const double other = sum.total - sum.hash - sum.contact - sum.fem - sum.energy - sum.settle;
     std::printf(
         "  phases over %d trajectories (%.1f FEM steps/trajectory, %.1f robot steps skipped "
         "before contact):\n"
-        "    FEM step %.1f%% (%.2f ms/step), spatial hash %.1f%%, push-out %.1f%%, energy + "
-        "settle test %.1f%%, other %.1f%%; %.3f s/trajectory\n",
+        "    FEM step %.1f%% (%.2f ms/step), spatial hash %.1f%%, push-out %.1f%%, energy "
+        "evaluation %.1f%%, settle test (mayTouch) %.1f%%, other %.1f%%; %.3f s/trajectory\n",
         count, double(sum.femSteps) / count, double(sum.idleSteps) / count,
         100 * sum.fem / sum.total, 1e3 * sum.fem / std::max(1L, sum.femSteps),
         100 * sum.hash / sum.total, 100 * sum.contact / sum.total, 100 * sum.energy / sum.total,
-        100 * other / sum.total, sum.total / count);
+        100 * sum.settle / sum.total, 100 * other / sum.total, sum.total / count);
     for (int threads : {1, 2}) {
       std::vector<double> rates, cpuRates;
       for (int r = 0; r < reps; ++r) {
@@ -234,23 +285,26 @@ int main(int argc, char** argv) {
         rates.push_back(res.simulated / seconds(t0, Clock::now()));
         cpuRates.push_back(res.simulated / (cpuSeconds() - cpu0));
       }
-      rows.push_back({name, dim, obj->mesh.numTets(), threads, median(rates),
+      rows.push_back({name, dim, obj->mesh.numTets(), threads, median(rates), median(cpuRates),
                       curtain ? 4693.0 / 36000 : 22950.0 / 86400, sFull.count,
                       curtain ? 5.0 : 30.0});
       std::printf(
           "  %d thread(s): median %.3f trajectories/s (wall) over %d reps; %.3f per CPU-second "
           "(load-independent)\n",
-          threads, median(rates), reps, median(cpuRates));
+          threads, median(rates), median(cpuRates), reps, median(cpuRates));
     }
   }
-  std::printf("\n%-10s %3s %5s %7s %10s %9s %8s %12s %10s %7s\n", "object", "dim", "tets",
-              "threads", "traj/s", "thesis/s", "speedup", "full set", "est. time", "target");
+  // "idle" assumes every thread gets a core: full set / (rate per CPU-second * threads).
+  std::printf("\n%-9s %3s %4s %3s %8s %9s %8s %7s %6s %10s %10s %6s\n", "object", "dim", "tets",
+              "thr", "traj/s", "traj/CPUs", "thesis/s", "speedup", "full", "est.(wall)",
+              "est.(idle)", "target");
   for (const auto& r : rows) {
-    const double minutes = r.fullCount / r.rate / 60;
-    std::printf("%-10s %3d %5d %7d %10.3f %9.3f %7.1fx %12llu %8.1f m %5.0f m%s\n", r.name.c_str(),
-                r.dim, r.tets, r.threads, r.rate, r.thesisRate, r.rate / r.thesisRate,
-                static_cast<unsigned long long>(r.fullCount), minutes, r.targetMinutes,
-                minutes <= r.targetMinutes ? "" : "  (missed)");
+    const double wall = r.fullCount / r.rate / 60,
+                 idle = r.fullCount / (r.cpuRate * r.threads) / 60;
+    std::printf("%-9s %3d %4d %3d %8.3f %9.3f %8.3f %6.1fx %6llu %8.1f m %8.1f m %4.0f m%s\n",
+                r.name.c_str(), r.dim, r.tets, r.threads, r.rate, r.cpuRate, r.thesisRate,
+                r.rate / r.thesisRate, static_cast<unsigned long long>(r.fullCount), wall, idle,
+                r.targetMinutes, std::min(wall, idle) <= r.targetMinutes ? "" : "  (missed)");
   }
   return 0;
 }
