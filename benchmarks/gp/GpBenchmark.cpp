@@ -200,7 +200,7 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000) {
   std::cout << std::left << std::setw(13) << "strategy" << std::right << std::setw(6) << "n"
             << std::setw(6) << "M" << std::setw(12) << "median us" << std::setw(10) << "x GPF-SE"
             << std::setw(11) << "batch1 us" << std::setw(11) << "batch2 us" << std::setw(10)
-            << "MAE" << std::setw(9) << "sMSE" << std::setw(9) << "MSLL" << std::setw(10)
+            << "MAE" << std::setw(10) << "sMSE" << std::setw(9) << "MSLL" << std::setw(10)
             << "train s"
             << "\n";
   for (const Row& r : rows)
@@ -208,9 +208,10 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000) {
               << std::setw(6) << r.m << std::fixed << std::setprecision(1) << std::setw(12)
               << r.medianUs << std::setprecision(3) << std::setw(10) << r.medianUs / ref
               << std::setprecision(1) << std::setw(11) << r.batch1Us << std::setw(11) << r.batch2Us
-              << std::setprecision(4) << std::setw(10) << r.s.mae << std::setw(9) << r.s.smse
-              << std::setw(9) << r.s.msll << std::setprecision(2) << std::setw(10) << r.trainS
-              << "\n";
+              << std::setprecision(4) << std::setw(10) << r.s.mae << std::scientific
+              << std::setprecision(2) << std::setw(10) << r.s.smse << std::fixed
+              << std::setprecision(3) << std::setw(9) << r.s.msll << std::setprecision(2)
+              << std::setw(10) << r.trainS << "\n";
   auto find = [&](const std::string& n) -> const Row& {
     return *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.name == n; });
   };

@@ -172,8 +172,8 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
   std::cout << "data set " << a.data << " (object '" << d.info.object << "', dim " << d.info.dim
             << "): " << a.folds << "-fold cross-validation by trajectory, M = " << m << " (IDW "
             << a.idwNeighbors << "), mean +- 95 % interval over folds\n";
-  std::cout << std::left << std::setw(10) << "strategy" << std::setw(22) << "MAE" << std::setw(22)
-            << "sMSE" << std::setw(22) << "MSLL" << std::setw(12) << "train s"
+  std::cout << std::left << std::setw(10) << "strategy" << std::setw(26) << "MAE" << std::setw(26)
+            << "sMSE" << std::setw(26) << "MSLL" << std::setw(12) << "train s"
             << "predict us\n";
   for (const auto& l : order) {
     auto ci = [&](auto get) {
@@ -184,11 +184,17 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
       os << std::setprecision(4) << std::defaultfloat << i.mean << " +- " << i.halfWidth;
       return os.str();
     };
-    std::cout << std::setw(10) << l << std::setw(22)
-              << ci([](const Run& r) { return r.scores.mae; }) << std::setw(22)
-              << ci([](const Run& r) { return r.scores.smse; }) << std::setw(22)
+    std::cout << std::setw(10) << l << std::setw(26)
+              << ci([](const Run& r) { return r.scores.mae; }) << std::setw(26)
+              << ci([](const Run& r) { return r.scores.smse; }) << std::setw(26)
               << ci([](const Run& r) { return r.scores.msll; }) << std::setw(12)
-              << ci([](const Run& r) { return r.trainS; }).substr(0, 8)
+              << std::to_string(gp::Metrics::interval([&] {
+                                  std::vector<double> v;
+                                  for (const Run& r : runs[l]) v.push_back(r.trainS);
+                                  return v;
+                                }())
+                                    .mean)
+                     .substr(0, 8)
               << ci([](const Run& r) { return r.predictUs; }) << "\n";
   }
 }
