@@ -98,3 +98,30 @@ TEST(Dynamics, KinematicTargetIsReachedExactly) {
 
 }  // namespace
 }  // namespace ompl_deform::fem
+
+namespace ompl_deform::fem {
+namespace {
+
+TEST(Dynamics, LaggedCholeskyAndJacobiPreconditionersAgree) {
+  Beam b;
+  auto model = std::make_shared<FemModel>(b.mesh, dampedFoam());
+  Eigen::VectorXd result[2];
+  for (int k = 0; k < 2; ++k) {
+    DynamicSettings s;
+    s.timeStep = 2e-3;
+    s.gravity = {0, 0, -9.81};
+    s.solverTolerance = 1e-12;
+    s.maxSolverIterations = 2000;
+    s.laggedCholesky = k == 0;
+    DynamicSimulator sim(model, s);
+    sim.fixNodes(b.root);
+    for (int i = 0; i < 300; ++i) sim.step();
+    if (k == 0) EXPECT_GE(sim.factorisations(), 1);
+    result[k] = sim.displacement();
+  }
+  EXPECT_GT(result[1].norm(), 1e-3);
+  EXPECT_LT((result[0] - result[1]).norm(), 1e-8 * result[1].norm());
+}
+
+}  // namespace
+}  // namespace ompl_deform::fem

@@ -171,12 +171,37 @@ void DynamicSimulator::stepBackwardEuler() {
         dvGuess_[r] = dvc[r];
       }
   }
-  Eigen::ConjugateGradient<FemModel::SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
-  cg.setTolerance(settings_.solverTolerance);
-  cg.setMaxIterations(settings_.maxSolverIterations);
-  cg.compute(A_);
-  Eigen::VectorXd dv = cg.solveWithGuess(b, dvGuess_);
-  lastIterations_ = static_cast<int>(cg.iterations());
+  Eigen::VectorXd dv;
+  if (settings_.laggedCholesky) {
+    if (refactor_ || !factor_) {
+      const Eigen::SparseMatrix<double> A(A_);
+      if (!factor_) {  // the pattern never changes: order and analyse once
+        factor_ = std::make_unique<LaggedCholeskyPreconditioner::Factor>();
+        factor_->analyzePattern(A);
+      }
+      factor_->factorize(A);
+      factorOk_ = factor_->info() == Eigen::Success;
+      ++factorisations_;
+      refactor_ = false;
+    }
+    Eigen::ConjugateGradient<FemModel::SparseMatrix, Eigen::Lower | Eigen::Upper,
+                             LaggedCholeskyPreconditioner>
+        cg;
+    cg.setTolerance(settings_.solverTolerance);
+    cg.setMaxIterations(settings_.maxSolverIterations);
+    cg.compute(A_);
+    cg.preconditioner().setFactor(factorOk_ ? factor_.get() : nullptr);
+    dv = cg.solveWithGuess(b, dvGuess_);
+    lastIterations_ = static_cast<int>(cg.iterations());
+    refactor_ = lastIterations_ > settings_.refactorIterations;
+  } else {
+    Eigen::ConjugateGradient<FemModel::SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
+    cg.setTolerance(settings_.solverTolerance);
+    cg.setMaxIterations(settings_.maxSolverIterations);
+    cg.compute(A_);
+    dv = cg.solveWithGuess(b, dvGuess_);
+    lastIterations_ = static_cast<int>(cg.iterations());
+  }
   dvGuess_ = dv;
   v_ += dv;
   x_ += h * v_;

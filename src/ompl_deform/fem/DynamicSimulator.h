@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "ompl_deform/fem/FemModel.h"
+#include "ompl_deform/fem/LaggedCholeskyPreconditioner.h"
 
 namespace ompl_deform::fem {
 
@@ -30,6 +31,11 @@ struct DynamicSettings {
   int maxSolverIterations = 200;
   /** \brief Maximum iterations of the warm-started rotation extraction per step. */
   int rotationIterations = 8;
+  /** \brief Backward Euler: precondition CG with a lagged sparse Cholesky factor of the step
+      matrix (refreshed when CG needs more than refactorIterations); false uses Jacobi. */
+  bool laggedCholesky = true;
+  /** \brief CG iterations above which the lagged factor is refreshed for the next step. */
+  int refactorIterations = 6;
   /** \brief Rotation update (rad) below which the rotation extraction stops early. */
   double rotationTolerance = 1e-9;
   /** \brief Throw FemError in validate() naming the field if a value is invalid. */
@@ -70,6 +76,8 @@ class DynamicSimulator {
   double time() const { return time_; }
   /** \brief CG iterations of the last backward Euler step. */
   int lastSolverIterations() const { return lastIterations_; }
+  /** \brief Number of lagged Cholesky factorisations so far. */
+  int factorisations() const { return factorisations_; }
   /** \brief The model. */
   const FemModel& model() const { return *model_; }
   /** \brief The settings. */
@@ -92,8 +100,11 @@ class DynamicSimulator {
   RotationState rot_;
   FemModel::SparseMatrix A_;
   Eigen::VectorXd dvGuess_;
+  std::unique_ptr<LaggedCholeskyPreconditioner::Factor> factor_;
+  bool refactor_ = true, factorOk_ = false;
   double time_ = 0;
   int lastIterations_ = 0;
+  int factorisations_ = 0;
 };
 
 }  // namespace ompl_deform::fem
