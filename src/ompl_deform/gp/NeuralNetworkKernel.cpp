@@ -51,6 +51,18 @@ double NeuralNetworkKernel::evalPrepared(const double* a, const double* b, int q
   return sf2_ * std::asin(std::clamp(s, -1.0, 1.0));
 }
 
+void NeuralNetworkKernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
+  // One small product for all dot products, then asin on the lower triangle only: about twice
+  // as fast as pairwise virtual evaluation for local GPs (M ~ 50).
+  const int n = static_cast<int>(p.rows());
+  k.noalias() = p * p.transpose();
+  for (int j = 0; j < n; ++j) {
+    double* col = k.col(j).data();
+    for (int i = j; i < n; ++i) col[i] = sf2_ * std::asin(std::clamp(col[i], -1.0, 1.0));
+  }
+  k.triangularView<Eigen::StrictlyUpper>() = k.transpose();
+}
+
 Eigen::VectorXd NeuralNetworkKernel::gradientTrace(const Eigen::MatrixXd& x,
                                                    const Eigen::MatrixXd& w) const {
   // Pairwise loop over the lower triangle (W symmetric, read column by column); it needs no

@@ -18,6 +18,7 @@ class NeuralNetworkKernel : public Kernel {
   std::vector<std::string> paramNames() const override;
   RowMatrix prepare(const Eigen::MatrixXd& x) const override;
   double evalPrepared(const double* a, const double* b, int q) const override;
+  void gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const override;
   Eigen::VectorXd gradientTrace(const Eigen::MatrixXd& x, const Eigen::MatrixXd& w) const override;
   Eigen::MatrixXd neighbourPoints(const Eigen::MatrixXd& x) const override;
   Eigen::VectorXd initialLogParams(const Eigen::MatrixXd& x,

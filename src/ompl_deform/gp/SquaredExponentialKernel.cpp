@@ -87,18 +87,21 @@ double SquaredExponentialKernel::evalPrepared(const double* a, const double* b, 
 }
 
 void SquaredExponentialKernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
-  if (geodesic_ || p.rows() < 64) {
+  if (geodesic_ || p.rows() < 8) {
     Kernel::gramPrepared(p, k);
     return;
   }
-  // Large matrices: |a - b|^2 = |a|^2 + |b|^2 - 2 a.b through one product and Eigen's
-  // vectorised exp (several times faster than pairwise scalar evaluation).
+  // |a - b|^2 = |a|^2 + |b|^2 - 2 a.b from one product; exp on the lower triangle only.
+  const int n = static_cast<int>(p.rows());
   const Eigen::VectorXd sq = p.rowwise().squaredNorm();
-  k.noalias() = -2.0 * p * p.transpose();
-  k.colwise() += sq;
-  k.rowwise() += sq.transpose();
-  k = (-0.5 * k.array().max(0.0)).exp() * sf2_;
-  k.diagonal().setConstant(sf2_);
+  k.noalias() = p * p.transpose();
+  for (int j = 0; j < n; ++j) {
+    double* col = k.col(j).data();
+    col[j] = sf2_;
+    for (int i = j + 1; i < n; ++i)
+      col[i] = sf2_ * std::exp(-0.5 * std::max(sq[i] + sq[j] - 2.0 * col[i], 0.0));
+  }
+  k.triangularView<Eigen::StrictlyUpper>() = k.transpose();
 }
 
 Eigen::VectorXd SquaredExponentialKernel::gradientTrace(const Eigen::MatrixXd& x,
