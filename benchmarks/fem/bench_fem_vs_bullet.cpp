@@ -54,8 +54,8 @@ struct Options {
   double dt = 1e-3;
   int rounds = 5;
   int steps = 200;
-  double tol = 1e-6;       // our CG relative residual
-  int maxCg = 200;         // our CG iteration cap
+  double tol = 1e-6;        // our CG relative residual
+  int maxCg = 200;          // our CG iteration cap
   double bulletTol = 0;     // Bullet CG squared relative tolerance; 0 = tol^2 (comparable)
   int bulletMaxIter = 300;  // Bullet's default Krylov iteration cap
   int newton = 1;           // Bullet Newton iterations per step (1 = linearised BE like ours)
@@ -77,8 +77,8 @@ fem::Material benchMaterial() {
   fem::Material m;
   m.youngsModulus = 1.0e6;  // Pa, soft rubber / stiff foam
   m.poissonRatio = 0.3;
-  m.density = 100.0;       // kg/m^3, foam
-  m.massDamping = 20.0;    // 1/s: settles the first bending mode (about 1.8 Hz) within ~1 s
+  m.density = 100.0;     // kg/m^3, foam
+  m.massDamping = 20.0;  // 1/s: settles the first bending mode (about 1.8 Hz) within ~1 s
   m.stiffnessDamping = 0.0;
   return m;
 }
@@ -97,7 +97,8 @@ Scene makeScene() {
   s.length = size.x();
   s.mesh = std::make_shared<fem::TetMesh>(
       fem::BoxMesher::mesh(size, kCells, Eigen::Vector3d(size.x() / 2, 0, 0)));
-  s.model = std::make_shared<fem::FemModel>(s.mesh, benchMaterial(), fem::Formulation::Corotational);
+  s.model =
+      std::make_shared<fem::FemModel>(s.mesh, benchMaterial(), fem::Formulation::Corotational);
   s.fixed = s.mesh->nodesWhere([](const Eigen::Vector3d& p) { return std::abs(p.x()) < 1e-9; });
   s.tip = s.mesh->nodesWhere(
       [&](const Eigen::Vector3d& p) { return std::abs(p.x() - s.length) < 1e-9; });
@@ -218,7 +219,7 @@ class BulletBar {
     // Damping only through the Rayleigh terms of the elasticity force, as in ours. (Air drag
     // m_cfg.drag is no substitute under the implicit solver: it settles to a wrong sag.)
     body_->m_cfg.drag = 0;
-    body_->m_cfg.kDF = 0;       // friction coefficient; irrelevant without contacts
+    body_->m_cfg.kDF = 0;  // friction coefficient; irrelevant without contacts
     body_->m_sleepingThreshold = 0;
     body_->setActivationState(DISABLE_DEACTIVATION);
     world_->addSoftBody(body_);
@@ -233,8 +234,8 @@ class BulletBar {
     double maxDiff = 0;
     for (int i = 0; i < s.mesh->numNodes(); ++i)
       for (int k = 0; k < 3; ++k)
-        maxDiff = std::max(maxDiff, std::abs(double(body_->m_nodes[i].m_x[k]) -
-                                             s.mesh->nodes()[i][k]));
+        maxDiff =
+            std::max(maxDiff, std::abs(double(body_->m_nodes[i].m_x[k]) - s.mesh->nodes()[i][k]));
     nodeMismatch_ = maxDiff;
   }
   ~BulletBar() {
@@ -331,23 +332,36 @@ bool parse(int argc, char** argv, Options& o) {
       }
       return argv[++i];
     };
-    if (a == "--dt") o.dt = std::atof(next());
-    else if (a == "--rounds") o.rounds = std::atoi(next());
-    else if (a == "--steps") o.steps = std::atoi(next());
-    else if (a == "--tol") o.tol = std::atof(next());
-    else if (a == "--max-cg") o.maxCg = std::atoi(next());
-    else if (a == "--bullet-tol") o.bulletTol = std::atof(next());
-    else if (a == "--bullet-max-iter") o.bulletMaxIter = std::atoi(next());
-    else if (a == "--newton") o.newton = std::atoi(next());
-    else if (a == "--line-search") o.lineSearch = std::atoi(next()) != 0;
-    else if (a == "--only") o.only = next();
-    else if (a == "--profile-steps") o.profileSteps = std::atoi(next());
-    else if (a == "--settle-time") o.settleTime = std::atof(next());
+    if (a == "--dt")
+      o.dt = std::atof(next());
+    else if (a == "--rounds")
+      o.rounds = std::atoi(next());
+    else if (a == "--steps")
+      o.steps = std::atoi(next());
+    else if (a == "--tol")
+      o.tol = std::atof(next());
+    else if (a == "--max-cg")
+      o.maxCg = std::atoi(next());
+    else if (a == "--bullet-tol")
+      o.bulletTol = std::atof(next());
+    else if (a == "--bullet-max-iter")
+      o.bulletMaxIter = std::atoi(next());
+    else if (a == "--newton")
+      o.newton = std::atoi(next());
+    else if (a == "--line-search")
+      o.lineSearch = std::atoi(next()) != 0;
+    else if (a == "--only")
+      o.only = next();
+    else if (a == "--profile-steps")
+      o.profileSteps = std::atoi(next());
+    else if (a == "--settle-time")
+      o.settleTime = std::atof(next());
     else if (a == "-h" || a == "--help") {
       std::printf(
           "bench_fem_vs_bullet: implicit step throughput, ompl_deform FEM vs Bullet %d\n"
           "  --dt S (1e-3)  --rounds R (5)  --steps N (200)  --tol T (1e-6, our CG)\n"
-          "  --max-cg K (200)  --bullet-tol T (tol^2; Bullet default SIMD_EPSILON)  --bullet-max-iter K (300)\n"
+          "  --max-cg K (200)  --bullet-tol T (tol^2; Bullet default SIMD_EPSILON)  "
+          "--bullet-max-iter K (300)\n"
           "  --newton K (1)  --line-search 0|1 (0)  --settle-time S (4)\n"
           "  --only ours|bullet|phases  --profile-steps N (300)  one solver only (profiling)\n",
           BT_BULLET_VERSION);
@@ -417,9 +431,10 @@ void profilePhases(const Scene& scene, const Options& o) {
   // Inside the step: the phases above, one SpMV for K v, and the CG solve (one SpMV per
   // iteration plus the initial residual) with its setup (scaling, Dirichlet rows and columns).
   const double restMs = std::max(0.0, step - rotMs - asmMs - forceMs - spmvMs);
-  std::printf("phase split of our step (DynamicSimulator::step, %d steps from rest, %.1f CG "
-              "iterations/step, %d nonzeros, dt %.6g s):\n",
-              n, it, int(K.nonZeros()), o.dt);
+  std::printf(
+      "phase split of our step (DynamicSimulator::step, %d steps from rest, %.1f CG "
+      "iterations/step, %d nonzeros, dt %.6g s):\n",
+      n, it, int(K.nonZeros()), o.dt);
   std::printf("| phase | ms/step | share |\n|---|---|---|\n");
   auto row = [&](const char* name, double ms) {
     std::printf("| %s | %.3f | %.0f %% |\n", name, ms, 100 * ms / step);
@@ -433,12 +448,14 @@ void profilePhases(const Scene& scene, const Options& o) {
   row("K v product (one SpMV)", spmvMs);
   row("CG solve + its setup (rest of the step)", restMs);
   std::printf("| whole step | %.3f | 100 %% |\n", step);
-  std::printf("one SpMV %.3f ms: the %.1f CG iterations need >= %.3f ms of SpMV, i.e. %.0f %% of "
-              "the rest is SpMV\n",
-              spmvMs, it, spmvMs * (it + 1), 100 * spmvMs * (it + 1) / std::max(restMs, 1e-9));
-  std::printf("rotation extraction capped at 1 / 2 iterations: %.3f / %.3f ms per step (vs %.3f "
-              "at %d), max deviation from the %d-iteration rotations %.2g / %.2g rad\n",
-              tRot1 / n * 1e3, tRot2 / n * 1e3, rotMs, rotIt, rotIt, rotErr1, rotErr2);
+  std::printf(
+      "one SpMV %.3f ms: the %.1f CG iterations need >= %.3f ms of SpMV, i.e. %.0f %% of "
+      "the rest is SpMV\n",
+      spmvMs, it, spmvMs * (it + 1), 100 * spmvMs * (it + 1) / std::max(restMs, 1e-9));
+  std::printf(
+      "rotation extraction capped at 1 / 2 iterations: %.3f / %.3f ms per step (vs %.3f "
+      "at %d), max deviation from the %d-iteration rotations %.2g / %.2g rad\n",
+      tRot1 / n * 1e3, tRot2 / n * 1e3, rotMs, rotIt, rotIt, rotErr1, rotErr2);
 }
 
 int main(int argc, char** argv) {
@@ -477,11 +494,11 @@ int main(int argc, char** argv) {
       return 2;
     }
     const double s = seconds(Clock::now() - t0);
-    std::printf("%s: %d steps in %.3f s = %.0f steps/s, %.3f M tet-steps/s, %.1f CG "
-                "iterations/step\n",
-                o.only.c_str(), o.profileSteps, s, o.profileSteps / s,
-                o.profileSteps * tets / s * 1e-6,
-                o.only == "ours" ? double(cg) / o.profileSteps : bulletIt);
+    std::printf(
+        "%s: %d steps in %.3f s = %.0f steps/s, %.3f M tet-steps/s, %.1f CG "
+        "iterations/step\n",
+        o.only.c_str(), o.profileSteps, s, o.profileSteps / s, o.profileSteps * tets / s * 1e-6,
+        o.only == "ours" ? double(cg) / o.profileSteps : bulletIt);
     return 0;
   }
 
@@ -491,16 +508,18 @@ int main(int argc, char** argv) {
   std::printf("mesh: box %dx%dx%d cubes of %.5f m, %d tets, %d nodes, %zu fixed (x = 0)\n",
               kCells.x(), kCells.y(), kCells.z(), kCell, tets, scene.mesh->numNodes(),
               scene.fixed.size());
-  std::printf("material: E = %.3g Pa, nu = %.2f (Bullet mu = %.6g, lambda = %.6g), "
-              "rho = %.0f kg/m^3, Rayleigh alpha = %.3g 1/s, beta = %.3g s, g = %.2f m/s^2\n",
-              mat.youngsModulus, mat.poissonRatio, mat.mu(), mat.lambda(), mat.density,
-              mat.massDamping, mat.stiffnessDamping, -kGravity.z());
-  std::printf("time step %.6g s; ours: corotational, backward Euler, Jacobi-CG |r| < %.1e |b| "
-              "(max %d); Bullet: btDeformableLinearElasticityForce + btDeformableGravityForce, "
-              "implicit, projection on, %d Newton it., line search %s, mass-preconditioned CG "
-              "r.z < %.1e b.z (max %d)\n",
-              o.dt, o.tol, o.maxCg, o.newton, o.lineSearch ? "on" : "off", bulletTol,
-              o.bulletMaxIter);
+  std::printf(
+      "material: E = %.3g Pa, nu = %.2f (Bullet mu = %.6g, lambda = %.6g), "
+      "rho = %.0f kg/m^3, Rayleigh alpha = %.3g 1/s, beta = %.3g s, g = %.2f m/s^2\n",
+      mat.youngsModulus, mat.poissonRatio, mat.mu(), mat.lambda(), mat.density, mat.massDamping,
+      mat.stiffnessDamping, -kGravity.z());
+  std::printf(
+      "time step %.6g s; ours: corotational, backward Euler, CG preconditioned by a lagged sparse "
+      "Cholesky factor, |r| < %.1e |b| "
+      "(max %d); Bullet: btDeformableLinearElasticityForce + btDeformableGravityForce, "
+      "implicit, projection on, %d Newton it., line search %s, mass-preconditioned CG "
+      "r.z < %.1e b.z (max %d)\n",
+      o.dt, o.tol, o.maxCg, o.newton, o.lineSearch ? "on" : "off", bulletTol, o.bulletMaxIter);
 
   // ---------------------------------------------------------------- validation
   fem::StaticSolver statics(scene.model);
@@ -512,14 +531,16 @@ int main(int argc, char** argv) {
   const double q = mat.density * (-kGravity.z()) * kCell * kCells.y() * kCell * kCells.z();
   const double sagBeam = -q * std::pow(scene.length, 4) / (8 * mat.youngsModulus * I);
 
-  std::printf("\n## Validation: static sag of the free end under gravity (mean z of x = L face), "
-              "each solver settled dynamically at dt = %.6g s\n",
-              o.dt);
+  std::printf(
+      "\n## Validation: static sag of the free end under gravity (mean z of x = L face), "
+      "each solver settled dynamically at dt = %.6g s\n",
+      o.dt);
   std::printf("ours StaticSolver (corotational, Newton):  %.6f m (%d iterations)\n", sagStatic,
               st.iterations);
-  std::printf("Euler-Bernoulli q L^4 / (8 E I), context only (coarse linear tets are stiffer): "
-              "%.6f m\n",
-              sagBeam);
+  std::printf(
+      "Euler-Bernoulli q L^4 / (8 E I), context only (coarse linear tets are stiffer): "
+      "%.6f m\n",
+      sagBeam);
   bool valid = true;
   int settleSteps = 0;
   bool settled = false;
@@ -534,9 +555,10 @@ int main(int argc, char** argv) {
         [&] { return tipSag(scene, sim->positions()); }, o, &settleSteps, &settled);
   }
   const double relStatic = std::abs(sagOurs - sagStatic) / std::abs(sagStatic);
-  std::printf("ours dynamic:                             %.6f m after %d steps%s; vs static "
-              "%.3f %%\n",
-              sagOurs, settleSteps, settled ? "" : " (NOT settled)", 100 * relStatic);
+  std::printf(
+      "ours dynamic:                             %.6f m after %d steps%s; vs static "
+      "%.3f %%\n",
+      sagOurs, settleSteps, settled ? "" : " (NOT settled)", 100 * relStatic);
   valid = valid && settled && std::isfinite(sagOurs) && relStatic <= 0.05;
   double sagBullet = NAN;
   {
@@ -550,15 +572,17 @@ int main(int argc, char** argv) {
         },
         [&] { return tipSag(scene, bar.positions()); }, o, &settleSteps, &settled);
     const double rel = std::abs(sagOurs - sagBullet) / std::abs(sagOurs);
-    std::printf("Bullet dynamic:                           %.6f m after %d steps%s%s (nodes fed: "
-                "max coordinate difference %.3g m); vs ours %.3f %%\n",
-                sagBullet, settleSteps, settled ? "" : " (NOT settled)",
-                oneSubstep ? "" : " (substeps != 1)", bar.nodeMismatch(), 100 * rel);
+    std::printf(
+        "Bullet dynamic:                           %.6f m after %d steps%s%s (nodes fed: "
+        "max coordinate difference %.3g m); vs ours %.3f %%\n",
+        sagBullet, settleSteps, settled ? "" : " (NOT settled)",
+        oneSubstep ? "" : " (substeps != 1)", bar.nodeMismatch(), 100 * rel);
     valid = valid && settled && oneSubstep && std::isfinite(sagBullet) && rel <= 0.05;
   }
   if (!valid) {
-    std::printf("FAIL: validation failed (sags must be finite, settled and within 5 %% of each "
-                "other and of our static solution); refusing to report timings\n");
+    std::printf(
+        "FAIL: validation failed (sags must be finite, settled and within 5 %% of each "
+        "other and of our static solution); refusing to report timings\n");
     return 1;
   }
 
@@ -636,39 +660,45 @@ int main(int argc, char** argv) {
   for (const Contestant& c : cs) {
     std::printf("%-24s", c.name.c_str());
     for (int r = 0; r < o.rounds; ++r) std::printf(" %.3f", c.rate[r] * 1e-6);
-    std::printf("  M tet-steps/s per round (wall); median step %.3f ms; %.1f CG it/step; by "
-                "thread CPU time %.3f M tet-steps/s; max node deviation after %d steps from ours "
-                "at CG tol 1e-12: %.3g m\n",
-                median(c.medianStep) * 1e3, median(c.iterations), median(c.cpuRate) * 1e-6,
-                o.steps, c.deviation);
+    std::printf(
+        "  M tet-steps/s per round (wall); median step %.3f ms; %.1f CG it/step; by "
+        "thread CPU time %.3f M tet-steps/s; max node deviation after %d steps from ours "
+        "at CG tol 1e-12: %.3g m\n",
+        median(c.medianStep) * 1e3, median(c.iterations), median(c.cpuRate) * 1e-6, o.steps,
+        c.deviation);
   }
   const double ours = median(cs[0].rate), bullet = median(cs[1].rate);
   std::printf("reference tip sag after %d steps: %.4g m\n", o.steps,
               std::abs(tipSag(scene, reference)));
-  std::printf("median: ours %.3f M tet-steps/s (%.1f steps/s; CG it/step median %.0f, mean "
-              "%.1f); Bullet %.3f M tet-steps/s (%.1f steps/s; CG it/step %.1f); ratio "
-              "ours/Bullet %.2f x\n",
-              ours * 1e-6, ours / tets, median(cgAll),
-              std::accumulate(cgAll.begin(), cgAll.end(), 0.0) / cgAll.size(), bullet * 1e-6,
-              bullet / tets, median(cs[1].iterations), ours / bullet);
-  std::printf("by thread CPU time (robust to other load on the machine): ours %.3f, Bullet %.3f M "
-              "tet-steps/s, ratio %.2f x\n",
-              median(cs[0].cpuRate) * 1e-6, median(cs[1].cpuRate) * 1e-6,
-              median(cs[0].cpuRate) / median(cs[1].cpuRate));
-  std::printf("targets: >= 1 M tet-steps/s: %s; >= 5x Bullet: %s; thesis anchor 3,390 tets at "
-              "17 Hz = 0.058 M tet-steps/s\n",
-              ours >= 1e6 ? "met" : "NOT met", ours >= 5 * bullet ? "met" : "NOT met");
+  std::printf(
+      "median: ours %.3f M tet-steps/s (%.1f steps/s; CG it/step median %.0f, mean "
+      "%.1f); Bullet %.3f M tet-steps/s (%.1f steps/s; CG it/step %.1f); ratio "
+      "ours/Bullet %.2f x\n",
+      ours * 1e-6, ours / tets, median(cgAll),
+      std::accumulate(cgAll.begin(), cgAll.end(), 0.0) / cgAll.size(), bullet * 1e-6, bullet / tets,
+      median(cs[1].iterations), ours / bullet);
+  std::printf(
+      "by thread CPU time (robust to other load on the machine): ours %.3f, Bullet %.3f M "
+      "tet-steps/s, ratio %.2f x\n",
+      median(cs[0].cpuRate) * 1e-6, median(cs[1].cpuRate) * 1e-6,
+      median(cs[0].cpuRate) / median(cs[1].cpuRate));
+  std::printf(
+      "targets: >= 1 M tet-steps/s: %s; >= 5x Bullet: %s; thesis anchor 3,390 tets at "
+      "17 Hz = 0.058 M tet-steps/s\n",
+      ours >= 1e6 ? "met" : "NOT met", ours >= 5 * bullet ? "met" : "NOT met");
   const double oursCpu = median(cs[0].cpuRate), bulletCpu = median(cs[1].cpuRate);
-  std::printf("\n| mesh | dt (s) | tip sag ours / Bullet / static (mm) | CG it/step ours / Bullet | "
-              "ours (M tet-steps/s, wall / CPU) | Bullet %.2f %s (M tet-steps/s, wall / CPU) | "
-              "ours/Bullet (wall / CPU) |\n",
-              BT_BULLET_VERSION / 100.0, precision);
+  std::printf(
+      "\n| mesh | dt (s) | tip sag ours / Bullet / static (mm) | CG it/step ours / Bullet | "
+      "ours (M tet-steps/s, wall / CPU) | Bullet %.2f %s (M tet-steps/s, wall / CPU) | "
+      "ours/Bullet (wall / CPU) |\n",
+      BT_BULLET_VERSION / 100.0, precision);
   std::printf("|---|---|---|---|---|---|---|\n");
-  std::printf("| %d tets | %.6g | %.2f / %.2f / %.2f | %.0f / %.0f | %.3f / %.3f | %.3f / %.3f | "
-              "%.2f x / %.2f x |\n",
-              tets, o.dt, -1e3 * sagOurs, -1e3 * sagBullet, -1e3 * sagStatic, median(cgAll),
-              median(cs[1].iterations), ours * 1e-6, oursCpu * 1e-6, bullet * 1e-6,
-              bulletCpu * 1e-6, ours / bullet, oursCpu / bulletCpu);
+  std::printf(
+      "| %d tets | %.6g | %.2f / %.2f / %.2f | %.0f / %.0f | %.3f / %.3f | %.3f / %.3f | "
+      "%.2f x / %.2f x |\n",
+      tets, o.dt, -1e3 * sagOurs, -1e3 * sagBullet, -1e3 * sagStatic, median(cgAll),
+      median(cs[1].iterations), ours * 1e-6, oursCpu * 1e-6, bullet * 1e-6, bulletCpu * 1e-6,
+      ours / bullet, oursCpu / bulletCpu);
   std::printf("\ncommand: %s\n", command.c_str());
   return 0;
 }

@@ -29,8 +29,9 @@ struct DynamicSettings {
   double solverTolerance = 1e-6;
   /** \brief Maximum CG iterations per step (backward Euler). */
   int maxSolverIterations = 200;
-  /** \brief Maximum iterations of the warm-started rotation extraction per step. */
-  int rotationIterations = 8;
+  /** \brief Maximum iterations of the warm-started rotation extraction per step. Rotations
+      change little per step and every step refines the previous one, so 2 suffice. */
+  int rotationIterations = 2;
   /** \brief Backward Euler: precondition CG with a lagged sparse Cholesky factor of the step
       matrix (refreshed when CG needs more than refactorIterations); false uses Jacobi. */
   bool laggedCholesky = true;

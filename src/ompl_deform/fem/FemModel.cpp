@@ -27,7 +27,13 @@ void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIte
          1e-12);
     const double w = omega.norm();
     if (w < tolerance) break;
-    q = Eigen::Quaterniond(Eigen::AngleAxisd(w, omega / w)) * q;
+    if (w < 1e-3) {
+      // Small update: first-order quaternion step, then normalise (avoids sin/cos).
+      const Eigen::Quaterniond dq(1.0, 0.5 * omega.x(), 0.5 * omega.y(), 0.5 * omega.z());
+      q = dq * q;
+    } else {
+      q = Eigen::Quaterniond(Eigen::AngleAxisd(w, omega / w)) * q;
+    }
     q.normalize();
   }
 }
