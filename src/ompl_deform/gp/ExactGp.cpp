@@ -1,6 +1,9 @@
 #include "ompl_deform/gp/ExactGp.h"
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "ompl_deform/gp/GpError.h"
 
@@ -90,10 +93,26 @@ double ExactGp::logMarginalLikelihood(const Kernel& kernel, double logNoise,
   if (!std::isfinite(lml)) throw GpError("log marginal likelihood is not finite");
   if (grad) {
     // W = alpha alpha^T - K^-1, with K^-1 = L^-T L^-1 (Eq. 5.15).
-    Eigen::MatrixXd w = Eigen::MatrixXd::Identity(n, n);
-    llt.matrixL().solveInPlace(w);  // w = L^-1
-    Eigen::MatrixXd kinv(n, n);
-    kinv.noalias() = w.transpose().triangularView<Eigen::Upper>() * w;
+    Eigen::MatrixXd w = Eigen::MatrixXd::Identity(n, n), kinv(n, n);
+    const Eigen::MatrixXd& l = llt.matrixLLT();
+    // Columns of L^-1 and of K^-1 are independent: split them over threads (Eigen itself is
+    // built without OpenMP here), about 2/3 of the cost of one evaluation for n ~ 1000.
+    const int nt =
+        n >= 256 ? std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4) : 1;
+    auto block = [&](int t, bool second) {
+      const int c0 = t * n / nt, c1 = (t + 1) * n / nt;
+      if (!second)
+        l.triangularView<Eigen::Lower>().solveInPlace(w.middleCols(c0, c1 - c0));  // L^-1
+      else
+        kinv.middleCols(c0, c1 - c0).noalias() =
+            w.transpose().triangularView<Eigen::Upper>() * w.middleCols(c0, c1 - c0);
+    };
+    for (bool second : {false, true}) {
+      std::vector<std::thread> pool;
+      for (int t = 1; t < nt; ++t) pool.emplace_back(block, t, second);
+      block(0, second);
+      for (auto& th : pool) th.join();
+    }
     w.noalias() = alpha * alpha.transpose() - kinv;
     grad->resize(kernel.numParams() + 1);
     grad->head(kernel.numParams()) = 0.5 * kernel.gradientTrace(x, w);
