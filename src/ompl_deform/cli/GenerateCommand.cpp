@@ -75,7 +75,7 @@ cost::DeformableObjectPtr loadObject(const GenerateOptions& o) {
       cost::ObjectLibrary::fromFile(o.object, mat, rule, 0.02, o.voxelCells));
 }
 
-cost::GeneratorSettings makeSettings(const GenerateOptions& o, const cost::DeformableObject& obj) {
+cost::GeneratorSettings makeSettings(const GenerateOptions& o) {
   if (o.object.empty()) optionError("--object", "is required");
   if (o.out.empty()) optionError("--out", "is required");
   if (o.dim != 2 && o.dim != 3) optionError("--dim", "is required and must be 2 or 3");
@@ -112,7 +112,6 @@ cost::GeneratorSettings makeSettings(const GenerateOptions& o, const cost::Defor
     if (!ok || s.shardCount < 1 || s.shardIndex < 0 || s.shardIndex >= s.shardCount)
       optionError("--shard", "expected i/n with 0 <= i < n, got '" + o.shard + "'");
   }
-  (void)obj;
   return s;
 }
 
@@ -174,8 +173,8 @@ void runMpi(const GenerateOptions& o, const MpiSession& mpi) {
       o.out + ".rank" + std::to_string(mpi.rank) + "of" + std::to_string(mpi.size) + ".partial";
   try {
     if (!o.shard.empty()) optionError("--shard", "cannot be combined with mpirun (ranks shard)");
+    auto s = makeSettings(o);
     const auto obj = loadObject(o);
-    auto s = makeSettings(o, *obj);
     s.shardIndex = mpi.rank;
     s.shardCount = mpi.size;
     if (!o.threadsGiven) s.threads = 1;
@@ -296,8 +295,8 @@ void runGenerate(const GenerateOptions& o) {
   }
 #endif
   if (o.object.empty()) optionError("--object", "is required");
+  const auto settings = makeSettings(o);  // option errors before the object is built
   const auto obj = loadObject(o);
-  const auto settings = makeSettings(o, *obj);
   const auto t0 = std::chrono::steady_clock::now();
   DataSetGenerator gen(obj, settings);
   const std::size_t total = gen.shardIds().size();
