@@ -54,8 +54,9 @@ void runTrain(const TrainArgs& a) {
             << " KiB, reloads in " << std::setprecision(1) << reloadMs << " ms)\n"
             << "strategy   " << gp::toString(m->strategy()) << ", M = " << m->neighbors()
             << ", kernel " << m->kernelOption() << "\n"
-            << "rows       " << m->size() << " used (" << data.size() - m->size()
-            << " zero-cost rows left out)\n";
+            << "rows       " << m->size() << " used of " << data.size() << " ("
+            << (data.costs.array() == 0.0).count() << " with zero cost"
+            << (a.keepZeros ? ", kept" : ", left out") << ")\n";
   if (m->strategy() != gp::Strategy::InverseDistance) {
     std::cout << "hyperparam";
     const auto names = m->kernel().paramNames();
@@ -63,8 +64,8 @@ void runTrain(const TrainArgs& a) {
       std::cout << " " << names[i].substr(4) << "=" << std::setprecision(4)
                 << std::exp(m->kernel().logParams()[i]);
     std::cout << " sigma_n=" << std::exp(m->logNoise()) << "\n"
-              << "log ML     " << std::fixed << std::setprecision(2) << m->trainResult().initialLml << " -> "
-              << m->trainResult().finalLml << " (" << m->trainResult().evaluations
+              << "log ML     " << std::fixed << std::setprecision(2) << m->trainResult().initialLml
+              << " -> " << m->trainResult().finalLml << " (" << m->trainResult().evaluations
               << " evaluations)\n";
   }
   std::cout << "time       " << std::setprecision(2) << fitS << " s\n";

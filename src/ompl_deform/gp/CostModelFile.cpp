@@ -17,14 +17,17 @@ const char* const kMagic = "ompl_deform_gp_model";
 constexpr int kVersion = 1;
 
 /* FNV-1a over 64-bit words (8x faster than bytewise on multi-megabyte payloads). */
-std::string payloadChecksum(const std::vector<double>& v) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (double d : v) {
+std::uint64_t payloadHash(const double* v, std::size_t n, std::uint64_t h) {
+  for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t w;
-    std::memcpy(&w, &d, 8);
+    std::memcpy(&w, v + i, 8);
     h ^= w;
     h *= 1099511628211ull;
   }
+  return h;
+}
+
+std::string hexHash(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
@@ -66,7 +69,8 @@ void CostModel::save(const std::string& path) const {
   h["has_cholesky"] = static_cast<bool>(full_);
   h["byte_order"] = "little";
   h["payload_doubles"] = payload.size();
-  h["payload_checksum"] = payloadChecksum(payload);
+  h["payload_checksum"] =
+      hexHash(payloadHash(payload.data(), payload.size(), 1469598103934665603ull));
   h["training"] = {{"initial_lml", train_.initialLml},
                    {"final_lml", train_.finalLml},
                    {"evaluations", train_.evaluations},
@@ -163,28 +167,42 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
   if (!expectedObject.empty() && m->object_ != expectedObject)
     fail(path,
          "model was trained on object '" + m->object_ + "', expected '" + expectedObject + "'");
-  std::vector<double> payload(count);
-  in.read(reinterpret_cast<char*>(payload.data()),
-          static_cast<std::streamsize>(count * sizeof(double)));
-  if (static_cast<std::size_t>(in.gcount()) != count * sizeof(double))
-    fail(path, "truncated: payload has " + std::to_string(in.gcount()) + " of " +
-                   std::to_string(count * sizeof(double)) + " bytes");
+  // Read the payload straight into its destinations (no staging copy: multi-megabyte
+  // buffers cost page faults), checksumming segment by segment.
+  const int n = m->size(), d = m->inputDim();
+  RowMatrix inputs(n, d);
+  Eigen::MatrixXd lower;
+  Eigen::VectorXd alpha;
+  if (hasFactor) {
+    lower.resize(n, n);
+    alpha.resize(n);
+  }
+  std::vector<std::pair<double*, std::size_t>> segs{{inputs.data(), inputs.size()},
+                                                    {m->y_.data(), m->y_.size()}};
+  if (hasFactor) {
+    segs.emplace_back(lower.data(), lower.size());
+    segs.emplace_back(alpha.data(), alpha.size());
+  }
+  std::uint64_t hash = 1469598103934665603ull;
+  std::size_t got = 0;
+  for (const auto& [ptr, len] : segs) {
+    in.read(reinterpret_cast<char*>(ptr), static_cast<std::streamsize>(len * sizeof(double)));
+    got += static_cast<std::size_t>(in.gcount());
+    if (static_cast<std::size_t>(in.gcount()) != len * sizeof(double))
+      fail(path, "truncated: payload has " + std::to_string(got) + " of " +
+                     std::to_string(count * sizeof(double)) + " bytes");
+    hash = payloadHash(ptr, len, hash);
+  }
   std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (tail != "\nend\n") fail(path, "truncated or corrupt: missing 'end' marker after payload");
-  if (payloadChecksum(payload) != sum) fail(path, "payload checksum mismatch (file corrupt)");
-  const int n = m->size(), d = m->inputDim();
-  std::size_t o = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < d; ++j) m->inputs_(i, j) = payload[o++];
-  for (int i = 0; i < n; ++i) m->y_[i] = payload[o++];
+  if (hexHash(hash) != sum) fail(path, "payload checksum mismatch (file corrupt)");
+  m->inputs_ = inputs;
   if (!m->inputs_.allFinite() || !m->y_.allFinite()) fail(path, "non-finite training data");
   m->build();
   if (m->strategy_ == Strategy::Full) {
     if (!hasFactor) fail(path, "GPF model without a stored Cholesky factor");
-    const Eigen::Map<const Eigen::MatrixXd> l(payload.data() + o, n, n);
-    const Eigen::Map<const Eigen::VectorXd> a(payload.data() + o + static_cast<size_t>(n) * n, n);
     m->full_ = std::make_unique<ExactGp>(*m->kernel_, m->logNoise_);
-    m->full_->restore(m->features_, m->mean_, l, a);
+    m->full_->restore(m->features_, m->mean_, std::move(lower), std::move(alpha));
   }
   return m;
 }

@@ -52,16 +52,16 @@ void ExactGp::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double mea
          0.5 * n * std::log(2.0 * M_PI);
 }
 
-void ExactGp::restore(const Eigen::MatrixXd& x, double mean, const Eigen::MatrixXd& lower,
-                      const Eigen::VectorXd& alpha) {
+void ExactGp::restore(const Eigen::MatrixXd& x, double mean, Eigen::MatrixXd lower,
+                      Eigen::VectorXd alpha) {
   prepared_ = kernel_->prepare(x);
   mean_ = mean;
   if (lower.rows() != x.rows() || lower.cols() != x.rows() || alpha.size() != x.rows() ||
       !(lower.diagonal().array() > 0).all())
     throw GpError("ExactGp::restore: stored Cholesky factor or alpha does not fit " +
                   std::to_string(x.rows()) + " training rows");
-  lower_ = lower;
-  alpha_ = alpha;
+  lower_ = std::move(lower);
+  alpha_ = std::move(alpha);
 }
 
 Prediction ExactGp::predict(const Eigen::VectorXd& x) const {

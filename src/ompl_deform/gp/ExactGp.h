@@ -42,8 +42,7 @@ class ExactGp {
   /** \brief Constant prior mean (training mean). */
   double mean() const { return mean_; }
   /** \brief Restore a fitted state (model files): prepared training rows, factor, alpha. */
-  void restore(const Eigen::MatrixXd& x, double mean, const Eigen::MatrixXd& lower,
-               const Eigen::VectorXd& alpha);
+  void restore(const Eigen::MatrixXd& x, double mean, Eigen::MatrixXd lower, Eigen::VectorXd alpha);
 
   /** \brief Log marginal likelihood of zero-mean targets \p y at feature rows \p x for
       \p kernel and noise; if \p grad is given, fills the gradient in
