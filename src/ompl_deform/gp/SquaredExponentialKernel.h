@@ -60,4 +60,7 @@ class SquaredExponentialKernel : public Kernel {
   double sf2_ = 1;
 };
 
+/** \brief Shared pointer to a grouped squared-exponential kernel. */
+using SquaredExponentialKernelPtr = std::shared_ptr<SquaredExponentialKernel>;
+
 }  // namespace ompl_deform::gp
