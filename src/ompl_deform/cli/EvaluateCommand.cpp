@@ -302,11 +302,12 @@ void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
   out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w + off + 110 << "' height='"
       << w + off + 40 << "' font-family='sans-serif' font-size='12'>\n"
       << "<text x='" << off << "' y='20'>Predicted deformation cost (GPD-" << a.svgKernel
-      << ", M = " << m << ") of '" << d.info.object << "', full length</text>\n";
+      << ", M = " << m << ") of '" << d.info.object
+      << "', full length, colour ~ sqrt(cost)</text>\n";
   for (int i = 0; i < g; ++i)
     for (int j = 0; j < g; ++j)
       out << "<rect x='" << off + i * px << "' y='" << 30 + (g - 1 - j) * px << "' width='" << px
-          << "' height='" << px << "' fill='" << colour(mean[i * g + j] / mx) << "'/>\n";
+          << "' height='" << px << "' fill='" << colour(std::sqrt(mean[i * g + j] / mx)) << "'/>\n";
   out << "<text x='" << off + w / 2 - 40 << "' y='" << w + 60 << "'>theta_s [0, 2 pi)</text>\n"
       << "<text x='15' y='" << 30 + w / 2 << "' transform='rotate(-90 15 " << 30 + w / 2
       << ")'>theta_e [0, 2 pi)</text>\n";
@@ -314,6 +315,7 @@ void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
     out << "<rect x='" << off + w + 20 << "' y='" << 30 + (20 - k) * w / 21
         << "' width='20' height='" << w / 21 + 1 << "' fill='" << colour(k / 20.0) << "'/>\n";
   out << "<text x='" << off + w + 45 << "' y='40'>" << mx << " J</text>\n"
+      << "<text x='" << off + w + 45 << "' y='" << 30 + w / 2 << "'>" << mx / 4 << " J</text>\n"
       << "<text x='" << off + w + 45 << "' y='" << 30 + w << "'>0 J</text>\n</svg>\n";
   std::cout << "wrote " << a.svg << "\n";
 }
