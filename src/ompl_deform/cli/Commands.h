@@ -5,8 +5,11 @@ namespace ompl_deform::cli {
 
 /** \brief Register `ompl-deform simulate` (FEM statics and dynamics from a scene file). */
 void addSimulateCommand(CLI::App& app);
-/** \brief Register `ompl-deform generate` (deformation-cost data sets, thesis 5.5). */ void addGenerateCommand(CLI::App& app);
-/** \brief Register `ompl-deform train` (GP cost model from a data set). */ void addTrainCommand(CLI::App& app);
-/** \brief Register `ompl-deform evaluate` (cross-validated GP scores). */ void addEvaluateCommand(CLI::App& app);
+/** \brief Register `ompl-deform generate` (deformation-cost data sets, thesis 5.5). */ void
+addGenerateCommand(CLI::App& app);
+/** \brief Register `ompl-deform train` (GP cost model from a data set). */ void addTrainCommand(
+    CLI::App& app);
+/** \brief Register `ompl-deform evaluate` (cross-validated GP scores). */ void addEvaluateCommand(
+    CLI::App& app);
 
 }  // namespace ompl_deform::cli

@@ -5,8 +5,9 @@
 #include "ompl_deform/cli/Commands.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"ompl-deform: motion planning through deformable objects (FEM, GP cost "
-               "functions, OMPL planners)"};
+  CLI::App app{
+      "ompl-deform: motion planning through deformable objects (FEM, GP cost "
+      "functions, OMPL planners)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "ompl-deform 0.1.0");
   ompl_deform::cli::addSimulateCommand(app);
