@@ -173,7 +173,10 @@ void DynamicSimulator::stepBackwardEuler() {
   }
   Eigen::VectorXd dv;
   if (settings_.laggedCholesky) {
-    if (refactor_ || !factor_) {
+    // Refresh when CG struggled last step or the constrained DOFs changed (contact): a
+    // factor with other identity rows is a poor preconditioner.
+    if (refactor_ || !factor_ || constrained != factorConstrained_) {
+      factorConstrained_ = constrained;
       const Eigen::SparseMatrix<double> A(A_);
       if (!factor_) {  // the pattern never changes: order and analyse once
         factor_ = std::make_unique<LaggedCholeskyPreconditioner::Factor>();
@@ -209,8 +212,9 @@ void DynamicSimulator::stepBackwardEuler() {
 }
 
 double DynamicSimulator::elasticEnergy(std::vector<double>* perElement) const {
+  // Warm-started from the last step's rotations, so a few iterations reach 1e-12 rad.
   RotationState rot = rot_;
-  model_->updateRotations(x_, rot, 50);
+  model_->updateRotations(x_, rot, 50, 1e-12);
   return model_->energy(x_, rot, perElement);
 }
 

@@ -33,7 +33,8 @@ struct DynamicSettings {
       change little per step and every step refines the previous one, so 2 suffice. */
   int rotationIterations = 2;
   /** \brief Backward Euler: precondition CG with a lagged sparse Cholesky factor of the step
-      matrix (refreshed when CG needs more than refactorIterations); false uses Jacobi. */
+      matrix (refreshed when CG needs more than refactorIterations or the set of constrained
+      DOFs changes); false uses Jacobi. */
   bool laggedCholesky = true;
   /** \brief CG iterations above which the lagged factor is refreshed for the next step. */
   int refactorIterations = 6;
@@ -103,6 +104,7 @@ class DynamicSimulator {
   Eigen::VectorXd dvGuess_;
   std::unique_ptr<LaggedCholeskyPreconditioner::Factor> factor_;
   bool refactor_ = true, factorOk_ = false;
+  std::vector<char> factorConstrained_;
   double time_ = 0;
   int lastIterations_ = 0;
   int factorisations_ = 0;
