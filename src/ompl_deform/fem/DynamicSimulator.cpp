@@ -212,9 +212,10 @@ void DynamicSimulator::stepBackwardEuler() {
 }
 
 double DynamicSimulator::elasticEnergy(std::vector<double>* perElement) const {
-  // Warm-started from the last step's rotations, so a few iterations reach 1e-12 rad.
+  // Warm-started from the last step's rotations. The energy is stationary in the rotation,
+  // so the few iterations of a step (error ~1e-4 rad) change it only at second order.
   RotationState rot = rot_;
-  model_->updateRotations(x_, rot, 50, 1e-12);
+  model_->updateRotations(x_, rot, settings_.rotationIterations, settings_.rotationTolerance);
   return model_->energy(x_, rot, perElement);
 }
 
