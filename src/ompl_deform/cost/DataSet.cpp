@@ -117,20 +117,25 @@ void DataSet::validate(const std::string& source) const {
 
 std::string DataSet::checksum() const { return fnv1a(rowsText(*this)); }
 
+nlohmann::json DataSetInfo::toJson() const {
+  nlohmann::json j;
+  j["object"] = object;
+  j["youngs_modulus"] = youngsModulus;
+  j["poisson_ratio"] = poissonRatio;
+  j["density"] = density;
+  j["radius"] = radius;
+  j["dim"] = dim;
+  j["seed"] = seed;
+  j["trajectories_drawn"] = trajectoriesDrawn;
+  j["trajectories_discarded"] = trajectoriesDiscarded;
+  j["simulation"] = simulation;
+  return j;
+}
+
 void DataSet::save(const std::string& path) const {
   validate(path);
   const std::string rows = rowsText(*this);
-  nlohmann::json h;
-  h["object"] = info.object;
-  h["youngs_modulus"] = info.youngsModulus;
-  h["poisson_ratio"] = info.poissonRatio;
-  h["density"] = info.density;
-  h["radius"] = info.radius;
-  h["dim"] = info.dim;
-  h["seed"] = info.seed;
-  h["trajectories_drawn"] = info.trajectoriesDrawn;
-  h["trajectories_discarded"] = info.trajectoriesDiscarded;
-  h["simulation"] = info.simulation;
+  nlohmann::json h = info.toJson();
   h["input_names"] = inputNames(info.dim);
   h["checksum"] = fnv1a(rows);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());

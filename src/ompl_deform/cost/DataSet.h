@@ -34,6 +34,8 @@ struct DataSetInfo {
   std::uint64_t trajectoriesDiscarded = 0;
   /** \brief Simulation settings (robot shape and size, step length, time step, ...). */
   nlohmann::json simulation = nlohmann::json::object();
+  /** \brief The fields above as the JSON object of the file header (snake_case keys). */
+  nlohmann::json toJson() const;
 };
 
 /** \brief Rows of (trajectory input x, deformation cost y) with their description.

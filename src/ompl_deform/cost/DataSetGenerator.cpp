@@ -32,22 +32,6 @@ bool parseShard(const std::string& s, int& i, int& n) {
   }
 }
 
-/** Header fields of \p info as JSON, for comparing shards field by field. */
-nlohmann::json infoJson(const DataSetInfo& info) {
-  nlohmann::json j;
-  j["object"] = info.object;
-  j["youngs_modulus"] = info.youngsModulus;
-  j["poisson_ratio"] = info.poissonRatio;
-  j["density"] = info.density;
-  j["radius"] = info.radius;
-  j["dim"] = info.dim;
-  j["seed"] = info.seed;
-  j["trajectories_drawn"] = info.trajectoriesDrawn;
-  j["trajectories_discarded"] = info.trajectoriesDiscarded;
-  j["simulation"] = info.simulation;
-  return j;
-}
-
 /** Name of the first field (a.b for nested objects) whose value differs in \p a and \p b. */
 std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b) {
   for (auto it = b.begin(); it != b.end(); ++it) {
@@ -165,7 +149,7 @@ DataSetInfo DataSetGenerator::info() const {
 }
 
 std::string DataSetGenerator::fingerprint() const {
-  nlohmann::json j = infoJson(info());
+  nlohmann::json j = info().toJson();
   j["count"] = settings_.count;
   j["tets"] = object_->mesh.numTets();
   j["nodes"] = object_->mesh.numNodes();
@@ -329,7 +313,7 @@ DataSet DataSetGenerator::merge(const std::vector<std::pair<std::string, DataSet
     if (byIndex[i])
       fail(file, "shard " + shardMarker(i, n) + " is also given as " + byIndex[i]->first);
     byIndex[i] = &entry;
-    nlohmann::json j = infoJson(ds.info);
+    nlohmann::json j = ds.info.toJson();
     j["simulation"].erase("shard");
     if (reference.is_null()) {
       reference = j;
