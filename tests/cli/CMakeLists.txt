@@ -43,3 +43,22 @@ endforeach()
 add_test(NAME cli_generate_help COMMAND $<TARGET_FILE:ompl-deform> generate --help)
 set_tests_properties(cli_generate_help PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "--shard.*--merge")
+# ompl-deform simulate: the cantilever demo against beam theory P L^3 / (3 E I) = 0.040 m (the
+# 40x4x4 linear-tet mesh is ~12 % stiff, so 0.035-0.041 m), and scene errors naming the field.
+add_test(NAME cli_simulate_cantilever
+  COMMAND $<TARGET_FILE:ompl-deform> simulate ${PROJECT_SOURCE_DIR}/demos/fem/cantilever_static.yaml
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cantilever.vtu)
+set_tests_properties(cli_simulate_cantilever PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "max displacement: 0\\.0(3[5-9]|40|41)")
+foreach(case "bad_key|bad_key.yaml:4: unknown key 'material.young'"
+             "bad_poisson|poisson_ratio = 0.5 is invalid"
+             "unconstrained|problem is unconstrained")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  add_test(NAME cli_simulate_error_${name}
+    COMMAND $<TARGET_FILE:ompl-deform> simulate ${PROJECT_SOURCE_DIR}/tests/data/cli/${name}.yaml
+      --out ${CMAKE_CURRENT_BINARY_DIR}/${name}.vtu)
+  set_tests_properties(cli_simulate_error_${name} PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "${regex}")
+endforeach()
