@@ -1,4 +1,5 @@
 // `ompl-deform simulate`: static or dynamic FEM of one object described by a YAML scene.
+#include <unistd.h>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -252,6 +253,7 @@ void runSimulate(const std::string& sceneFile, const std::string& out) {
         sim.setExternalForce(i, s.loads.segment<3>(3 * i));
     const int steps = static_cast<int>(std::ceil(s.duration / s.dyn.timeStep));
     const int every = s.frames > 0 ? std::max(1, steps / s.frames) : 0;
+    const bool tty = isatty(STDOUT_FILENO) != 0;  // rewrite one line only on a terminal
     for (int k = 1; k <= steps; ++k) {
       sim.step();
       if (every && k % every == 0) {
@@ -260,11 +262,11 @@ void runSimulate(const std::string& sceneFile, const std::string& out) {
         writeVtk(framePath(out, k / every), *s.mesh, sim.displacement(), e);
       }
       if (k % std::max(1, steps / 10) == 0 || k == steps)
-        std::cout << "\r  step " << k << "/" << steps << "  t = " << sim.time() << " s  elastic "
-                  << sim.elasticEnergy() << " J  kinetic " << sim.kineticEnergy() << " J"
-                  << std::flush;
+        std::cout << (tty ? "\r" : "") << "  step " << k << "/" << steps << "  t = " << sim.time()
+                  << " s  elastic " << sim.elasticEnergy() << " J  kinetic " << sim.kineticEnergy()
+                  << " J" << std::flush;
     }
-    std::cout << "\n";
+    if (tty) std::cout << "\n";
     u = sim.displacement();
     total = sim.elasticEnergy(&energy);
   }
