@@ -264,7 +264,7 @@ void runSimulate(const std::string& sceneFile, const std::string& out) {
       if (k % std::max(1, steps / 10) == 0 || k == steps)
         std::cout << (tty ? "\r" : "") << "  step " << k << "/" << steps << "  t = " << sim.time()
                   << " s  elastic " << sim.elasticEnergy() << " J  kinetic " << sim.kineticEnergy()
-                  << " J" << std::flush;
+                  << " J" << (tty ? "" : "\n") << std::flush;
     }
     if (tty) std::cout << "\n";
     u = sim.displacement();
