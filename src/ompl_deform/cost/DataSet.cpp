@@ -1,6 +1,6 @@
 #include "ompl_deform/cost/DataSet.h"
 
-#include <unistd.h>
+#include "ompl_deform/cost/AtomicFile.h"
 
 #include <cerrno>
 #include <cmath>
@@ -138,24 +138,12 @@ void DataSet::save(const std::string& path) const {
   nlohmann::json h = info.toJson();
   h["input_names"] = inputNames(info.dim);
   h["checksum"] = fnv1a(rows);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
+  writeFileAtomically(path, [&](std::ostream& out) {
     out << kMagic << " " << kFormatVersion << "\n"
         << h.dump() << "\n"
         << "rows " << size() << "\n"
         << rows << "end\n";
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(tmp + ": write failed (disk full?)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename " + tmp + " into place");
-  }
+  });
 }
 
 DataSet DataSet::load(const std::string& path) {

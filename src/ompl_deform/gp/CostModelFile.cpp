@@ -1,12 +1,12 @@
 // Model file I/O of CostModel; layout in docs/gp-model-format.md. A JSON header keeps the file
 // self-describing, a raw little-endian payload keeps loading to a memcpy.
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "ompl_deform/cost/AtomicFile.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/GpError.h"
 
@@ -75,23 +75,15 @@ void CostModel::save(const std::string& path) const {
                    {"final_lml", train_.finalLml},
                    {"evaluations", train_.evaluations},
                    {"seconds", train_.seconds}};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(tmp, "cannot open for writing");
-    out << kMagic << " " << kVersion << "\n" << h.dump() << "\n";
-    out.write(reinterpret_cast<const char*>(payload.data()),
-              static_cast<std::streamsize>(payload.size() * sizeof(double)));
-    out << "\nend\n";
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      fail(tmp, "write failed (disk full?)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    fail(path, "cannot rename " + tmp + " into place");
+  try {
+    cost::writeFileAtomically(path, [&](std::ostream& out) {
+      out << kMagic << " " << kVersion << "\n" << h.dump() << "\n";
+      out.write(reinterpret_cast<const char*>(payload.data()),
+                static_cast<std::streamsize>(payload.size() * sizeof(double)));
+      out << "\nend\n";
+    });
+  } catch (const std::runtime_error& e) {
+    throw GpError(e.what());  // same message, the module's error type
   }
 }
 
