@@ -30,7 +30,7 @@ find_package(Threads REQUIRED)
 # Libraries, lowest first; each module's CMakeLists defines ompl_deform_<module>.
 add_subdirectory(src/ompl_deform/fem)
 if(NOT OMPL_DEFORM_FEM_ONLY)
-  foreach(module cost gp cli)
+  foreach(module cost gp planning cli)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ompl_deform/${module}/CMakeLists.txt)
       add_subdirectory(src/ompl_deform/${module})
     endif()

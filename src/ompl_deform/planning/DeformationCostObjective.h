@@ -1,0 +1,75 @@
+#pragma once
+#include <ompl/base/OptimizationObjective.h>
+#include <memory>
+#include <vector>
+
+#include "ompl_deform/planning/DeformationCostFunction.h"
+#include "ompl_deform/planning/StateGeometry.h"
+
+namespace ompl_deform::planning {
+
+/** \brief OMPL optimisation objective of thesis Eq. 6.1:
+    motionCost(s1, s2) = alpha * C_def(s1, s2) + (1 - alpha) * C_travel(s1, s2),
+    C_travel the state-space distance, C_def the sum over objects of their segment cost
+    (Eq. 6.2) plus riskFactor times its standard deviation (risk-averse plans; 0 = mean only).
+    Objects whose bounding sphere the segment misses are skipped by a line-sphere test.
+
+    motionCostHeuristic and costToGo are (1 - alpha) * distance, admissible since C_def >= 0.
+    Works with any OMPL planner (PRMstar, RRTstar, BITstar, ...) and with DeformationPRMstar,
+    which uses travelCost/deformationCost directly to cache them per edge. All const methods
+    are thread safe. */
+class DeformationCostObjective : public ompl::base::OptimizationObjective {
+ public:
+  /** \brief Objective over \p si with the deformable objects \p objects, weight \p alpha in
+      [0, 1] (throws std::invalid_argument outside) and robot reference point from \p geometry
+      (nullptr: built from si's state space, plane height 0). */
+  DeformationCostObjective(const ompl::base::SpaceInformationPtr& si,
+                           std::vector<DeformationCostFunctionPtr> objects, double alpha = 0.5,
+                           StateGeometryPtr geometry = nullptr);
+
+  /** \brief Eq. 6.1 for the straight motion s1 -> s2. */
+  ompl::base::Cost motionCost(const ompl::base::State* s1,
+                              const ompl::base::State* s2) const override;
+  /** \brief Zero cost: the objective is a cost of motions only. */
+  ompl::base::Cost stateCost(const ompl::base::State* s) const override;
+  /** \brief (1 - alpha) * distance(s1, s2): a lower bound of motionCost. */
+  ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1,
+                                       const ompl::base::State* s2) const override;
+
+  /** \brief C_travel: distance(s1, s2) in the state space. */
+  double travelCost(const ompl::base::State* s1, const ompl::base::State* s2) const;
+  /** \brief C_def: sum over objects of mean + riskFactor * stddev of the segment cost. */
+  double deformationCost(const ompl::base::State* s1, const ompl::base::State* s2) const;
+  /** \brief Per-object mean and variance of the segment s1 -> s2, summed (variances add). */
+  gp::Prediction deformationPrediction(const ompl::base::State* s1,
+                                       const ompl::base::State* s2) const;
+  /** \brief Combine precomputed parts: alpha * deformation + (1 - alpha) * travel. */
+  double combine(double deformation, double travel) const {
+    return alpha_ * deformation + (1 - alpha_) * travel;
+  }
+  /** \brief True if the segment s1 -> s2 may touch object \p index (bounding-sphere test). */
+  bool affects(std::size_t index, const ompl::base::State* s1, const ompl::base::State* s2) const;
+
+  /** \brief Weight of the deformation cost. */
+  double alpha() const { return alpha_; }
+  /** \brief Set alpha in [0, 1] (not thread safe: call while no planner runs). */
+  void setAlpha(double alpha);
+  /** \brief k of mean + k * stddev. */
+  double riskFactor() const { return riskFactor_; }
+  /** \brief Set k >= 0 (not thread safe). */
+  void setRiskFactor(double k);
+  /** \brief The objects. */
+  const std::vector<DeformationCostFunctionPtr>& objects() const { return objects_; }
+  /** \brief Robot reference point of states. */
+  const StateGeometry& geometry() const { return *geometry_; }
+
+ private:
+  std::vector<DeformationCostFunctionPtr> objects_;
+  double alpha_ = 0.5, riskFactor_ = 0;
+  StateGeometryPtr geometry_;
+};
+
+/** \brief Shared pointer to a deformation cost objective. */
+using DeformationCostObjectivePtr = std::shared_ptr<DeformationCostObjective>;
+
+}  // namespace ompl_deform::planning

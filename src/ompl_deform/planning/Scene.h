@@ -1,0 +1,114 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_deform::planning {
+
+/** \brief Robot models of a scene; each maps to one OMPL state space. */
+enum class RobotKind {
+  Point,     ///< point robot: R^2 (dimension 2) or R^3 (dimension 3), radius 0
+  Sphere,    ///< sphere of a radius: R^2 or R^3 (a disc in the plane for dimension 2)
+  Disc,      ///< disc (vertical cylinder) robot in SE(2); dimension 2 only
+  RigidBody  ///< box-shaped rigid body in SE(3); dimension 3 only
+};
+
+/** \brief The robot of a scene. */
+struct RobotSpec {
+  /** \brief Model, and so the state space. */
+  RobotKind kind = RobotKind::Point;
+  /** \brief Radius in m (Sphere, Disc); 0 for Point. */
+  double radius = 0;
+  /** \brief Full side lengths of the box in m (RigidBody). */
+  Eigen::Vector3d boxSize = Eigen::Vector3d::Zero();
+  /** \brief Height in m of the cylinder used for collision checks of Disc and of Sphere and
+      Point robots in dimension 2 (centred at Scene::planeHeight). */
+  double height = 0.1;
+};
+
+/** \brief Shapes of rigid obstacles. */
+enum class ShapeKind { Box, Sphere, Cylinder, Mesh };
+
+/** \brief A rigid obstacle. In dimension 2 the shapes are still 3D: boxes and cylinders
+    given with 2D data are extruded over Scene::extrusionHeight around the plane. */
+struct RigidObstacle {
+  /** \brief Name for messages (the YAML key `name`, else "obstacle <index>"). */
+  std::string name;
+  /** \brief Shape. */
+  ShapeKind kind = ShapeKind::Box;
+  /** \brief World pose of the shape's centre (cylinders: axis along the local z). */
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  /** \brief Full side lengths of a box in m. */
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  /** \brief Radius of a sphere or cylinder in m. */
+  double radius = 0;
+  /** \brief Full height of a cylinder in m. */
+  double height = 0;
+  /** \brief Mesh vertices in the shape's frame (Mesh; scale applied). */
+  std::vector<Eigen::Vector3d> vertices;
+  /** \brief Mesh triangles as vertex indices (Mesh). */
+  std::vector<Eigen::Vector3i> triangles;
+};
+
+/** \brief A placed deformable object: a trained cost model and a pose. The same model file may
+    be placed many times. */
+struct DeformableInstance {
+  /** \brief Unique name in the scene. */
+  std::string name;
+  /** \brief GP model file (gp::CostModel), absolute or resolved against the scene file's
+      folder; empty when the instance is only simulated. */
+  std::string modelFile;
+  /** \brief Object for simulation and for the rigid view: a cost::ObjectLibrary name or a
+      mesh file (resolved like modelFile). */
+  std::string object;
+  /** \brief Pose of the object frame (the frame of the model's bounding sphere / circle) in
+      the world. Dimension 2: translation (x, y, planeHeight) and a yaw about z. */
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/** \brief A planning problem with deformable objects, read from a YAML scene file (format:
+    docs/scene-format.md). A plain value type. */
+struct Scene {
+  /** \brief File the scene was read from ("" if built in code); relative paths in it are
+      resolved against its folder. */
+  std::string source;
+  /** \brief 2 (planar robot) or 3. */
+  int dimension = 2;
+  /** \brief Lower corner of the workspace bounds (dimension 2: z ignored). */
+  Eigen::Vector3d boundsMin = Eigen::Vector3d::Zero();
+  /** \brief Upper corner of the workspace bounds. */
+  Eigen::Vector3d boundsMax = Eigen::Vector3d::Ones();
+  /** \brief Height z of the plane a planar robot moves in. */
+  double planeHeight = 0;
+  /** \brief Height over which 2D obstacle shapes are extruded, centred at planeHeight. */
+  double extrusionHeight = 2.0;
+  /** \brief The robot. */
+  RobotSpec robot;
+  /** \brief Rigid obstacles. */
+  std::vector<RigidObstacle> obstacles;
+  /** \brief Deformable objects. */
+  std::vector<DeformableInstance> deformables;
+  /** \brief Start state: x y [theta] (R^2 / SE(2)) or x y z [qx qy qz qw] (R^3 / SE(3)). */
+  std::vector<double> start;
+  /** \brief Goal state, same layout as start. */
+  std::vector<double> goal;
+  /** \brief Goal tolerance of OMPL's GoalState (m). */
+  double goalTolerance = 1e-6;
+
+  /** \brief Read \p path; errors (PlanningError) name the file, line and key. Unknown keys and
+      bad values are errors. */
+  static Scene load(const std::string& path);
+  /** \brief Parse YAML \p text; \p sourceName names it in errors and its folder resolves
+      relative paths. */
+  static Scene parse(const std::string& text, const std::string& sourceName);
+  /** \brief Absolute path of \p file relative to the scene's folder. */
+  std::string resolve(const std::string& file) const;
+  /** \brief The scene in which every deformable is a rigid mesh obstacle (the "rigid view"
+      baseline): its rest surface mesh, posed. */
+  Scene rigidView() const;
+  /** \brief The scene without deformables (the "ignore deformables" baseline). */
+  Scene withoutDeformables() const;
+};
+
+}  // namespace ompl_deform::planning
