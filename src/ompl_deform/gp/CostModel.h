@@ -89,6 +89,8 @@ class CostModel {
   int dim() const { return dim_; }
   /** \brief Raw input dimension (3 or 5). */
   int inputDim() const { return dim_ == 2 ? 3 : 5; }
+  /** \brief Radius in m of the bounding circle (dim 2) or sphere (dim 3) of the data set. */
+  double radius() const { return radius_; }
   /** \brief Training rows held by the model. */
   int size() const { return static_cast<int>(y_.size()); }
   /** \brief Mean and variance of the training costs (the trivial model of Eq. 5.20). */
