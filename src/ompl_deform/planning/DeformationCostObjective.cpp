@@ -1,0 +1,96 @@
+#include "ompl_deform/planning/DeformationCostObjective.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <cmath>
+#include <stdexcept>
+
+namespace ob = ompl::base;
+
+namespace ompl_deform::planning {
+
+namespace {
+void checkAlpha(double alpha) {
+  if (!(alpha >= 0 && alpha <= 1))
+    throw std::invalid_argument("DeformationCostObjective: alpha must be in [0, 1], got " +
+                                std::to_string(alpha));
+}
+}  // namespace
+
+DeformationCostObjective::DeformationCostObjective(const ob::SpaceInformationPtr& si,
+                                                   std::vector<DeformationCostFunctionPtr> objects,
+                                                   double alpha, StateGeometryPtr geometry)
+    : ob::OptimizationObjective(si),
+      objects_(std::move(objects)),
+      alpha_(alpha),
+      geometry_(std::move(geometry)) {
+  checkAlpha(alpha);
+  for (const auto& o : objects_)
+    if (!o) throw std::invalid_argument("DeformationCostObjective: null cost function");
+  if (!geometry_) geometry_ = std::make_shared<StateGeometry>(si->getStateSpace().get());
+  description_ = "Deformation cost (alpha * C_def + (1 - alpha) * C_travel)";
+  setCostToGoHeuristic([this](const ob::State* s, const ob::Goal* goal) {
+    return ob::Cost((1 - alpha_) * ob::goalRegionCostToGo(s, goal).value());
+  });
+}
+
+ob::Cost DeformationCostObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  const double travel = travelCost(s1, s2);
+  if (alpha_ == 0) return ob::Cost(travel);
+  return ob::Cost(combine(deformationCost(s1, s2), travel));
+}
+
+ob::Cost DeformationCostObjective::stateCost(const ob::State*) const { return identityCost(); }
+
+ob::Cost DeformationCostObjective::motionCostHeuristic(const ob::State* s1,
+                                                       const ob::State* s2) const {
+  return ob::Cost((1 - alpha_) * travelCost(s1, s2));
+}
+
+double DeformationCostObjective::travelCost(const ob::State* s1, const ob::State* s2) const {
+  return si_->distance(s1, s2);
+}
+
+gp::Prediction DeformationCostObjective::deformationPrediction(const ob::State* s1,
+                                                               const ob::State* s2) const {
+  gp::Prediction sum;
+  if (objects_.empty()) return sum;
+  const Eigen::Vector3d a = geometry_->position(s1), b = geometry_->position(s2);
+  for (const auto& o : objects_) {
+    if (!o->mayAffect(a, b)) continue;
+    const gp::Prediction p = o->segmentCost(a, b);
+    sum.mean += p.mean;
+    sum.variance += p.variance;
+  }
+  return sum;
+}
+
+double DeformationCostObjective::deformationCost(const ob::State* s1, const ob::State* s2) const {
+  if (objects_.empty()) return 0;
+  const Eigen::Vector3d a = geometry_->position(s1), b = geometry_->position(s2);
+  double sum = 0;
+  for (const auto& o : objects_) {
+    if (!o->mayAffect(a, b)) continue;
+    const gp::Prediction p = o->segmentCost(a, b);
+    sum += p.mean + (riskFactor_ > 0 ? riskFactor_ * std::sqrt(p.variance) : 0.0);
+  }
+  return sum;
+}
+
+bool DeformationCostObjective::affects(std::size_t index, const ob::State* s1,
+                                       const ob::State* s2) const {
+  return objects_.at(index)->mayAffect(geometry_->position(s1), geometry_->position(s2));
+}
+
+void DeformationCostObjective::setAlpha(double alpha) {
+  checkAlpha(alpha);
+  alpha_ = alpha;
+}
+
+void DeformationCostObjective::setRiskFactor(double k) {
+  if (!(k >= 0))
+    throw std::invalid_argument("DeformationCostObjective: risk factor must be >= 0, got " +
+                                std::to_string(k));
+  riskFactor_ = k;
+}
+
+}  // namespace ompl_deform::planning
