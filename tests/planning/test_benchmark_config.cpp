@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "ompl_deform/planning/BenchmarkConfig.h"
+#include "ompl_deform/planning/PlanningError.h"
+
+using ompl_deform::planning::BenchmarkConfig;
+using ompl_deform::planning::PlanningError;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string writeConfig(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "ompl_deform_bench_cfg";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+// The message of the PlanningError thrown by loading \p text, or "" if none is thrown.
+std::string loadError(const std::string& text) {
+  try {
+    BenchmarkConfig::load(writeConfig("bad.cfg", text));
+  } catch (const PlanningError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kGood = R"(# comment
+[problem]
+name = corridor
+scene = scenes/corridor.yaml
+views = aware, ignore,rigid
+alpha = 0.2
+collision = fcl
+[benchmark]
+time_limit = 2.5
+mem_limit = 1000
+run_count = 7
+[planner]
+deformation_prmstar =
+deformation_prmstar.alpha = 0.8
+prmstar =
+prmstar.max_nearest_neighbors = 10
+rrtstar =
+)";
+
+}  // namespace
+
+TEST(BenchmarkConfig, ReadsOmplAppStyleConfig) {
+  const std::string path = writeConfig("good.cfg", kGood);
+  const BenchmarkConfig c = BenchmarkConfig::load(path);
+  EXPECT_EQ(c.name, "corridor");
+  EXPECT_EQ(c.scene, (fs::path(path).parent_path() / "scenes/corridor.yaml").string());
+  ASSERT_EQ(c.views.size(), 3u);
+  EXPECT_EQ(c.views[2], "rigid");
+  EXPECT_DOUBLE_EQ(c.alpha, 0.2);
+  EXPECT_EQ(c.collision, "fcl");
+  EXPECT_DOUBLE_EQ(c.timeLimit, 2.5);
+  EXPECT_DOUBLE_EQ(c.memLimit, 1000);
+  EXPECT_EQ(c.runCount, 7u);
+  EXPECT_EQ(c.output, "good");
+  ASSERT_EQ(c.planners.size(), 3u);
+  EXPECT_EQ(c.planners[0].name, "deformation_prmstar");
+  EXPECT_EQ(c.planners[0].params.at("alpha"), "0.8");
+  EXPECT_EQ(c.planners[1].params.at("max_nearest_neighbors"), "10");
+  EXPECT_TRUE(c.planners[2].params.empty());
+}
+
+TEST(BenchmarkConfig, ErrorsNameTheKey) {
+  const std::string head = "[problem]\nscene = s.yaml\n[planner]\nprmstar =\n";
+  EXPECT_EQ(loadError(head), "");
+  EXPECT_NE(loadError(head + "[benchmark]\nrun_count = 2.5\n").find("run_count"),
+            std::string::npos);
+  EXPECT_NE(loadError(head + "[benchmark]\ntime_limit = abc\n").find("time_limit"),
+            std::string::npos);
+  EXPECT_NE(loadError(head + "[benchmark]\ntimelimit = 3\n").find("timelimit"), std::string::npos);
+  EXPECT_NE(loadError(head + "[extra]\nx = 1\n").find("[extra]"), std::string::npos);
+  EXPECT_NE(
+      loadError("[problem]\nscene = s.yaml\nalpha = 1.5\n[planner]\nprmstar =\n").find("alpha"),
+      std::string::npos);
+  EXPECT_NE(loadError("[problem]\nscene = s.yaml\nviews = aware, fly\n[planner]\nprmstar =\n")
+                .find("fly"),
+            std::string::npos);
+  EXPECT_NE(loadError("[problem]\nscene = s.yaml\n[planner]\nrrt.range = 1\n").find("rrt.range"),
+            std::string::npos);
+  EXPECT_NE(loadError("[problem]\nname = x\n[planner]\nprmstar =\n").find("scene"),
+            std::string::npos);
+  EXPECT_NE(loadError("[problem]\nscene = s.yaml\n").find("no planner"), std::string::npos);
+  // A malformed line is reported with its line number by the INI parser.
+  EXPECT_NE(loadError("[problem]\nscene = s.yaml\nthis is not ini\n").find("bad.cfg:3"),
+            std::string::npos);
+  // A duplicated key is an error, not a silent override.
+  EXPECT_NE(loadError(head + "prmstar =\n"), "");
+}
