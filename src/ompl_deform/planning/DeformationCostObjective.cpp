@@ -26,6 +26,7 @@ DeformationCostObjective::DeformationCostObjective(const ob::SpaceInformationPtr
   checkAlpha(alpha);
   for (const auto& o : objects_)
     if (!o) throw std::invalid_argument("DeformationCostObjective: null cost function");
+  weights_.assign(objects_.size(), 1.0);
   if (!geometry_) geometry_ = std::make_shared<StateGeometry>(si->getStateSpace().get());
   description_ = "Deformation cost (alpha * C_def + (1 - alpha) * C_travel)";
   setCostToGoHeuristic([this](const ob::State* s, const ob::Goal* goal) {
@@ -55,11 +56,11 @@ gp::Prediction DeformationCostObjective::deformationPrediction(const ob::State* 
   gp::Prediction sum;
   if (objects_.empty()) return sum;
   const Eigen::Vector3d a = geometry_->position(s1), b = geometry_->position(s2);
-  for (const auto& o : objects_) {
-    if (!o->mayAffect(a, b)) continue;
-    const gp::Prediction p = o->segmentCost(a, b);
-    sum.mean += p.mean;
-    sum.variance += p.variance;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (weights_[i] == 0 || !objects_[i]->mayAffect(a, b)) continue;
+    const gp::Prediction p = objects_[i]->segmentCost(a, b);
+    sum.mean += weights_[i] * p.mean;
+    sum.variance += weights_[i] * weights_[i] * p.variance;
   }
   return sum;
 }
@@ -68,10 +69,10 @@ double DeformationCostObjective::deformationCost(const ob::State* s1, const ob::
   if (objects_.empty()) return 0;
   const Eigen::Vector3d a = geometry_->position(s1), b = geometry_->position(s2);
   double sum = 0;
-  for (const auto& o : objects_) {
-    if (!o->mayAffect(a, b)) continue;
-    const gp::Prediction p = o->segmentCost(a, b);
-    sum += p.mean + (riskFactor_ > 0 ? riskFactor_ * std::sqrt(p.variance) : 0.0);
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (weights_[i] == 0 || !objects_[i]->mayAffect(a, b)) continue;
+    const gp::Prediction p = objects_[i]->segmentCost(a, b);
+    sum += weights_[i] * (p.mean + (riskFactor_ > 0 ? riskFactor_ * std::sqrt(p.variance) : 0.0));
   }
   return sum;
 }
@@ -84,6 +85,13 @@ bool DeformationCostObjective::affects(std::size_t index, const ob::State* s1,
 void DeformationCostObjective::setAlpha(double alpha) {
   checkAlpha(alpha);
   alpha_ = alpha;
+}
+
+void DeformationCostObjective::setObjectWeight(std::size_t index, double weight) {
+  if (!(weight >= 0) || !std::isfinite(weight))
+    throw std::invalid_argument("DeformationCostObjective: weight of object " +
+                                std::to_string(index) + " must be finite and >= 0");
+  weights_.at(index) = weight;
 }
 
 void DeformationCostObjective::setRiskFactor(double k) {

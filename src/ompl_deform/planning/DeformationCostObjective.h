@@ -11,7 +11,8 @@ namespace ompl_deform::planning {
 /** \brief OMPL optimisation objective of thesis Eq. 6.1:
     motionCost(s1, s2) = alpha * C_def(s1, s2) + (1 - alpha) * C_travel(s1, s2),
     C_travel the state-space distance, C_def the sum over objects of their segment cost
-    (Eq. 6.2) plus riskFactor times its standard deviation (risk-averse plans; 0 = mean only).
+    (Eq. 6.2) plus riskFactor times its standard deviation (risk-averse plans; 0 = mean only),
+    each times its object weight (1 J = 1 unit of cost by default).
     Objects whose bounding sphere the segment misses are skipped by a line-sphere test.
 
     motionCostHeuristic and costToGo are (1 - alpha) * distance, admissible since C_def >= 0.
@@ -40,7 +41,8 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   double travelCost(const ompl::base::State* s1, const ompl::base::State* s2) const;
   /** \brief C_def: sum over objects of mean + riskFactor * stddev of the segment cost. */
   double deformationCost(const ompl::base::State* s1, const ompl::base::State* s2) const;
-  /** \brief Per-object mean and variance of the segment s1 -> s2, summed (variances add). */
+  /** \brief Weighted per-object mean and variance of the segment s1 -> s2, summed (variances
+      add). */
   gp::Prediction deformationPrediction(const ompl::base::State* s1,
                                        const ompl::base::State* s2) const;
   /** \brief Combine precomputed parts: alpha * deformation + (1 - alpha) * travel. */
@@ -58,6 +60,11 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   double riskFactor() const { return riskFactor_; }
   /** \brief Set k >= 0 (not thread safe). */
   void setRiskFactor(double k);
+  /** \brief Price of object \p index's deformation per J (default 1): its segment cost
+      counts weight * (mean + k stddev). Lets a scene make a duck dearer than a curtain. */
+  double objectWeight(std::size_t index) const { return weights_.at(index); }
+  /** \brief Set the price of object \p index, >= 0 (not thread safe). */
+  void setObjectWeight(std::size_t index, double weight);
   /** \brief The objects. */
   const std::vector<DeformationCostFunctionPtr>& objects() const { return objects_; }
   /** \brief Robot reference point of states. */
@@ -65,6 +72,7 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
 
  private:
   std::vector<DeformationCostFunctionPtr> objects_;
+  std::vector<double> weights_;
   double alpha_ = 0.5, riskFactor_ = 0;
   StateGeometryPtr geometry_;
 };
