@@ -1,7 +1,10 @@
 // Robot-object contact simulation: zero cost on a miss, monotonic in depth and stiffness,
-// symmetric, convergent in the step length; spatial hash and push-out against brute force.
+// symmetric, convergent in the step length; spatial hash and push-out against brute force;
+// polyline paths: a two-point path is simulate() exactly, corners carry the object's state.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "ompl_deform/cost/ContactSimulator.h"
@@ -95,6 +98,87 @@ TEST(Contact, CurtainIsPushedByACylinderRobotAndRelaxes) {
     EXPECT_GE(r.cumulativeCost[k], r.cumulativeCost[k - 1]);
   EXPECT_DOUBLE_EQ(r.costAt(1.2), r.cost);
   EXPECT_EQ(r.costAt(0.1), 0.0);
+}
+
+// Curtain pushed by the 2D data sets' default robot (cylinder of 0.15 m over its height).
+ContactSimulator curtainSim(const ContactSettings& s = {}) {
+  auto curtain = std::make_shared<DeformableObject>(ObjectLibrary::make("curtain"));
+  const auto [lo, hi] = curtain->mesh.bounds();
+  return ContactSimulator(curtain, RobotShape::cylinder(0.15, lo.z() - 0.15, hi.z() + 0.15), s);
+}
+
+void expectSameResult(const TrajectoryResult& a, const TrajectoryResult& b) {
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.arcLength, b.arcLength);
+  EXPECT_EQ(a.cumulativeCost, b.cumulativeCost);
+  EXPECT_EQ(a.contactSteps, b.contactSteps);
+  EXPECT_EQ(a.peakEnergy, b.peakEnergy);
+  EXPECT_EQ(a.simulatedSteps, b.simulatedSteps);
+}
+
+TEST(ContactPath, TwoPointPathIsSimulateBitwise) {
+  const ContactSimulator curtain = curtainSim();
+  const Eigen::Vector3d a(0.1, -0.6, 0), b(-0.05, 0.6, 0);
+  const auto straight = curtain.simulate(a, b);
+  ASSERT_GT(straight.cost, 0);
+  expectSameResult(curtain.simulatePath({a, b}), straight);
+  ContactSimulator cube(std::make_shared<DeformableObject>(ObjectLibrary::make("foam_cube")),
+                        RobotShape::sphere(0.04));
+  const double z = top(cube.object()) + 0.04 - 0.03;
+  const Eigen::Vector3d c(0.02, -0.3, z), d(-0.01, 0.3, z);
+  expectSameResult(cube.simulatePath({c, d}), cube.simulate(c, d));
+  // A miss is all zeros either way.
+  expectSameResult(curtain.simulatePath({{2, -1, 0}, {2, 1, 0}}),
+                   curtain.simulate({2, -1, 0}, {2, 1, 0}));
+  EXPECT_THROW(curtain.simulatePath({a}), std::invalid_argument);
+  EXPECT_THROW(curtain.simulatePath({a, Eigen::Vector3d(NAN, 0, 0)}), std::invalid_argument);
+}
+
+// Push 0.25 m into the curtain, turn, drag sideways out of it.
+const std::vector<Eigen::Vector3d> kCornerPath = {{0, -0.5, 0}, {0, 0.1, 0}, {0.8, 0.1, 0}};
+
+TEST(ContactPath, CornerCarriesTheStateAndRestartingDiffers) {
+  const ContactSimulator sim = curtainSim();
+  const auto path = sim.simulatePath(kCornerPath);
+  const double restarted = sim.simulate(kCornerPath[0], kCornerPath[1]).cost +
+                           sim.simulate(kCornerPath[1], kCornerPath[2]).cost;
+  ASSERT_GT(path.cost, 0);
+  std::printf("corner path %.6g J, restarted at the corner %.6g J\n", path.cost, restarted);
+  // Restarting puts the rest curtain inside the robot at the corner: a different motion.
+  EXPECT_GT(std::abs(path.cost - restarted), 0.05 * path.cost);
+  // The first leg's steps are the straight simulation's as long as the corner is not
+  // reached (same step grid when the legs are whole multiples of the step).
+  const auto first = sim.simulate(kCornerPath[0], kCornerPath[1]);
+  for (size_t k = 0; k + 1 < first.cumulativeCost.size(); ++k)
+    EXPECT_NEAR(path.cumulativeCost[k], first.cumulativeCost[k],
+                1e-9 * (1 + first.cumulativeCost[k]))
+        << "step " << k;
+  for (size_t k = 1; k < path.cumulativeCost.size(); ++k)
+    EXPECT_GE(path.cumulativeCost[k], path.cumulativeCost[k - 1]);
+  EXPECT_NEAR(path.arcLength.back(), 1.4, 1e-12);
+}
+
+TEST(ContactPath, CornerPathCostConvergesWhenTheStepHalves) {
+  std::vector<double> costs;
+  for (double step : {0.02, 0.01, 0.005}) {
+    ContactSettings s;
+    s.stepLength = step;
+    costs.push_back(curtainSim(s).simulatePath(kCornerPath).cost);
+    std::printf("step %.4f m: corner path cost %.6g J\n", step, costs.back());
+  }
+  const double d1 = std::abs(costs[1] - costs[0]), d2 = std::abs(costs[2] - costs[1]);
+  // Documented bound of ContactSettings::stepLength for straight motions, met by paths too.
+  EXPECT_LT(d2, 0.03 * costs[2]);
+  EXPECT_LT(d2, d1 + 0.01 * costs[2]);
+}
+
+TEST(ContactPath, CollinearMidpointChangesNothing) {
+  // A vertex on the line at a whole number of steps: the same motion and step grid.
+  const ContactSimulator sim = curtainSim();
+  const Eigen::Vector3d a(0, -0.5, 0), m(0, 0.1, 0), b(0, 0.5, 0);
+  const double straight = sim.simulate(a, b).cost, split = sim.simulatePath({a, m, b}).cost;
+  ASSERT_GT(straight, 0);
+  EXPECT_NEAR(split, straight, 1e-6 * straight);
 }
 
 TEST(SpatialHash, BoxQueriesMatchBruteForce) {

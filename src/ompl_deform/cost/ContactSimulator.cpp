@@ -76,19 +76,89 @@ bool ContactSimulator::mayTouch(const Eigen::Vector3d& a, const Eigen::Vector3d&
   return false;
 }
 
+namespace {
+
+// Arc-length parametrisation of a polyline.
+class Polyline {
+ public:
+  explicit Polyline(const std::vector<Eigen::Vector3d>& points) : points_(points) {
+    cum_.assign(points.size(), 0.0);
+    for (size_t i = 1; i < points.size(); ++i)
+      cum_[i] = cum_[i - 1] + (points[i] - points[i - 1]).norm();
+  }
+  double length() const { return cum_.back(); }
+  bool straight() const { return points_.size() == 2; }
+  // Segment index j with cum_[j] <= t < cum_[j + 1] (the last segment at the end).
+  size_t segmentAt(double t) const {
+    const auto it = std::upper_bound(cum_.begin(), cum_.end(), t);
+    const size_t j = it == cum_.begin() ? 0 : static_cast<size_t>(it - cum_.begin()) - 1;
+    return std::min(j, points_.size() - 2);
+  }
+  Eigen::Vector3d at(double t) const {
+    if (t <= 0) return points_.front();
+    if (t >= length()) return points_.back();
+    const size_t j = segmentAt(t);
+    const double len = cum_[j + 1] - cum_[j];
+    if (!(len > 0)) return points_[j + 1];
+    return points_[j] + (points_[j + 1] - points_[j]) * ((t - cum_[j]) / len);
+  }
+
+ private:
+  const std::vector<Eigen::Vector3d>& points_;
+  std::vector<double> cum_;  // arc length at each vertex
+};
+
+}  // namespace
+
+bool ContactSimulator::mayTouchPath(const std::vector<Eigen::Vector3d>& points, std::size_t segment,
+                                    const Eigen::Vector3d& from) const {
+  if (mayTouch(from, points[segment + 1])) return true;
+  for (size_t j = segment + 1; j + 1 < points.size(); ++j)
+    if (mayTouch(points[j], points[j + 1])) return true;
+  return false;
+}
+
 TrajectoryResult ContactSimulator::simulate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                             std::vector<Eigen::VectorXd>* frames) const {
   if (!a.allFinite() || !b.allFinite())
     throw std::invalid_argument("ContactSimulator: trajectory end points must be finite");
+  return run({a, b}, frames);
+}
+
+TrajectoryResult ContactSimulator::simulatePath(const std::vector<Eigen::Vector3d>& points,
+                                                std::vector<Eigen::VectorXd>* frames) const {
+  if (points.size() < 2)
+    throw std::invalid_argument("ContactSimulator::simulatePath: need >= 2 points, got " +
+                                std::to_string(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite())
+      throw std::invalid_argument("ContactSimulator::simulatePath: point " + std::to_string(i) +
+                                  " is not finite");
+  return run(points, frames);
+}
+
+TrajectoryResult ContactSimulator::run(const std::vector<Eigen::Vector3d>& points,
+                                       std::vector<Eigen::VectorXd>* frames) const {
+  const Polyline path(points);
+  const bool straight = path.straight();
+  const Eigen::Vector3d& a = points.front();
+  const Eigen::Vector3d& b = points.back();
   TrajectoryResult r;
-  const double length = (b - a).norm();
+  const double length = path.length();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / settings_.stepLength - 1e-9)));
   const double step = length / steps;
   const double scale = step / settings_.referenceStep;
   r.arcLength.resize(steps);
   r.cumulativeCost.assign(steps, 0.0);
   for (int k = 0; k < steps; ++k) r.arcLength[k] = step * (k + 1);
-  if (!mayTouch(a, b)) return r;
+  if (!mayTouchPath(points, 0, a)) return r;
+
+  // Robot position after step k + f (f in [0, 1]); a straight path keeps simulate()'s
+  // arithmetic exactly.
+  auto stepPoint = [&](int k) -> Eigen::Vector3d {
+    if (straight) return a + (b - a) * (static_cast<double>(k) / steps);
+    return k >= steps ? b : path.at(step * k);
+  };
 
   const int substeps = std::max(
       1, static_cast<int>(std::ceil(step / (settings_.speed * settings_.maxTimeStep) - 1e-9)));
@@ -103,11 +173,12 @@ TrajectoryResult ContactSimulator::simulate(const Eigen::Vector3d& a, const Eige
   bool started = false, touchPossibleLater = true;
   double cumulative = 0;
   for (int k = 0; k < steps; ++k) {
-    const Eigen::Vector3d p0 = a + (b - a) * (static_cast<double>(k) / steps);
-    const Eigen::Vector3d p1 = a + (b - a) * (static_cast<double>(k + 1) / steps);
+    const Eigen::Vector3d p0 = stepPoint(k);
+    const Eigen::Vector3d p1 = stepPoint(k + 1);
     if (!started) {
       // The object rests exactly until the robot first reaches its bounding box.
       if (!robotNearObject(p1, margin)) {
+        r.cumulativeCost[k] = cumulative;
         if (frames) frames->push_back(sim.positions());
         continue;
       }
@@ -115,7 +186,9 @@ TrajectoryResult ContactSimulator::simulate(const Eigen::Vector3d& a, const Eige
     }
     bool contact = false;
     for (int s = 1; s <= substeps; ++s) {
-      const Eigen::Vector3d p = p0 + (p1 - p0) * (static_cast<double>(s) / substeps);
+      const double f = static_cast<double>(s) / substeps;
+      const Eigen::Vector3d p = straight ? Eigen::Vector3d(p0 + (p1 - p0) * f)
+                                         : (s == substeps ? p1 : path.at(step * (k + f)));
       hash.build(sim.positions());
       candidates.clear();
       const auto [zLo, zHi] = robot_.zRange();
@@ -139,12 +212,22 @@ TrajectoryResult ContactSimulator::simulate(const Eigen::Vector3d& a, const Eige
     r.cumulativeCost[k] = cumulative;
     if (contact) ++r.contactSteps;
     if (frames) frames->push_back(sim.positions());
-    if (touchPossibleLater && !robotNearObject(p1, maxEdge_) && k > 0 && !mayTouch(p1, b))
+    const bool away = !robotNearObject(p1, maxEdge_);
+    if (touchPossibleLater && away && k > 0 &&
+        !mayTouchPath(points, straight ? 0 : path.segmentAt(step * (k + 1)), p1))
       touchPossibleLater = false;
-    if (!touchPossibleLater && settings_.settleTolerance > 0 &&
-        energy + sim.kineticEnergy() <= settings_.settleTolerance * r.peakEnergy) {
+    auto settled = [&] {
+      return settings_.settleTolerance > 0 &&
+             energy + sim.kineticEnergy() <= settings_.settleTolerance * r.peakEnergy;
+    };
+    if (!touchPossibleLater && settled()) {
       for (int j = k + 1; j < steps; ++j) r.cumulativeCost[j] = cumulative;
       break;
+    }
+    if (!straight && away && settled()) {
+      // The path comes back later: rest until the robot is near the object again.
+      sim.setState(model_->restPositions());
+      started = false;
     }
   }
   r.cost = r.cumulativeCost.back();

@@ -41,7 +41,7 @@ struct ContactSettings {
   void validate() const;
 };
 
-/** \brief Result of simulating one straight trajectory. */
+/** \brief Result of simulating one straight trajectory or polyline path. */
 struct TrajectoryResult {
   /** \brief Distance travelled from the start after each step (m). */
   std::vector<double> arcLength;
@@ -67,7 +67,7 @@ struct TrajectoryResult {
     kinematic robot the contact response acts on the object only, thesis 3.1.2); then the
     implicit FEM step runs. Limits: only nodes are tested, so a robot thinner than the mesh's
     elements can slip between nodes; there is no friction and no self-collision of the object.
-    simulate() is const and thread safe. */
+    simulate() and simulatePath() are const and thread safe. */
 class ContactSimulator {
  public:
   /** \brief Simulator for \p object pushed by \p robot. */
@@ -80,6 +80,18 @@ class ContactSimulator {
       receives the node positions after every step. */
   TrajectoryResult simulate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                             std::vector<Eigen::VectorXd>* frames = nullptr) const;
+  /** \brief Simulate the robot following the polyline \p points (object frame, >= 2 points)
+      continuously: one FEM state for the whole path, carried across corners (no reset).
+
+      The path is cut into ceil(length / stepLength) steps of equal arc length and the cost is
+      summed over them exactly as in simulate(); corners may fall inside a step, whose FEM
+      sub-steps then follow the polyline. simulatePath({a, b}) equals simulate(a, b) bitwise.
+      Once the object has settled (as in simulate()) while the robot is away from it, it is
+      reset to rest until the robot comes near again, so long excursions cost no FEM steps;
+      the energy this drops is below settleTolerance times the peak. Throws
+      std::invalid_argument for fewer than 2 points or non-finite points. */
+  TrajectoryResult simulatePath(const std::vector<Eigen::Vector3d>& points,
+                                std::vector<Eigen::VectorXd>* frames = nullptr) const;
   /** \brief The object. */
   const DeformableObject& object() const { return *object_; }
   /** \brief The robot. */
@@ -91,6 +103,10 @@ class ContactSimulator {
 
  private:
   bool robotNearObject(const Eigen::Vector3d& p, double margin) const;
+  bool mayTouchPath(const std::vector<Eigen::Vector3d>& points, std::size_t segment,
+                    const Eigen::Vector3d& from) const;
+  TrajectoryResult run(const std::vector<Eigen::Vector3d>& points,
+                       std::vector<Eigen::VectorXd>* frames) const;
   DeformableObjectPtr object_;
   RobotShape robot_;
   ContactSettings settings_;
