@@ -1,0 +1,654 @@
+#include "ompl_deform/planning/DeformationPRMstar.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/config/SelfConfig.h>
+
+#include <algorithm>
+#include <atomic>
+#include <boost/graph/astar_search.hpp>
+#include <boost/math/constants/constants.hpp>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+
+#include "ompl_deform/planning/PlanningError.h"
+#include "ompl_deform/planning/RoadmapFile.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_deform::planning {
+
+namespace {
+
+// Goal milestones added at once from a sampleable goal region (GoalStates: all of them).
+constexpr std::size_t kInitialGoals = 10;
+// Growth iterations between attempts to add one more goal milestone.
+constexpr std::size_t kGoalPeriod = 50;
+
+template <typename Vertex>
+struct FoundGoal {
+  Vertex v;
+};
+
+}  // namespace
+
+DeformationPRMstar::DeformationPRMstar(const ob::SpaceInformationPtr& si)
+    : ob::Planner(si, "DeformationPRMstar"),
+      defaultObjective_(std::make_shared<ob::PathLengthOptimizationObjective>(si)),
+      lastSolutionCost_(std::numeric_limits<double>::infinity()) {
+  specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
+  specs_.approximateSolutions = false;
+  specs_.optimizingPaths = true;
+  specs_.multithreaded = true;
+  declareParam<double>("alpha", this, &DeformationPRMstar::setAlpha, &DeformationPRMstar::getAlpha,
+                       "0.:0.05:1.");
+  declareParam<double>("risk_factor", this, &DeformationPRMstar::setRiskFactor,
+                       &DeformationPRMstar::getRiskFactor, "0.:0.5:5.");
+  declareParam<unsigned>("max_nearest_neighbors", this, &DeformationPRMstar::setMaxNearestNeighbors,
+                         &DeformationPRMstar::getMaxNearestNeighbors, "0:1:100");
+  declareParam<unsigned>("threads", this, &DeformationPRMstar::setThreads,
+                         &DeformationPRMstar::getThreads, "0:1:64");
+}
+
+DeformationPRMstar::~DeformationPRMstar() { freeGraph(); }
+
+void DeformationPRMstar::setup() {
+  ob::Planner::setup();
+  if (!nn_) {
+    nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Vertex>(this));
+    nn_->setDistanceFunction(
+        [this](const Vertex a, const Vertex b) { return si_->distance(g_[a].state, g_[b].state); });
+  }
+  if (!sampler_) sampler_ = si_->allocValidStateSampler();
+}
+
+void DeformationPRMstar::freeGraph() {
+  for (auto v : boost::make_iterator_range(boost::vertices(g_)))
+    if (g_[v].state) si_->freeState(g_[v].state);
+  g_.clear();
+  pending_.clear();
+  parent_.clear();
+  byIndex_.clear();
+  startM_.clear();
+  goalM_.clear();
+}
+
+void DeformationPRMstar::clear() {
+  ob::Planner::clear();
+  freeGraph();
+  if (nn_) nn_->clear();
+  sampler_.reset();
+  costedWith_.reset();
+  dobj_ = nullptr;
+  adoptCosts_ = false;
+  lastSolutionCost_ = std::numeric_limits<double>::infinity();
+}
+
+void DeformationPRMstar::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
+  ob::Planner::setProblemDefinition(pdef);
+  clearQuery();
+}
+
+void DeformationPRMstar::clearQuery() {
+  // Not ob::Planner::clearQuery(): in OMPL 1.5 it calls clear(), dropping the roadmap.
+  pis_.clear();
+  if (pdef_) pis_.use(pdef_);
+  lastSolutionCost_ = std::numeric_limits<double>::infinity();
+  if (startM_.empty() && goalM_.empty()) return;
+  pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                [this](const Edge& e) {
+                                  return g_[boost::source(e, g_)].query ||
+                                         g_[boost::target(e, g_)].query;
+                                }),
+                 pending_.end());
+  std::vector<Vertex> query = startM_;
+  query.insert(query.end(), goalM_.begin(), goalM_.end());
+  for (Vertex v : query) {
+    if (nn_) nn_->remove(v);
+    boost::clear_vertex(v, g_);
+    si_->freeState(g_[v].state);
+    boost::remove_vertex(v, g_);
+  }
+  startM_.clear();
+  goalM_.clear();
+  renumber();
+}
+
+void DeformationPRMstar::renumber() {
+  std::size_t i = 0;
+  byIndex_.clear();
+  for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
+    g_[v].index = i++;
+    byIndex_.push_back(v);
+  }
+  parent_.resize(i);
+  std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+  for (auto e : boost::make_iterator_range(boost::edges(g_)))
+    unite(g_[boost::source(e, g_)].index, g_[boost::target(e, g_)].index);
+}
+
+std::size_t DeformationPRMstar::findSet(std::size_t i) {
+  while (parent_[i] != i) {
+    parent_[i] = parent_[parent_[i]];
+    i = parent_[i];
+  }
+  return i;
+}
+
+std::size_t DeformationPRMstar::componentOf(std::size_t i) const {
+  while (parent_[i] != i) i = parent_[i];
+  return i;
+}
+
+void DeformationPRMstar::unite(std::size_t a, std::size_t b) {
+  a = findSet(a);
+  b = findSet(b);
+  if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+}
+
+ob::OptimizationObjectivePtr DeformationPRMstar::objective() const {
+  if (pdef_ && pdef_->hasOptimizationObjective()) return pdef_->getOptimizationObjective();
+  return defaultObjective_;
+}
+
+bool DeformationPRMstar::syncObjective() {
+  ob::OptimizationObjectivePtr opt = objective();
+  if (opt == costedWith_) {
+    recombine();
+    return false;
+  }
+  auto* d = dynamic_cast<DeformationCostObjective*>(opt.get());
+  if (d) {  // a new deformation objective takes the planner's alpha and risk if set
+    if (alpha_ >= 0) d->setAlpha(alpha_);
+    if (riskFactor_ >= 0) d->setRiskFactor(riskFactor_);
+  }
+  const bool kind = d != nullptr;
+  const bool adopt = adoptCosts_ && kind == costedDeformation_;
+  adoptCosts_ = false;
+  costedWith_ = opt;
+  dobj_ = d;
+  costedDeformation_ = kind;
+  if (!adopt && boost::num_edges(g_) > 0) {
+    OMPL_INFORM("%s: objective changed, re-costing %zu edges", getName().c_str(),
+                boost::num_edges(g_));
+    costAllEdges();
+    return true;
+  }
+  recombine();
+  return false;
+}
+
+double DeformationPRMstar::combined(const EdgeProps& e) const {
+  if (!dobj_) return e.travel;
+  const double k = dobj_->riskFactor();
+  const double def = std::max(0.0, k > 0 ? e.mean + k * e.stddev : e.mean);
+  return dobj_->combine(def, e.travel);
+}
+
+void DeformationPRMstar::recombine() {
+  for (auto e : boost::make_iterator_range(boost::edges(g_)))
+    if (g_[e].costed) g_[e].weight = combined(g_[e]);
+}
+
+void DeformationPRMstar::costEdges(const std::vector<Edge>& edges) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const DeformationCostObjective* d = dobj_;
+  const ob::OptimizationObjective* opt = costedWith_ ? costedWith_.get() : objective().get();
+  // Workers read states and const objective methods and write only their own edge's props.
+  auto costOne = [&](const Edge& e) {
+    const ob::State* a = g_[boost::source(e, g_)].state;
+    const ob::State* b = g_[boost::target(e, g_)].state;
+    EdgeProps& p = g_[e];
+    p.mean = p.stddev = 0;
+    if (d) {
+      p.travel = d->travelCost(a, b);
+      const auto& objects = d->objects();
+      if (!objects.empty()) {
+        const Eigen::Vector3d pa = d->geometry().position(a), pb = d->geometry().position(b);
+        for (const auto& o : objects) {
+          if (!o->mayAffect(pa, pb)) continue;
+          const gp::Prediction q = o->segmentCost(pa, pb);
+          p.mean += q.mean;
+          p.stddev += std::sqrt(std::max(0.0, q.variance));
+        }
+      }
+    } else {
+      p.travel = opt->motionCost(a, b).value();
+    }
+  };
+  unsigned workers = threads_ ? threads_ : std::max(1u, std::thread::hardware_concurrency());
+  workers = static_cast<unsigned>(std::min<std::size_t>(workers, edges.size()));
+  if (workers <= 1) {
+    for (const Edge& e : edges) costOne(e);
+  } else {
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr error;
+    std::mutex errorMutex;
+    auto run = [&] {
+      try {
+        for (std::size_t i; (i = next.fetch_add(1)) < edges.size();) costOne(edges[i]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(errorMutex);
+        if (!error) error = std::current_exception();
+        next = edges.size();
+      }
+    };
+    std::vector<std::thread> pool;
+    pool.reserve(workers);
+    for (unsigned i = 0; i < workers; ++i) pool.emplace_back(run);
+    for (auto& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+  }
+  for (const Edge& e : edges) {
+    g_[e].costed = true;
+    g_[e].weight = combined(g_[e]);
+  }
+  edgeCostSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  edgeCostBatch_ = edges.size();
+}
+
+void DeformationPRMstar::costPendingEdges() {
+  if (pending_.empty()) return;
+  std::vector<Edge> batch;
+  batch.swap(pending_);
+  costEdges(batch);
+}
+
+DeformationPRMstar::Vertex DeformationPRMstar::addMilestone(ob::State* state, bool query,
+                                                            bool goal) {
+  std::size_t k = maxNearestNeighbors_;
+  if (k == 0) {
+    const double e = boost::math::constants::e<double>();
+    const double n = static_cast<double>(nn_->size() + 1);
+    k = static_cast<std::size_t>(
+        std::ceil((e + e / static_cast<double>(si_->getStateDimension())) * std::log(n)));
+  }
+  const Vertex v = boost::add_vertex(g_);
+  g_[v].state = state;
+  g_[v].index = boost::num_vertices(g_) - 1;
+  g_[v].query = query;
+  parent_.push_back(g_[v].index);
+  byIndex_.push_back(v);
+  std::vector<Vertex> nbh;
+  if (nn_->size() > 0 && k > 0) nn_->nearestK(v, k, nbh);
+  for (Vertex n : nbh) {
+    if (!si_->checkMotion(state, g_[n].state)) continue;
+    // Edges are costed from source to target: goal edges point from the roadmap to the goal.
+    pending_.push_back((goal ? boost::add_edge(n, v, g_) : boost::add_edge(v, n, g_)).first);
+    unite(g_[v].index, g_[n].index);
+  }
+  nn_->add(v);
+  return v;
+}
+
+bool DeformationPRMstar::sampleMilestone() {
+  ob::State* s = si_->allocState();
+  if (!sampler_->sample(s)) {
+    si_->freeState(s);
+    return false;
+  }
+  addMilestone(s, false);
+  return true;
+}
+
+void DeformationPRMstar::growRoadmap(unsigned milestones) {
+  if (!setup_) setup();
+  syncObjective();
+  const std::size_t maxFailures = 100 + 10 * static_cast<std::size_t>(milestones);
+  std::size_t failures = 0;
+  for (unsigned added = 0; added < milestones;) {
+    if (sampleMilestone()) {
+      ++added;
+    } else if (++failures > maxFailures) {
+      costPendingEdges();
+      throw PlanningError("DeformationPRMstar::growRoadmap: no valid state found in " +
+                          std::to_string(failures) + " sampling rounds (added " +
+                          std::to_string(added) + " of " + std::to_string(milestones) +
+                          " milestones)");
+    }
+  }
+  costPendingEdges();
+}
+
+void DeformationPRMstar::constructRoadmap(const ob::PlannerTerminationCondition& ptc) {
+  if (!setup_) setup();
+  syncObjective();
+  while (!ptc) sampleMilestone();
+  costPendingEdges();
+}
+
+bool DeformationPRMstar::connected() {
+  for (Vertex s : startM_)
+    for (Vertex g : goalM_)
+      if (findSet(g_[s].index) == findSet(g_[g].index)) return true;
+  return false;
+}
+
+bool DeformationPRMstar::search(std::vector<Vertex>& path, double& cost) {
+  const std::size_t n = boost::num_vertices(g_);
+  std::vector<char> isGoal(n, 0);
+  for (Vertex g : goalM_) isGoal[g_[g].index] = 1;
+  const ob::OptimizationObjectivePtr opt = costedWith_;
+  auto index = boost::get(&VertexProps::index, g_);
+
+  struct Heuristic : boost::astar_heuristic<Graph, double> {
+    const DeformationPRMstar* self;
+    const ob::OptimizationObjective* opt;
+    double operator()(Vertex v) const {
+      double h = std::numeric_limits<double>::infinity();
+      for (Vertex g : self->goalM_)
+        h = std::min(h, opt->motionCostHeuristic(self->g_[v].state, self->g_[g].state).value());
+      return h;
+    }
+  };
+  struct Visitor : boost::default_astar_visitor {
+    const std::vector<char>* isGoal;
+    void examine_vertex(Vertex u, const Graph& g) const {
+      if ((*isGoal)[g[u].index]) throw FoundGoal<Vertex>{u};
+    }
+  };
+  Heuristic h;
+  h.self = this;
+  h.opt = opt.get();
+  Visitor vis;
+  vis.isGoal = &isGoal;
+
+  bool found = false;
+  cost = std::numeric_limits<double>::infinity();
+  for (Vertex s : startM_) {
+    bool reachable = false;
+    for (Vertex g : goalM_) reachable = reachable || findSet(g_[s].index) == findSet(g_[g].index);
+    if (!reachable) continue;
+    std::vector<Vertex> pred(n);
+    std::vector<double> dist(n), rank(n);
+    std::vector<boost::default_color_type> color(n);
+    try {
+      boost::astar_search(
+          g_, s, h,
+          boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), index))
+              .distance_map(boost::make_iterator_property_map(dist.begin(), index))
+              .rank_map(boost::make_iterator_property_map(rank.begin(), index))
+              .color_map(boost::make_iterator_property_map(color.begin(), index))
+              .weight_map(boost::get(&EdgeProps::weight, g_))
+              .vertex_index_map(index)
+              .visitor(vis));
+    } catch (const FoundGoal<Vertex>& f) {
+      const double c = dist[g_[f.v].index];
+      if (!found || c < cost) {
+        found = true;
+        cost = c;
+        path.clear();
+        for (Vertex x = f.v; x != s; x = pred[g_[x].index]) path.push_back(x);
+        path.push_back(s);
+        std::reverse(path.begin(), path.end());
+      }
+    }
+  }
+  return found;
+}
+
+ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationCondition& ptc) {
+  if (!setup_) setup();
+  checkValidity();
+  auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+  if (!goal) {
+    OMPL_ERROR("%s: unknown goal type (a GoalSampleableRegion is required)", getName().c_str());
+    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  }
+  syncObjective();
+  costPendingEdges();
+
+  while (const ob::State* st = pis_.nextStart())
+    startM_.push_back(addMilestone(si_->cloneState(st), true));
+  if (startM_.empty()) {
+    OMPL_ERROR("%s: no valid start state", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  auto addGoal = [&](const ob::State* st) {
+    if (st) goalM_.push_back(addMilestone(si_->cloneState(st), true, true));
+    return st != nullptr;
+  };
+  if (goalM_.empty()) addGoal(pis_.nextGoal(ptc));
+  while (goalM_.size() < kInitialGoals && pis_.haveMoreGoalStates() && addGoal(pis_.nextGoal())) {
+  }
+  if (goalM_.empty()) {
+    OMPL_ERROR("%s: no valid goal state", getName().c_str());
+    return ob::PlannerStatus::INVALID_GOAL;
+  }
+
+  std::size_t iterations = 0;
+  while (!connected()) {
+    if (ptc) {
+      costPendingEdges();  // keep the grown roadmap fully costed
+      OMPL_INFORM("%s: start and goal not connected (%zu milestones, %zu edges)", getName().c_str(),
+                  milestoneCount(), edgeCount());
+      return ob::PlannerStatus::TIMEOUT;
+    }
+    sampleMilestone();
+    if (++iterations % kGoalPeriod == 0 && pis_.haveMoreGoalStates()) addGoal(pis_.nextGoal());
+  }
+  costPendingEdges();
+
+  std::vector<Vertex> vertices;
+  double cost = 0;
+  if (!search(vertices, cost)) {  // cannot happen: connected() said a start reaches a goal
+    OMPL_ERROR("%s: A* found no path between connected milestones", getName().c_str());
+    return ob::PlannerStatus::CRASH;
+  }
+  auto path = std::make_shared<og::PathGeometric>(si_);
+  for (Vertex v : vertices) path->append(g_[v].state);
+  lastSolutionCost_ = cost;
+  ob::PlannerSolution psol(path);
+  psol.setPlannerName(getName());
+  psol.setOptimized(costedWith_, ob::Cost(cost), costedWith_->isSatisfied(ob::Cost(cost)));
+  pdef_->addSolutionPath(psol);
+  return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void DeformationPRMstar::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  std::vector<unsigned> id(boost::num_vertices(g_));
+  std::vector<char> start(id.size(), 0), goal(id.size(), 0);
+  for (Vertex v : startM_) start[g_[v].index] = 1;
+  for (Vertex v : goalM_) goal[g_[v].index] = 1;
+  for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
+    const std::size_t i = g_[v].index;
+    const ob::PlannerDataVertex pv(g_[v].state, static_cast<int>(componentOf(i)));
+    id[i] = start[i]  ? data.addStartVertex(pv)
+            : goal[i] ? data.addGoalVertex(pv)
+                      : data.addVertex(pv);
+  }
+  for (auto e : boost::make_iterator_range(boost::edges(g_))) {
+    const unsigned a = id[g_[boost::source(e, g_)].index], b = id[g_[boost::target(e, g_)].index];
+    const ob::Cost w(g_[e].weight);
+    data.addEdge(a, b, ob::PlannerDataEdge(), w);
+    data.addEdge(b, a, ob::PlannerDataEdge(), w);
+  }
+}
+
+void DeformationPRMstar::setAlpha(double alpha) {
+  if (!(alpha >= 0 && alpha <= 1))
+    throw std::invalid_argument("DeformationPRMstar: alpha must be in [0, 1], got " +
+                                std::to_string(alpha));
+  alpha_ = alpha;
+  if (auto* d = dynamic_cast<DeformationCostObjective*>(objective().get())) d->setAlpha(alpha);
+  if (dobj_) recombine();
+}
+
+double DeformationPRMstar::getAlpha() const {
+  if (auto* d = dynamic_cast<DeformationCostObjective*>(objective().get())) return d->alpha();
+  return alpha_ >= 0 ? alpha_ : 0.5;
+}
+
+void DeformationPRMstar::setRiskFactor(double k) {
+  if (!(k >= 0))
+    throw std::invalid_argument("DeformationPRMstar: risk factor must be >= 0, got " +
+                                std::to_string(k));
+  riskFactor_ = k;
+  if (auto* d = dynamic_cast<DeformationCostObjective*>(objective().get())) d->setRiskFactor(k);
+  if (dobj_) recombine();
+}
+
+double DeformationPRMstar::getRiskFactor() const {
+  if (auto* d = dynamic_cast<DeformationCostObjective*>(objective().get())) return d->riskFactor();
+  return riskFactor_ >= 0 ? riskFactor_ : 0.0;
+}
+
+std::size_t DeformationPRMstar::objectMoved(std::size_t objectIndex,
+                                            const Eigen::Isometry3d& oldPose) {
+  syncObjective();
+  costPendingEdges();
+  if (!dobj_)
+    throw PlanningError(
+        "DeformationPRMstar::objectMoved: the objective is not a DeformationCostObjective");
+  if (objectIndex >= dobj_->objects().size())
+    throw PlanningError("DeformationPRMstar::objectMoved: object index " +
+                        std::to_string(objectIndex) + " out of range (the objective has " +
+                        std::to_string(dobj_->objects().size()) + " objects)");
+  DeformationCostFunction& object = *dobj_->objects()[objectIndex];
+  const Eigen::Isometry3d newPose = object.pose();
+  std::vector<Edge> all;
+  all.reserve(boost::num_edges(g_));
+  for (auto e : boost::make_iterator_range(boost::edges(g_))) all.push_back(e);
+  std::vector<char> touched(all.size(), 0);
+  auto mark = [&] {
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (!touched[i] && dobj_->affects(objectIndex, g_[boost::source(all[i], g_)].state,
+                                        g_[boost::target(all[i], g_)].state))
+        touched[i] = 1;
+  };
+  object.setPose(oldPose);
+  mark();
+  object.setPose(newPose);
+  mark();
+  std::vector<Edge> batch;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (touched[i]) batch.push_back(all[i]);
+  costEdges(batch);
+  return batch.size();
+}
+
+std::size_t DeformationPRMstar::recostAllEdges() {
+  if (!setup_) setup();
+  if (!syncObjective()) costAllEdges();
+  return boost::num_edges(g_);
+}
+
+void DeformationPRMstar::costAllEdges() {
+  pending_.clear();
+  std::vector<Edge> all;
+  all.reserve(boost::num_edges(g_));
+  for (auto e : boost::make_iterator_range(boost::edges(g_))) all.push_back(e);
+  costEdges(all);
+}
+
+void DeformationPRMstar::saveRoadmap(const std::string& path) {
+  if (!setup_) setup();
+  syncObjective();
+  costPendingEdges();
+  const ob::StateSpacePtr& space = si_->getStateSpace();
+  RoadmapFile f;
+  f.spaceName = space->getName();
+  f.dimension = space->getDimension();
+  f.realsPerState = space->getValueLocations().size();
+  f.deformationCosts = costedDeformation_;
+  std::vector<std::size_t> fileIndex(boost::num_vertices(g_), 0);
+  for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
+    if (g_[v].query) continue;
+    fileIndex[g_[v].index] = f.vertices.size();
+    std::vector<double> reals;
+    space->copyToReals(reals, g_[v].state);
+    f.vertices.push_back(std::move(reals));
+  }
+  for (auto e : boost::make_iterator_range(boost::edges(g_))) {
+    const auto& a = g_[boost::source(e, g_)];
+    const auto& b = g_[boost::target(e, g_)];
+    if (a.query || b.query) continue;
+    f.edges.push_back(
+        {fileIndex[a.index], fileIndex[b.index], g_[e].travel, g_[e].mean, g_[e].stddev});
+  }
+  f.write(path);
+}
+
+void DeformationPRMstar::loadRoadmap(const std::string& path) {
+  if (!setup_) setup();
+  RoadmapFile f = RoadmapFile::read(path);
+  const ob::StateSpacePtr& space = si_->getStateSpace();
+  const std::size_t reals = space->getValueLocations().size();
+  if (f.spaceName != space->getName() || f.dimension != space->getDimension() ||
+      f.realsPerState != reals)
+    throw PlanningError(path + ": roadmap of state space '" + f.spaceName + "' (dimension " +
+                        std::to_string(f.dimension) + ", " + std::to_string(f.realsPerState) +
+                        " reals per state), but the planner's space is '" + space->getName() +
+                        "' (dimension " + std::to_string(space->getDimension()) + ", " +
+                        std::to_string(reals) + " reals per state)");
+  // Replace the graph only now that the file is known to be good.
+  pis_.clear();
+  if (pdef_) pis_.use(pdef_);
+  freeGraph();
+  nn_->clear();
+  std::vector<Vertex> vs;
+  vs.reserve(f.vertices.size());
+  for (const auto& r : f.vertices) {
+    ob::State* s = si_->allocState();
+    space->copyFromReals(s, r);
+    const Vertex v = boost::add_vertex(g_);
+    g_[v].state = s;
+    vs.push_back(v);
+  }
+  for (const auto& e : f.edges) {
+    const Edge ed = boost::add_edge(vs[e.u], vs[e.v], g_).first;
+    g_[ed].travel = e.travel;
+    g_[ed].mean = e.mean;
+    g_[ed].stddev = e.stddev;
+    g_[ed].costed = true;
+  }
+  nn_->add(vs);
+  renumber();
+  costedWith_.reset();
+  dobj_ = nullptr;
+  costedDeformation_ = f.deformationCosts;
+  adoptCosts_ = true;
+  lastSolutionCost_ = std::numeric_limits<double>::infinity();
+  if (pdef_ && pdef_->hasOptimizationObjective()) syncObjective();
+}
+
+std::size_t DeformationPRMstar::edgeCount() const { return boost::num_edges(g_); }
+
+std::size_t DeformationPRMstar::milestoneCount() const { return boost::num_vertices(g_); }
+
+const ob::State* DeformationPRMstar::milestoneState(std::size_t i) const {
+  if (i < byIndex_.size()) return g_[byIndex_[i]].state;
+  throw PlanningError("DeformationPRMstar::milestoneState: index " + std::to_string(i) +
+                      " out of range (" + std::to_string(milestoneCount()) + " milestones)");
+}
+
+std::vector<DeformationPRMstar::EdgeCosts> DeformationPRMstar::edgeCosts() const {
+  std::vector<EdgeCosts> out;
+  out.reserve(boost::num_edges(g_));
+  const double k = dobj_ ? dobj_->riskFactor() : 0.0;
+  for (auto e : boost::make_iterator_range(boost::edges(g_))) {
+    const EdgeProps& p = g_[e];
+    EdgeCosts c;
+    c.u = g_[boost::source(e, g_)].index;
+    c.v = g_[boost::target(e, g_)].index;
+    c.travel = p.travel;
+    c.deformationMean = p.mean;
+    c.deformationStddev = p.stddev;
+    c.deformation = dobj_ ? std::max(0.0, k > 0 ? p.mean + k * p.stddev : p.mean) : 0.0;
+    c.weight = p.weight;
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace ompl_deform::planning

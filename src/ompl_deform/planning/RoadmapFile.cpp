@@ -1,0 +1,216 @@
+#include "ompl_deform/planning/RoadmapFile.h"
+
+#include <cerrno>
+#include <cinttypes>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "ompl_deform/cost/AtomicFile.h"
+#include "ompl_deform/planning/PlanningError.h"
+
+namespace ompl_deform::planning {
+
+namespace {
+
+std::uint64_t fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+void putReal(std::string& out, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " %a", x);
+  out += buf;
+}
+
+/** Tokenised line with the file name and line number for errors. */
+class LineParser {
+ public:
+  LineParser(const std::string& file, std::size_t lineNo, const std::string& line)
+      : file_(file), lineNo_(lineNo), in_(line) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw PlanningError(file_ + ":" + std::to_string(lineNo_) + ": " + what);
+  }
+  std::string word(const char* what) {
+    std::string w;
+    if (!(in_ >> w)) fail(std::string("missing ") + what);
+    return w;
+  }
+  void expect(const char* keyword) {
+    const std::string w = word(keyword);
+    if (w != keyword) fail(std::string("expected '") + keyword + "', got '" + w + "'");
+  }
+  std::size_t count(const char* what) {
+    const std::string w = word(what);
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(w.c_str(), &end, 10);
+    if (w.empty() || w[0] == '-' || *end != '\0' || errno != 0)
+      fail(std::string("bad ") + what + " '" + w + "'");
+    return static_cast<std::size_t>(v);
+  }
+  double real(const char* what) {
+    const std::string w = word(what);
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (*end != '\0') fail(std::string("bad ") + what + " '" + w + "'");
+    return v;
+  }
+  std::string rest() {
+    std::string r;
+    std::getline(in_ >> std::ws, r);
+    return r;
+  }
+  void end() {
+    std::string w;
+    if (in_ >> w) fail("unexpected '" + w + "' at the end of the line");
+  }
+
+ private:
+  const std::string& file_;
+  std::size_t lineNo_;
+  std::istringstream in_;
+};
+
+}  // namespace
+
+void RoadmapFile::write(const std::string& path) const {
+  std::string body;
+  body.reserve(64 * (vertices.size() + edges.size()) + 256);
+  body += std::string(formatName) + " " + std::to_string(formatVersion) + "\n";
+  body += "space " + std::to_string(dimension) + " " + std::to_string(realsPerState) + " " +
+          spaceName + "\n";
+  body += std::string("costs ") + (deformationCosts ? "deformation" : "generic") + "\n";
+  body += "vertices " + std::to_string(vertices.size()) + "\n";
+  body += "edges " + std::to_string(edges.size()) + "\n";
+  for (const auto& v : vertices) {
+    if (v.size() != realsPerState)
+      throw PlanningError(path + ": vertex with " + std::to_string(v.size()) + " reals, expected " +
+                          std::to_string(realsPerState));
+    body += "v";
+    for (double x : v) putReal(body, x);
+    body += "\n";
+  }
+  for (const auto& e : edges) {
+    body += "e " + std::to_string(e.u) + " " + std::to_string(e.v);
+    putReal(body, e.travel);
+    putReal(body, e.mean);
+    putReal(body, e.stddev);
+    body += "\n";
+  }
+  char sum[64];
+  std::snprintf(sum, sizeof sum, "checksum %016" PRIx64 "\n", fnv1a(body.data(), body.size()));
+  body += sum;
+  cost::writeFileAtomically(path, [&](std::ostream& out) { out.write(body.data(), body.size()); });
+}
+
+RoadmapFile RoadmapFile::read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw PlanningError(path + ": cannot open roadmap file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  if (text.empty()) throw PlanningError(path + ": empty roadmap file");
+
+  // The last line must be the checksum of everything before it.
+  if (text.back() != '\n')
+    throw PlanningError(path + ": truncated roadmap file (no final newline)");
+  const std::size_t lastStart = text.rfind('\n', text.size() - 2);
+  const std::size_t bodyEnd = lastStart == std::string::npos ? 0 : lastStart + 1;
+  const std::string last = text.substr(bodyEnd, text.size() - 1 - bodyEnd);
+  if (last.rfind("checksum ", 0) != 0)
+    throw PlanningError(path + ": truncated roadmap file (no checksum line at the end)");
+  char expected[32];
+  std::snprintf(expected, sizeof expected, "%016" PRIx64, fnv1a(text.data(), bodyEnd));
+  if (last.substr(9) != expected)
+    throw PlanningError(path + ": corrupt roadmap file (checksum " + last.substr(9) +
+                        ", contents give " + expected + ")");
+
+  RoadmapFile f;
+  std::istringstream lines(text.substr(0, bodyEnd));
+  std::string line;
+  std::size_t lineNo = 0;
+  auto next = [&](const char* what) {
+    if (!std::getline(lines, line))
+      throw PlanningError(path + ": truncated roadmap file (missing " + what + ")");
+    return LineParser(path, ++lineNo, line);
+  };
+  {
+    LineParser p = next("header");
+    const std::string format = p.word("format name");
+    if (format != formatName)
+      p.fail("not a roadmap file (format '" + format + "', expected '" + formatName + "')");
+    const std::size_t version = p.count("version");
+    if (version != static_cast<std::size_t>(formatVersion))
+      p.fail("unsupported roadmap format version " + std::to_string(version) +
+             " (this build reads " + std::to_string(formatVersion) + ")");
+    p.end();
+  }
+  {
+    LineParser p = next("space line");
+    p.expect("space");
+    f.dimension = static_cast<unsigned>(p.count("dimension"));
+    f.realsPerState = p.count("reals per state");
+    f.spaceName = p.rest();
+  }
+  {
+    LineParser p = next("costs line");
+    p.expect("costs");
+    const std::string kind = p.word("cost kind");
+    if (kind != "deformation" && kind != "generic")
+      p.fail("cost kind must be 'deformation' or 'generic', got '" + kind + "'");
+    f.deformationCosts = kind == "deformation";
+    p.end();
+  }
+  std::size_t n = 0, m = 0;
+  {
+    LineParser p = next("vertex count");
+    p.expect("vertices");
+    n = p.count("vertex count");
+    p.end();
+  }
+  {
+    LineParser p = next("edge count");
+    p.expect("edges");
+    m = p.count("edge count");
+    p.end();
+  }
+  f.vertices.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    LineParser p = next("vertex lines");
+    p.expect("v");
+    std::vector<double> v(f.realsPerState);
+    for (double& x : v) x = p.real("state value");
+    p.end();
+    f.vertices.push_back(std::move(v));
+  }
+  f.edges.reserve(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    LineParser p = next("edge lines");
+    p.expect("e");
+    Edge e;
+    e.u = p.count("vertex index");
+    e.v = p.count("vertex index");
+    if (e.u >= n || e.v >= n || e.u == e.v)
+      p.fail("edge " + std::to_string(e.u) + " - " + std::to_string(e.v) +
+             " is not between two of " + std::to_string(n) + " vertices");
+    e.travel = p.real("travel cost");
+    e.mean = p.real("deformation mean");
+    e.stddev = p.real("deformation stddev");
+    p.end();
+    f.edges.push_back(e);
+  }
+  if (std::getline(lines, line))
+    throw PlanningError(path + ":" + std::to_string(lineNo + 1) +
+                        ": more lines than the header's vertex and edge counts");
+  return f;
+}
+
+}  // namespace ompl_deform::planning

@@ -1,0 +1,63 @@
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace ompl_deform::planning {
+
+/** \brief Contents of a roadmap file (format "ompl_deform_roadmap", version 1), a plain value
+    type written and read by DeformationPRMstar::saveRoadmap / loadRoadmap.
+
+    Text format, one record a line, reals as C99 hex floats (exact round trip):
+    \code
+    ompl_deform_roadmap 1
+    space <dimension> <reals per state> <state space name>
+    costs deformation|generic
+    vertices <n>
+    edges <m>
+    v <real> ...                      (n lines, vertex i is the i-th)
+    e <u> <v> <travel> <mean> <std>   (m lines)
+    checksum <FNV-1a 64 of all bytes before this line, 16 hex digits>
+    \endcode
+    "deformation": travel is the distance, mean/std the summed deformation mean and standard
+    deviation; "generic": travel is the objective's motion cost, mean = std = 0. */
+struct RoadmapFile {
+  /** \brief Format name of the first line. */
+  static constexpr const char* formatName = "ompl_deform_roadmap";
+  /** \brief Version written; the only one read. */
+  static constexpr int formatVersion = 1;
+
+  /** \brief One edge between vertex indices u and v with its cached costs. */
+  struct Edge {
+    /** \brief Vertex indices. */
+    std::size_t u = 0, v = 0;
+    /** \brief Travel cost (or generic motion cost). */
+    double travel = 0;
+    /** \brief Summed deformation mean. */
+    double mean = 0;
+    /** \brief Summed per-object deformation standard deviation. */
+    double stddev = 0;
+  };
+
+  /** \brief Name of the state space (StateSpace::getName). */
+  std::string spaceName;
+  /** \brief StateSpace::getDimension. */
+  unsigned dimension = 0;
+  /** \brief Reals per state (StateSpace::copyToReals). */
+  std::size_t realsPerState = 0;
+  /** \brief True for deformation costs, false for a generic objective's motion costs. */
+  bool deformationCosts = true;
+  /** \brief Vertex states as reals, realsPerState each. */
+  std::vector<std::vector<double>> vertices;
+  /** \brief Edges. */
+  std::vector<Edge> edges;
+
+  /** \brief Write atomically to \p path (temporary file, then rename); std::runtime_error /
+      PlanningError name the file on failure. */
+  void write(const std::string& path) const;
+  /** \brief Read \p path; PlanningError naming the file (and line) if it is missing,
+      truncated, corrupt (checksum), of another format or version, or inconsistent. */
+  static RoadmapFile read(const std::string& path);
+};
+
+}  // namespace ompl_deform::planning

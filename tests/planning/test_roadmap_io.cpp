@@ -1,0 +1,205 @@
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "PrmTestWorld.h"
+#include "ompl_deform/planning/DeformationPRMstar.h"
+#include "ompl_deform/planning/PlanningError.h"
+#include "ompl_deform/planning/RoadmapFile.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace prm_test;
+using ompl_deform::planning::DeformationPRMstar;
+using ompl_deform::planning::PlanningError;
+
+namespace {
+
+std::string tempFile(const std::string& name) { return ::testing::TempDir() + name; }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void spit(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// loadRoadmap(path) must throw a PlanningError naming the file and containing \p what.
+void expectRejected(DeformationPRMstar& planner, const std::string& path, const std::string& what) {
+  try {
+    planner.loadRoadmap(path);
+    ADD_FAILURE() << path << " was accepted (expected: " << what << ")";
+  } catch (const PlanningError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(what), std::string::npos) << msg;
+  }
+}
+
+std::shared_ptr<DeformationPRMstar> planner(const World& w) {
+  auto p = std::make_shared<DeformationPRMstar>(w.si);
+  p->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
+  p->setup();
+  return p;
+}
+
+}  // namespace
+
+// (d) Save, load into a fresh planner: identical roadmap, solutions and costs.
+TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
+  World w = makeWorld(0.5);
+  auto a = planner(w);
+  a->growRoadmap(400);
+  const std::string file = tempFile("roundtrip.roadmap");
+  a->saveRoadmap(file);
+  std::ifstream probe(file + ".tmp." + std::to_string(::getpid()));
+  EXPECT_FALSE(probe.good()) << "temporary file left behind";
+  const std::string text = slurp(file);
+  EXPECT_EQ(text.rfind("ompl_deform_roadmap 1\nspace 2 2 ", 0), 0u) << text.substr(0, 80);
+
+  const long calls = w.discs[0]->calls + w.discs[1]->calls;
+  auto b = planner(w);
+  b->loadRoadmap(file);
+  EXPECT_EQ(w.discs[0]->calls + w.discs[1]->calls, calls) << "loading re-evaluated costs";
+  ASSERT_EQ(b->milestoneCount(), a->milestoneCount());
+  ASSERT_EQ(b->edgeCount(), a->edgeCount());
+  const auto ca = a->edgeCosts(), cb = b->edgeCosts();
+  for (std::size_t i = 0; i < ca.size(); ++i) {
+    ASSERT_EQ(ca[i].u, cb[i].u);
+    ASSERT_EQ(ca[i].v, cb[i].v);
+    ASSERT_EQ(ca[i].travel, cb[i].travel);
+    ASSERT_EQ(ca[i].deformationMean, cb[i].deformationMean);
+    ASSERT_EQ(ca[i].deformationStddev, cb[i].deformationStddev);
+    ASSERT_EQ(ca[i].weight, cb[i].weight);
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 10);
+  for (int q = 0; q < 10; ++q) {
+    double c[4];
+    do {
+      for (double& v : c) v = u(rng);
+    } while (!w.checker->free(c[0], c[1]) || !w.checker->free(c[2], c[3]));
+    auto pa = makeQuery(w, c[0], c[1], c[2], c[3]), pb = makeQuery(w, c[0], c[1], c[2], c[3]);
+    a->setProblemDefinition(pa);
+    b->setProblemDefinition(pb);
+    ASSERT_EQ(a->solve(ob::timedPlannerTerminationCondition(5)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(b->solve(ob::timedPlannerTerminationCondition(5)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(a->lastSolutionCost(), b->lastSolutionCost());
+    const auto& xa = *pa->getSolutionPath()->as<og::PathGeometric>();
+    const auto& xb = *pb->getSolutionPath()->as<og::PathGeometric>();
+    ASSERT_EQ(xa.getStateCount(), xb.getStateCount());
+    for (std::size_t i = 0; i < xa.getStateCount(); ++i)
+      EXPECT_TRUE(w.si->equalStates(xa.getState(i), xb.getState(i)));
+  }
+  // The query milestones are not saved: saving again gives the same file.
+  const std::string again = tempFile("roundtrip2.roadmap");
+  b->saveRoadmap(again);
+  EXPECT_EQ(slurp(again), text);
+  std::remove(file.c_str());
+  std::remove(again.c_str());
+}
+
+// Truncated, corrupt, foreign and other-space files are rejected with the file's name.
+TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
+  World w = makeWorld(0.5);
+  auto a = planner(w);
+  a->growRoadmap(100);
+  const std::string good = tempFile("good.roadmap");
+  a->saveRoadmap(good);
+  const std::string text = slurp(good);
+  auto b = planner(w);
+  const std::size_t v = b->milestoneCount();
+
+  const std::string truncated = tempFile("truncated.roadmap");
+  spit(truncated, text.substr(0, text.size() * 2 / 3));
+  expectRejected(*b, truncated, "truncated");
+  const std::string cut = tempFile("cut.roadmap");  // cut at a line end: no checksum line
+  spit(cut, text.substr(0, text.rfind('\n', text.size() / 2) + 1));
+  expectRejected(*b, cut, "truncated");
+
+  std::string flipped = text;
+  const std::size_t pos = flipped.find("\nv ") + 5;
+  flipped[pos] = flipped[pos] == '1' ? '2' : '1';
+  const std::string corrupt = tempFile("corrupt.roadmap");
+  spit(corrupt, flipped);
+  expectRejected(*b, corrupt, "checksum");
+
+  const std::string foreign = tempFile("foreign.roadmap");
+  spit(foreign, "hello\nchecksum 0000000000000000\n");
+  expectRejected(*b, foreign, "corrupt");
+  expectRejected(*b, tempFile("missing.roadmap"), "cannot open");
+
+  // A well-formed file (valid checksum) of another format version or with a bad edge.
+  auto withChecksum = [](std::string body) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : body) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "checksum %016llx\n", static_cast<unsigned long long>(h));
+    return body + buf;
+  };
+  const std::string version = tempFile("version.roadmap");
+  spit(version, withChecksum("ompl_deform_roadmap 2\n"));
+  expectRejected(*b, version, "version 2");
+  const std::string badEdge = tempFile("badedge.roadmap");
+  spit(badEdge, withChecksum("ompl_deform_roadmap 1\nspace 2 2 " + w.space->getName() +
+                             "\ncosts deformation\nvertices 1\nedges 1\nv 0x1p+0 0x1p+0\n"
+                             "e 0 3 0x1p+0 0 0\n"));
+  expectRejected(*b, badEdge, ":7:");
+
+  // Another state space (R^3) is rejected naming both spaces.
+  auto r3 = std::make_shared<ob::RealVectorStateSpace>(3);
+  r3->setBounds(0, 10);
+  auto si3 = std::make_shared<ob::SpaceInformation>(r3);
+  si3->setStateValidityChecker([](const ob::State*) { return true; });
+  si3->setup();
+  DeformationPRMstar c(si3);
+  c.setup();
+  c.growRoadmap(20);
+  const std::string other = tempFile("r3.roadmap");
+  c.saveRoadmap(other);
+  expectRejected(*b, other, "state space");
+
+  // Nothing was replaced by the failed loads.
+  EXPECT_EQ(b->milestoneCount(), v);
+  b->loadRoadmap(good);
+  EXPECT_EQ(b->milestoneCount(), a->milestoneCount());
+  for (const auto& f : {good, truncated, cut, corrupt, foreign, version, badEdge, other})
+    std::remove(f.c_str());
+}
+
+// A roadmap saved with a generic objective is re-costed when loaded under the deformation one.
+TEST(RoadmapFile, CostKindMismatchRecosts) {
+  World w = makeWorld(0.5);
+  auto length = std::make_shared<ob::PathLengthOptimizationObjective>(w.si);
+  auto a = std::make_shared<DeformationPRMstar>(w.si);
+  a->setProblemDefinition(makeQuery(w, 1, 1, 9, 9, length));
+  a->setup();
+  a->growRoadmap(100);
+  const std::string file = tempFile("generic.roadmap");
+  a->saveRoadmap(file);
+  EXPECT_NE(slurp(file).find("\ncosts generic\n"), std::string::npos);
+  auto b = planner(w);
+  b->loadRoadmap(file);
+  for (const auto& e : b->edgeCosts()) {
+    const double t = truthWeight(w, b->milestoneState(e.u), b->milestoneState(e.v));
+    ASSERT_NEAR(e.weight, t, 1e-12 * (1 + t));
+  }
+  std::remove(file.c_str());
+}
