@@ -1,6 +1,7 @@
 #include "ompl_deform/planning/BulletCollisionWorld.h"
 
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
@@ -40,9 +41,14 @@ struct ContactCallback : btCollisionWorld::ContactResultCallback {
   }
 };
 
-/** GJK/EPA distance between two convex shapes; negative when they overlap. */
+/** GJK/EPA distance between two convex shapes; negative when they overlap. btGjkEpaSolver2
+    converges to 1e-4 relative accuracy; btGjkPairDetector (with its default simplex solver)
+    stops up to ~1e-3 m early on curved shapes, so it only serves overlapping pairs. */
 double convexDistance(const btConvexShape* a, const btTransform& ta, const btConvexShape* b,
                       const btTransform& tb) {
+  btGjkEpaSolver2::sResults res;
+  if (btGjkEpaSolver2::Distance(a, ta, b, tb, tb.getOrigin() - ta.getOrigin(), res))
+    return static_cast<double>(res.distance - a->getMargin() - b->getMargin());  // w/o margins
   btVoronoiSimplexSolver simplex;
   btGjkEpaPenetrationDepthSolver epa;
   btGjkPairDetector gjk(a, b, &simplex, &epa);
@@ -51,8 +57,7 @@ double convexDistance(const btConvexShape* a, const btTransform& ta, const btCon
   input.m_transformB = tb;
   btPointCollector out;
   gjk.getClosestPoints(input, out, nullptr);
-  return out.m_hasResult ? static_cast<double>(out.m_distance)
-                         : std::numeric_limits<double>::infinity();
+  return out.m_hasResult ? std::min(0.0, static_cast<double>(out.m_distance)) : 0.0;
 }
 
 /** Smallest robot-triangle distance over the triangles a BVH query reports. */

@@ -11,8 +11,8 @@ namespace ompl_deform::planning {
     meshes as btBvhTriangleMeshShape (static triangle surfaces: correct for open and closed
     meshes; the solid inside of a closed mesh is added by a winding-number test of the robot
     centre, see CollisionWorld). Collisions: btCollisionWorld::contactTest with contacts of
-    negative distance; clearance: btGjkPairDetector (GJK + EPA) against each convex obstacle
-    and each mesh triangle near the robot.
+    negative distance; clearance: btGjkEpaSolver2::Distance (GJK) against each convex obstacle
+    and each mesh triangle near the robot (found with the mesh's BVH).
 
     Bullet is built in single precision: answers are exact up to about 1e-5 m for scenes of
     a few metres. */
