@@ -6,3 +6,7 @@ if(TARGET ompl_deform_gp)
   target_compile_definitions(gp_benchmark PRIVATE
     OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+if(TARGET ompl_deform_gp)
+  add_executable(gp_latency GpLatencyBenchmark.cpp)
+  target_link_libraries(gp_latency PRIVATE ompl_deform_gp)
+endif()

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "ompl_deform/gp/FastMath.h"
 #include "ompl_deform/gp/GpError.h"
 #include "ompl_deform/gp/NeuralNetworkKernel.h"
 #include "ompl_deform/gp/SeArdKernel.h"
@@ -222,15 +223,22 @@ Prediction CostModel::predictLocal(const double* f, bool optimise) const {
   const int qd = static_cast<int>(prepared_.cols());
   s.local.resize(found, qd);
   for (int i = 0; i < found; ++i) s.local.row(i) = prepared_.row(s.idx[i]);
-  kernel_->gramPrepared(s.local, s.k);
+  kernel_->gramLowerPrepared(s.local, s.k);
   const double sn2 = std::exp(2.0 * logNoise_);
   s.k.diagonal().array() += sn2;
-  ExactGp::factorise(s.k, s.llt);
+  if (!FastMath::choleskyInPlace(s.k.data(), found, found)) {
+    // Rare: retry with growing jitter on a freshly built matrix.
+    kernel_->gramPrepared(s.local, s.k);
+    s.k.diagonal().array() += sn2;
+    ExactGp::factorise(s.k, s.llt);
+    s.k = s.llt.matrixL();
+  }
+  // With v = L^-1 k*, w = L^-1 (y - m): mean = m + v.w, variance = k** - v.v + sn^2.
   kernel_->crossPrepared(s.local, q.data(), s.ks);
-  s.llt.solveInPlace(s.y);  // y <- alpha
+  FastMath::forwardSolve(s.k.data(), found, found, s.ks.data());
+  FastMath::forwardSolve(s.k.data(), found, found, s.y.data());
   Prediction p;
   p.mean = mean_ + s.ks.dot(s.y);
-  s.llt.matrixL().solveInPlace(s.ks);
   p.variance = std::max(kernel_->selfPrepared(q.data(), qd) - s.ks.squaredNorm(), 0.0) + sn2;
   return p;
 }

@@ -45,6 +45,11 @@ class Kernel {
   virtual double evalPrepared(const double* a, const double* b, int q) const = 0;
   /** \brief Gram matrix of prepared rows (n x n). */
   virtual void gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const;
+  /** \brief Gram matrix of prepared rows with at least its lower triangle filled (local GPs
+      factorise only that); defaults to gramPrepared(). */
+  virtual void gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
+    gramPrepared(p, k);
+  }
   /** \brief Cross covariances between prepared rows \p p and one prepared row \p q. */
   virtual void crossPrepared(const RowMatrix& p, const double* q, Eigen::VectorXd& k) const;
   /** \brief k(x, x) for a prepared row. */

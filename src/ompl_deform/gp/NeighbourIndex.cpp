@@ -27,7 +27,7 @@ struct NeighbourIndex::Tree {
   PointAdaptor adaptor;
   KdTree tree;
   Tree(const RowMatrix* p, int dim)
-      : adaptor{p}, tree(dim, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(20)) {}
+      : adaptor{p}, tree(dim, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
 };
 
 NeighbourIndex::NeighbourIndex(RowMatrix points) : points_(std::move(points)) {

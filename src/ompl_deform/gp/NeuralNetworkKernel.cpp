@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ompl_deform/gp/FastMath.h"
 #include "ompl_deform/gp/GpError.h"
 
 namespace ompl_deform::gp {
@@ -51,16 +52,26 @@ double NeuralNetworkKernel::evalPrepared(const double* a, const double* b, int q
   return sf2_ * std::asin(std::clamp(s, -1.0, 1.0));
 }
 
-void NeuralNetworkKernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
-  // One small product for all dot products, then asin on the lower triangle only: about twice
-  // as fast as pairwise virtual evaluation for local GPs (M ~ 50).
+void NeuralNetworkKernel::gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
+  // One small product for all dot products, then a vectorised asin down the lower triangle.
   const int n = static_cast<int>(p.rows());
   k.noalias() = p * p.transpose();
   for (int j = 0; j < n; ++j) {
-    double* col = k.col(j).data();
-    for (int i = j; i < n; ++i) col[i] = sf2_ * std::asin(std::clamp(col[i], -1.0, 1.0));
+    double* col = k.col(j).data() + j;
+    FastMath::asinArray(col, col, n - j, sf2_);
   }
+}
+
+void NeuralNetworkKernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
+  gramLowerPrepared(p, k);
   k.triangularView<Eigen::StrictlyUpper>() = k.transpose();
+}
+
+void NeuralNetworkKernel::crossPrepared(const RowMatrix& p, const double* q,
+                                        Eigen::VectorXd& k) const {
+  const Eigen::Map<const Eigen::VectorXd> qv(q, p.cols());
+  k.noalias() = p * qv;
+  FastMath::asinArray(k.data(), k.data(), static_cast<int>(k.size()), sf2_);
 }
 
 Eigen::VectorXd NeuralNetworkKernel::gradientTrace(const Eigen::MatrixXd& x,

@@ -19,6 +19,8 @@ class NeuralNetworkKernel : public Kernel {
   RowMatrix prepare(const Eigen::MatrixXd& x) const override;
   double evalPrepared(const double* a, const double* b, int q) const override;
   void gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const override;
+  void gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const override;
+  void crossPrepared(const RowMatrix& p, const double* q, Eigen::VectorXd& k) const override;
   Eigen::VectorXd gradientTrace(const Eigen::MatrixXd& x, const Eigen::MatrixXd& w) const override;
   Eigen::MatrixXd neighbourPoints(const Eigen::MatrixXd& x) const override;
   Eigen::VectorXd initialLogParams(const Eigen::MatrixXd& x,

@@ -87,6 +87,11 @@ double SquaredExponentialKernel::evalPrepared(const double* a, const double* b, 
 }
 
 void SquaredExponentialKernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
+  gramLowerPrepared(p, k);
+  if (!geodesic_ && p.rows() >= 8) k.triangularView<Eigen::StrictlyUpper>() = k.transpose();
+}
+
+void SquaredExponentialKernel::gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
   if (geodesic_ || p.rows() < 8) {
     Kernel::gramPrepared(p, k);
     return;
@@ -101,7 +106,6 @@ void SquaredExponentialKernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd&
     for (int i = j + 1; i < n; ++i)
       col[i] = sf2_ * std::exp(-0.5 * std::max(sq[i] + sq[j] - 2.0 * col[i], 0.0));
   }
-  k.triangularView<Eigen::StrictlyUpper>() = k.transpose();
 }
 
 Eigen::VectorXd SquaredExponentialKernel::gradientTrace(const Eigen::MatrixXd& x,

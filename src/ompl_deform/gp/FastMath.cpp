@@ -1,0 +1,73 @@
+#include "ompl_deform/gp/FastMath.h"
+
+#include <algorithm>
+#include <cmath>
+
+// AVX2 clones chosen at load time on x86-64 GCC; elsewhere the portable code only.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define OMPL_DEFORM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define OMPL_DEFORM_CLONES
+#endif
+
+namespace ompl_deform::gp {
+namespace {
+
+// Rational approximation asin(x) = x + x^3 R(x^2) on [0, 0.5] (the coefficients of FreeBSD
+// msun / fdlibm e_asin.c, error below one ulp there).
+constexpr double kP0 = 1.66666666666666657415e-01, kP1 = -3.25565818622400915405e-01,
+                 kP2 = 2.01212532134862925881e-01, kP3 = -4.00555345006794114027e-02,
+                 kP4 = 7.91534994289814532176e-04, kP5 = 3.47933107596021167570e-05,
+                 kQ1 = -2.40339491173441421878e+00, kQ2 = 2.02094576023350569471e+00,
+                 kQ3 = -6.88283971605453293030e-01, kQ4 = 7.70381505559019352791e-02;
+constexpr double kHalfPi = 1.57079632679489661923;
+
+}  // namespace
+
+OMPL_DEFORM_CLONES
+void FastMath::asinArray(const double* in, double* out, int n, double scale) {
+  // Branch-free: |x| < 0.5 directly, otherwise asin(a) = pi/2 - 2 asin(sqrt((1 - a) / 2)).
+  for (int i = 0; i < n; ++i) {
+    const double x = in[i];
+    const double a = std::min(std::fabs(x), 1.0);
+    const bool small = a < 0.5;
+    const double z = small ? a * a : 0.5 * (1.0 - a);
+    const double s = small ? a : std::sqrt(z);
+    const double p = z * (kP0 + z * (kP1 + z * (kP2 + z * (kP3 + z * (kP4 + z * kP5)))));
+    const double q = 1.0 + z * (kQ1 + z * (kQ2 + z * (kQ3 + z * kQ4)));
+    const double v = s + s * (p / q);
+    const double r = small ? v : kHalfPi - 2.0 * v;
+    out[i] = scale * std::copysign(r, x);
+  }
+}
+
+OMPL_DEFORM_CLONES
+bool FastMath::choleskyInPlace(double* a, int n, int lda) {
+  // Left-looking, column by column: the updates are axpys down contiguous columns.
+  for (int j = 0; j < n; ++j) {
+    double* cj = a + static_cast<long>(j) * lda;
+    for (int k = 0; k < j; ++k) {
+      const double* ck = a + static_cast<long>(k) * lda;
+      const double f = ck[j];
+      for (int i = j; i < n; ++i) cj[i] -= f * ck[i];
+    }
+    const double d = cj[j];
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    const double s = std::sqrt(d), inv = 1.0 / s;
+    cj[j] = s;
+    for (int i = j + 1; i < n; ++i) cj[i] *= inv;
+  }
+  return true;
+}
+
+OMPL_DEFORM_CLONES
+void FastMath::forwardSolve(const double* l, int n, int lda, double* b) {
+  for (int j = 0; j < n; ++j) {
+    const double* cj = l + static_cast<long>(j) * lda;
+    const double x = b[j] / cj[j];
+    b[j] = x;
+    for (int i = j + 1; i < n; ++i) b[i] -= x * cj[i];
+  }
+}
+
+}  // namespace ompl_deform::gp

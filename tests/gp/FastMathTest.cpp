@@ -1,0 +1,51 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "ompl_deform/gp/FastMath.h"
+
+using namespace ompl_deform::gp;
+
+TEST(FastMath, AsinMatchesStdAsin) {
+  // Dense grid over [-1, 1], values near +-1 and +-0.5 (the branch switch), and clamping.
+  std::vector<double> x;
+  for (int i = -20000; i <= 20000; ++i) x.push_back(i / 20000.0);
+  for (double e = 1e-16; e < 1e-1; e *= 3.1) {
+    for (double c : {1.0, -1.0}) x.push_back(c * (1.0 - e));
+    for (double c : {0.5, -0.5}) x.push_back(c + e), x.push_back(c - e);
+  }
+  x.push_back(1.0 + 1e-12);
+  x.push_back(-1.0 - 1e-12);
+  std::vector<double> y(x.size());
+  FastMath::asinArray(x.data(), y.data(), static_cast<int>(x.size()), 2.0);
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double t = 2.0 * std::asin(std::clamp(x[i], -1.0, 1.0));
+    EXPECT_NEAR(y[i], t, 1e-15 * std::max(1.0, std::abs(t))) << x[i];  // a few ulp
+  }
+}
+
+TEST(FastMath, CholeskyAndSolveMatchEigen) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> nd;
+  for (int n : {1, 2, 7, 50, 64}) {
+    Eigen::MatrixXd b(n, n + 3);
+    for (int i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
+    const Eigen::MatrixXd a = b * b.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd l = a;
+    l.triangularView<Eigen::StrictlyUpper>().setConstant(7.0);  // must not be read
+    ASSERT_TRUE(FastMath::choleskyInPlace(l.data(), n, n));
+    const Eigen::MatrixXd lower = l.triangularView<Eigen::Lower>();
+    EXPECT_LT((lower * lower.transpose() - a).norm(), 1e-12 * a.norm()) << n;
+    Eigen::VectorXd r(n);
+    for (int i = 0; i < n; ++i) r[i] = nd(rng);
+    Eigen::VectorXd x = r;
+    FastMath::forwardSolve(l.data(), n, n, x.data());
+    EXPECT_LT((lower * x - r).norm(), 1e-10 * (1 + r.norm())) << n;
+  }
+  Eigen::MatrixXd indefinite(2, 2);
+  indefinite << 1, 2, 2, 1;
+  EXPECT_FALSE(FastMath::choleskyInPlace(indefinite.data(), 2, 2));
+}
