@@ -159,9 +159,9 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
   expectRejected(*b, version, "version 2");
   const std::string badEdge = tempFile("badedge.roadmap");
   spit(badEdge, withChecksum("ompl_deform_roadmap 1\nspace 2 2 " + w.space->getName() +
-                             "\ncosts deformation\nvertices 1\nedges 1\nv 0x1p+0 0x1p+0\n"
-                             "e 0 3 0x1p+0 0 0\n"));
-  expectRejected(*b, badEdge, ":7:");
+                             "\ncosts deformation\nobjects 0\nvertices 1\nedges 1\n"
+                             "v 0x1p+0 0x1p+0\ne 0 3 0x1p+0 0 0\n"));
+  expectRejected(*b, badEdge, ":8:");
 
   // Another state space (R^3) is rejected naming both spaces.
   auto r3 = std::make_shared<ob::RealVectorStateSpace>(3);
@@ -182,6 +182,26 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
   EXPECT_EQ(b->milestoneCount(), a->milestoneCount());
   for (const auto& f : {good, truncated, cut, corrupt, foreign, version, badEdge, other})
     std::remove(f.c_str());
+}
+
+// Costs of a file whose objects differ (an object moved since saving) are not adopted.
+TEST(RoadmapFile, MovedObjectsAreRecostedOnLoad) {
+  World w = makeWorld(0.5);
+  auto a = planner(w);
+  a->growRoadmap(200);
+  const std::string file = tempFile("objects.roadmap");
+  a->saveRoadmap(file);
+  EXPECT_NE(slurp(file).find("\nobjects 2\no "), std::string::npos);
+  w.discs[1]->setPose(DiscCost::translation(8, 8));
+  const long calls = w.discs[0]->calls + w.discs[1]->calls;
+  auto b = planner(w);
+  b->loadRoadmap(file);
+  EXPECT_GT(w.discs[0]->calls + w.discs[1]->calls, calls) << "stale costs were adopted";
+  for (const auto& e : b->edgeCosts()) {
+    const double t = truthWeight(w, b->milestoneState(e.u), b->milestoneState(e.v));
+    ASSERT_NEAR(e.weight, t, 1e-12 * (1 + t));
+  }
+  std::remove(file.c_str());
 }
 
 // A roadmap saved with a generic objective is re-costed when loaded under the deformation one.

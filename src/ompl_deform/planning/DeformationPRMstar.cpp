@@ -160,6 +160,31 @@ ob::OptimizationObjectivePtr DeformationPRMstar::objective() const {
   return defaultObjective_;
 }
 
+namespace {
+RoadmapFile::Object describe(const DeformationCostFunction& f) {
+  RoadmapFile::Object o;
+  o.name = f.name();
+  o.radius = f.radius();
+  o.dimension = f.dimension();
+  const Eigen::Matrix3d r = f.pose().linear();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) o.pose.push_back(r(i, j));
+  for (int i = 0; i < 3; ++i) o.pose.push_back(f.pose().translation()(i));
+  return o;
+}
+}  // namespace
+
+bool DeformationPRMstar::sameObjects(const DeformationCostObjective& d) const {
+  if (d.objects().size() != loadedObjects_.size()) return false;
+  for (std::size_t i = 0; i < loadedObjects_.size(); ++i) {
+    const RoadmapFile::Object o = describe(*d.objects()[i]);
+    const RoadmapFile::Object& l = loadedObjects_[i];
+    if (o.name != l.name || o.radius != l.radius || o.dimension != l.dimension || o.pose != l.pose)
+      return false;
+  }
+  return true;
+}
+
 bool DeformationPRMstar::syncObjective() {
   ob::OptimizationObjectivePtr opt = objective();
   if (opt == costedWith_) {
@@ -172,7 +197,12 @@ bool DeformationPRMstar::syncObjective() {
     if (riskFactor_ >= 0) d->setRiskFactor(riskFactor_);
   }
   const bool kind = d != nullptr;
-  const bool adopt = adoptCosts_ && kind == costedDeformation_;
+  bool adopt = adoptCosts_ && kind == costedDeformation_;
+  if (adopt && d && !sameObjects(*d)) {
+    OMPL_WARN("%s: the loaded roadmap was costed with other deformable objects or poses",
+              getName().c_str());
+    adopt = false;
+  }
   adoptCosts_ = false;
   costedWith_ = opt;
   dobj_ = d;
@@ -260,7 +290,12 @@ void DeformationPRMstar::costPendingEdges() {
   if (pending_.empty()) return;
   std::vector<Edge> batch;
   batch.swap(pending_);
-  costEdges(batch);
+  try {
+    costEdges(batch);
+  } catch (...) {  // keep them pending (a cost function threw)
+    pending_.swap(batch);
+    throw;
+  }
 }
 
 DeformationPRMstar::Vertex DeformationPRMstar::addMilestone(ob::State* state, bool query,
@@ -561,6 +596,8 @@ void DeformationPRMstar::saveRoadmap(const std::string& path) {
   f.dimension = space->getDimension();
   f.realsPerState = space->getValueLocations().size();
   f.deformationCosts = costedDeformation_;
+  if (dobj_)
+    for (const auto& o : dobj_->objects()) f.objects.push_back(describe(*o));
   std::vector<std::size_t> fileIndex(boost::num_vertices(g_), 0);
   for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
     if (g_[v].query) continue;
@@ -617,6 +654,7 @@ void DeformationPRMstar::loadRoadmap(const std::string& path) {
   costedWith_.reset();
   dobj_ = nullptr;
   costedDeformation_ = f.deformationCosts;
+  loadedObjects_ = std::move(f.objects);
   adoptCosts_ = true;
   lastSolutionCost_ = std::numeric_limits<double>::infinity();
   if (pdef_ && pdef_->hasOptimizationObjective()) syncObjective();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ompl_deform/planning/DeformationCostObjective.h"
+#include "ompl_deform/planning/RoadmapFile.h"
 
 namespace ompl_deform::planning {
 
@@ -149,6 +150,7 @@ class DeformationPRMstar : public ompl::base::Planner {
   void costPendingEdges();
   void recombine();
   double combined(const EdgeProps& e) const;
+  bool sameObjects(const DeformationCostObjective& d) const;
   bool syncObjective();  // true if it re-costed all edges
   void costAllEdges();
   ompl::base::OptimizationObjectivePtr objective() const;
@@ -172,7 +174,8 @@ class DeformationPRMstar : public ompl::base::Planner {
   ompl::base::OptimizationObjectivePtr costedWith_;  // objective the cached costs belong to
   bool costedDeformation_ = true;  // cached costs are deformation parts (file kind)
   bool adoptCosts_ = false;        // loaded costs: adopt the next objective of the same kind
-  DeformationCostObjective* dobj_ = nullptr;  // costedWith_ as deformation objective
+  DeformationCostObjective* dobj_ = nullptr;        // costedWith_ as deformation objective
+  std::vector<RoadmapFile::Object> loadedObjects_;  // objects of the loaded costs
 
   double alpha_ = -1, riskFactor_ = -1;  // < 0: take the objective's
   unsigned maxNearestNeighbors_ = 0, threads_ = 0;

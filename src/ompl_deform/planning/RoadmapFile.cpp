@@ -88,6 +88,19 @@ void RoadmapFile::write(const std::string& path) const {
   body += "space " + std::to_string(dimension) + " " + std::to_string(realsPerState) + " " +
           spaceName + "\n";
   body += std::string("costs ") + (deformationCosts ? "deformation" : "generic") + "\n";
+  body += "objects " + std::to_string(objects.size()) + "\n";
+  for (const auto& o : objects) {
+    if (o.pose.size() != 12)
+      throw PlanningError(path + ": object '" + o.name + "' needs 12 pose reals, has " +
+                          std::to_string(o.pose.size()));
+    if (o.name.empty() || o.name.find('\n') != std::string::npos)
+      throw PlanningError(path + ": object names must be non-empty single lines");
+    body += "o";
+    putReal(body, o.radius);
+    body += " " + std::to_string(o.dimension);
+    for (double x : o.pose) putReal(body, x);
+    body += " " + o.name + "\n";
+  }
   body += "vertices " + std::to_string(vertices.size()) + "\n";
   body += "edges " + std::to_string(edges.size()) + "\n";
   for (const auto& v : vertices) {
@@ -168,6 +181,24 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
       p.fail("cost kind must be 'deformation' or 'generic', got '" + kind + "'");
     f.deformationCosts = kind == "deformation";
     p.end();
+  }
+  {
+    LineParser p = next("object count");
+    p.expect("objects");
+    const std::size_t k = p.count("object count");
+    p.end();
+    for (std::size_t i = 0; i < k; ++i) {
+      LineParser q = next("object lines");
+      q.expect("o");
+      Object o;
+      o.radius = q.real("object radius");
+      o.dimension = static_cast<int>(q.count("object dimension"));
+      o.pose.resize(12);
+      for (double& x : o.pose) x = q.real("object pose value");
+      o.name = q.rest();
+      if (o.name.empty()) q.fail("missing object name");
+      f.objects.push_back(std::move(o));
+    }
   }
   std::size_t n = 0, m = 0;
   {

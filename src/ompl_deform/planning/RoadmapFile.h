@@ -13,6 +13,8 @@ namespace ompl_deform::planning {
     ompl_deform_roadmap 1
     space <dimension> <reals per state> <state space name>
     costs deformation|generic
+    objects <k>
+    o <radius> <dim> <12 reals: pose rotation row-major, translation> <name>   (k lines)
     vertices <n>
     edges <m>
     v <real> ...                      (n lines, vertex i is the i-th)
@@ -20,7 +22,9 @@ namespace ompl_deform::planning {
     checksum <FNV-1a 64 of all bytes before this line, 16 hex digits>
     \endcode
     "deformation": travel is the distance, mean/std the summed deformation mean and standard
-    deviation; "generic": travel is the objective's motion cost, mean = std = 0. */
+    deviation; "generic": travel is the objective's motion cost, mean = std = 0. The object
+    lines record the deformable objects the costs were computed with (empty for "generic"), so
+    that a loaded roadmap is re-costed when the objects differ. */
 struct RoadmapFile {
   /** \brief Format name of the first line. */
   static constexpr const char* formatName = "ompl_deform_roadmap";
@@ -47,6 +51,19 @@ struct RoadmapFile {
   std::size_t realsPerState = 0;
   /** \brief True for deformation costs, false for a generic objective's motion costs. */
   bool deformationCosts = true;
+  /** \brief A deformable object the costs were computed with. */
+  struct Object {
+    /** \brief DeformationCostFunction::name. */
+    std::string name;
+    /** \brief Bounding radius. */
+    double radius = 0;
+    /** \brief 2 or 3. */
+    int dimension = 2;
+    /** \brief Pose: rotation row-major (9), then translation (3). */
+    std::vector<double> pose;
+  };
+  /** \brief Objects of the deformation costs, in the objective's order. */
+  std::vector<Object> objects;
   /** \brief Vertex states as reals, realsPerState each. */
   std::vector<std::vector<double>> vertices;
   /** \brief Edges. */
