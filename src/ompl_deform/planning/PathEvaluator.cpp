@@ -1,0 +1,94 @@
+#include "ompl_deform/planning/PathEvaluator.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <stdexcept>
+
+namespace ompl_deform::planning {
+
+PathEvaluator::PathEvaluator(StateGeometryPtr geometry,
+                             std::vector<DeformationCostFunctionPtr> objects,
+                             std::vector<SimulatedDeformationCostPtr> simulators)
+    : geometry_(std::move(geometry)),
+      objects_(std::move(objects)),
+      simulators_(std::move(simulators)) {
+  if (!geometry_) throw std::invalid_argument("PathEvaluator: state geometry is null");
+  for (size_t i = 0; i < objects_.size(); ++i)
+    if (!objects_[i])
+      throw std::invalid_argument("PathEvaluator: cost function " + std::to_string(i) + " is null");
+  if (!simulators_.empty() && simulators_.size() != objects_.size())
+    throw std::invalid_argument("PathEvaluator: " + std::to_string(simulators_.size()) +
+                                " simulators for " + std::to_string(objects_.size()) +
+                                " objects (need none or one per object)");
+}
+
+PathCost PathEvaluator::evaluate(const ompl::geometric::PathGeometric& path) const {
+  std::vector<const ompl::base::State*> states;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) states.push_back(path.getState(i));
+  return evaluate(states, *path.getSpaceInformation()->getStateSpace());
+}
+
+PathCost PathEvaluator::evaluate(const std::vector<const ompl::base::State*>& states,
+                                 const ompl::base::StateSpace& space) const {
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(states.size());
+  double travel = 0;
+  for (size_t i = 0; i < states.size(); ++i) {
+    points.push_back(geometry_->position(states[i]));
+    if (i > 0) travel += space.distance(states[i - 1], states[i]);
+  }
+  return evaluatePoints(points, travel);
+}
+
+double PathEvaluator::simulateObject(std::size_t index,
+                                     const std::vector<Eigen::Vector3d>& points) const {
+  const SimulatedDeformationCostPtr& sim = simulators_.empty() ? nullptr : simulators_.at(index);
+  if (!sim)
+    throw std::invalid_argument("PathEvaluator: object '" + objects_.at(index)->name() +
+                                "' has no simulator");
+  if (points.size() < 2) return 0;
+  const Eigen::Isometry3d inv = sim->pose().inverse();
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(points.size());
+  for (const auto& p : points) {
+    Eigen::Vector3d q = inv * p;
+    if (sim->dimension() == 2) q.z() = 0;
+    // Repeated points add nothing but zero-length segments.
+    if (local.empty() || q != local.back()) local.push_back(q);
+  }
+  if (local.size() < 2) return 0;
+  return sim->simulator().simulatePath(local).cost;
+}
+
+PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& points,
+                                       double travelLength) const {
+  PathCost c;
+  c.travelLength = travelLength;
+  for (size_t i = 1; i < points.size(); ++i)
+    c.workspaceLength += (points[i] - points[i - 1]).norm();
+  c.simulated = !objects_.empty() && !simulators_.empty();
+  for (size_t k = 0; k < objects_.size(); ++k) {
+    const DeformationCostFunction& f = *objects_[k];
+    ObjectPathCost o;
+    o.name = f.name();
+    for (size_t i = 1; i < points.size(); ++i) {
+      if (!f.mayAffect(points[i - 1], points[i])) continue;
+      const gp::Prediction p = f.segmentCost(points[i - 1], points[i]);
+      o.predicted.mean += p.mean;
+      o.predicted.variance += p.variance;
+      ++o.segmentsAffected;
+    }
+    c.predicted.mean += o.predicted.mean;
+    c.predicted.variance += o.predicted.variance;
+    if (!simulators_.empty() && simulators_[k]) {
+      o.simulated = true;
+      o.simulatedCost = simulateObject(k, points);
+      c.simulatedCost += o.simulatedCost;
+    } else {
+      c.simulated = false;
+    }
+    c.objects.push_back(std::move(o));
+  }
+  return c;
+}
+
+}  // namespace ompl_deform::planning

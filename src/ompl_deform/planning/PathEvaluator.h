@@ -1,0 +1,101 @@
+#pragma once
+#include <ompl/base/State.h>
+#include <ompl/base/StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ompl_deform/gp/Prediction.h"
+#include "ompl_deform/planning/DeformationCostFunction.h"
+#include "ompl_deform/planning/SimulatedDeformationCost.h"
+#include "ompl_deform/planning/StateGeometry.h"
+
+namespace ompl_deform::planning {
+
+/** \brief Costs of one object along a path. */
+struct ObjectPathCost {
+  /** \brief Instance name. */
+  std::string name;
+  /** \brief Sum over the path's segments of the predicted segmentCost (mean and variance). */
+  gp::Prediction predicted;
+  /** \brief Segments whose bounding-sphere test passed. */
+  int segmentsAffected = 0;
+  /** \brief True if the object had a simulator. */
+  bool simulated = false;
+  /** \brief Cost of the whole path simulated continuously (ContactSimulator::simulatePath);
+      0 unless simulated. */
+  double simulatedCost = 0;
+};
+
+/** \brief Costs of a path: travel, deformation as predicted and as simulated. */
+struct PathCost {
+  /** \brief C_travel: sum of state-space distances of the path's segments (Eq. 6.1). */
+  double travelLength = 0;
+  /** \brief Euclidean length of the robot reference point's polyline (world frame). */
+  double workspaceLength = 0;
+  /** \brief Sum over objects of ObjectPathCost::predicted (variances add). */
+  gp::Prediction predicted;
+  /** \brief True if every object was simulated. */
+  bool simulated = false;
+  /** \brief Sum over the simulated objects of ObjectPathCost::simulatedCost. */
+  double simulatedCost = 0;
+  /** \brief Per-object breakdown, in the order of the evaluator's objects. */
+  std::vector<ObjectPathCost> objects;
+  /** \brief alpha * predicted.mean + (1 - alpha) * travelLength (Eq. 6.1 summed over the
+      path, object weights 1, risk factor 0). */
+  double predictedObjective(double alpha) const {
+    return alpha * predicted.mean + (1 - alpha) * travelLength;
+  }
+  /** \brief alpha * simulatedCost + (1 - alpha) * travelLength. */
+  double simulatedObjective(double alpha) const {
+    return alpha * simulatedCost + (1 - alpha) * travelLength;
+  }
+};
+
+/** \brief Reports a plan's cost as predicted (the planner's cost functions summed over the
+    path's straight segments, Eq. 6.2) and as measured by simulating each object along the
+    whole path continuously (cost::ContactSimulator::simulatePath in the object's frame, the
+    object's state carried from segment to segment), with a per-object breakdown.
+
+    The simulation of object i uses simulators[i] (its pose and simulator); for dimension 2
+    objects the path's points are projected onto the object frame's z = 0 plane, where the 2D
+    data sets' trajectories lie. Immutable after construction; evaluate() is thread safe if
+    the cost functions are (all of this module's are). */
+class PathEvaluator {
+ public:
+  /** \brief Evaluator of paths whose states \p geometry maps to the world, with predictors
+      \p objects and either no simulators or one per object (nullptr: that object is not
+      simulated). Throws std::invalid_argument for a null geometry or object, or a simulator
+      list of another length. */
+  PathEvaluator(StateGeometryPtr geometry, std::vector<DeformationCostFunctionPtr> objects,
+                std::vector<SimulatedDeformationCostPtr> simulators = {});
+
+  /** \brief Costs of \p path (travel from its space information's distance). */
+  PathCost evaluate(const ompl::geometric::PathGeometric& path) const;
+  /** \brief Costs of the path through \p states (travel from \p space's distance). */
+  PathCost evaluate(const std::vector<const ompl::base::State*>& states,
+                    const ompl::base::StateSpace& space) const;
+  /** \brief Costs of the world polyline \p points; \p travelLength is taken as given (pass
+      the workspace length for point robots). */
+  PathCost evaluatePoints(const std::vector<Eigen::Vector3d>& points, double travelLength) const;
+  /** \brief Simulated cost of object \p index along the world polyline \p points (throws
+      std::invalid_argument if it has no simulator). */
+  double simulateObject(std::size_t index, const std::vector<Eigen::Vector3d>& points) const;
+
+  /** \brief The predictors. */
+  const std::vector<DeformationCostFunctionPtr>& objects() const { return objects_; }
+  /** \brief The simulators (empty or one per object). */
+  const std::vector<SimulatedDeformationCostPtr>& simulators() const { return simulators_; }
+
+ private:
+  StateGeometryPtr geometry_;
+  std::vector<DeformationCostFunctionPtr> objects_;
+  std::vector<SimulatedDeformationCostPtr> simulators_;
+};
+
+/** \brief Shared pointer to a path evaluator. */
+using PathEvaluatorPtr = std::shared_ptr<const PathEvaluator>;
+
+}  // namespace ompl_deform::planning
