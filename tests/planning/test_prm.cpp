@@ -8,6 +8,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -312,6 +313,38 @@ TEST(DeformationPRMstar, ParallelCostingIsBitwiseSerial) {
   for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i].weight, hw[i].weight);
   std::cout << "[ figures  ] " << one.size() << " edges (analytic costs): 1 thread " << serial
             << " s, 4 threads " << parallel << " s\n";
+}
+
+// Figures (no timing asserts): edge costing of a roadmap with a deliberately slow analytic cost
+// (about 20 us per segment, like a local GP), 1 thread vs 2, bitwise equal.
+TEST(DeformationPRMstar, SlowCostFigures) {
+  struct SlowDisc : DiscCost {
+    using DiscCost::DiscCost;
+    ompl_deform::gp::Prediction segmentCost(const Eigen::Vector3d& a,
+                                            const Eigen::Vector3d& b) const override {
+      ompl_deform::gp::Prediction p = DiscCost::segmentCost(a, b);
+      volatile double sink = 0;
+      for (int i = 0; i < 4000; ++i) sink = sink + std::sin(i * 1e-3);
+      return p;
+    }
+  };
+  World w = makeWorld(0.5, {}, {std::make_shared<SlowDisc>("slow", 5, 5, 6.0, 1.0, 0.1)});
+  auto planner = std::make_shared<DeformationPRMstar>(w.si);
+  planner->setThreads(1);
+  planner->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
+  planner->setup();
+  const auto t0 = std::chrono::steady_clock::now();
+  planner->growRoadmap(250);
+  const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double serial = planner->edgeCostSeconds();
+  const auto one = planner->edgeCosts();
+  planner->setThreads(2);
+  planner->recostAllEdges();
+  const auto two = planner->edgeCosts();
+  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i].weight, two[i].weight);
+  std::cout << "[ figures  ] 250 milestones, " << one.size() << " edges, grow+cost " << build
+            << " s; costing (slow cost): 1 thread " << serial << " s, 2 threads "
+            << planner->edgeCostSeconds() << " s\n";
 }
 
 // (h) A cheap curtain in the only corridor: a rigid view finds nothing, the deformable-aware

@@ -55,6 +55,7 @@ class DeformationPRMstar : public ompl::base::Planner {
 
   /** \brief Planner over \p si. */
   explicit DeformationPRMstar(const ompl::base::SpaceInformationPtr& si);
+  /** \brief Frees the milestone states. */
   ~DeformationPRMstar() override;
 
   /** \brief Set up the sampler and the nearest-neighbour structure. */
