@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "ompl_deform/fem/SurfaceMesh.h"
+#include "ompl_deform/planning/CollisionWorld.h"
 #include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/Scene.h"
 #include "ompl_deform/planning/SceneSpace.h"
@@ -375,4 +376,27 @@ TEST(SceneSpace, RejectsWrongLengthsOutOfBoundsAndBadRobots) {
   EXPECT_THROW(se3.state({0.5, 0.5, 0.5, 0, 0, 0, 0}, "q"), PlanningError);
   s.boundsMax = {1, 1, 0};  // min == max on z
   EXPECT_THROW(SceneSpace{s}, PlanningError);
+}
+
+TEST(Scene, DemoScenesLoadAndTheirStartAndGoalAreFree) {
+  for (const std::string name : {"curtain_doorway_2d.yaml", "foam_cube_table_3d.yaml"}) {
+    const Scene s = Scene::load(std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/scenes/" + name);
+    ASSERT_EQ(s.deformables.size(), 1u) << name;
+    EXPECT_TRUE(fs::is_regular_file(s.deformables[0].modelFile)) << name;
+    const SceneSpace space(s);
+    const auto start = space.start();
+    const auto goal = space.goal();
+    EXPECT_TRUE(space.space()->satisfiesBounds(start.get())) << name;
+    EXPECT_FALSE(s.obstacles.empty()) << name;
+    for (const Scene& view : {s, s.rigidView()})
+      for (const std::string backend : {"bullet", "fcl"}) {
+        const auto world = makeCollisionWorld(view, backend);
+        EXPECT_FALSE(world->inCollision(space.geometry()->pose(start.get()))) << name << backend;
+        EXPECT_FALSE(world->inCollision(space.geometry()->pose(goal.get()))) << name << backend;
+      }
+    // The deformable's centre is free, but not in the rigid view.
+    const Eigen::Isometry3d centre = s.deformables[0].pose;
+    EXPECT_FALSE(makeCollisionWorld(s)->inCollision(centre)) << name;
+    EXPECT_TRUE(makeCollisionWorld(s.rigidView())->inCollision(centre)) << name;
+  }
 }
