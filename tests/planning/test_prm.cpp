@@ -461,7 +461,8 @@ TEST(DeformationPRMstar, ParametersByName) {
   World w = makeWorld(0.5);
   auto planner = std::make_shared<DeformationPRMstar>(w.si);
   planner->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
-  for (const char* name : {"alpha", "risk_factor", "max_nearest_neighbors", "threads"})
+  for (const char* name :
+       {"alpha", "risk_factor", "max_nearest_neighbors", "threads", "grow_until_timeout"})
     EXPECT_TRUE(planner->params().hasParam(name)) << name;
   EXPECT_TRUE(planner->params().setParam("alpha", "0.25"));
   EXPECT_EQ(w.objective->alpha(), 0.25);
@@ -488,6 +489,24 @@ TEST(DeformationPRMstar, ParametersByName) {
   for (int i = 1; i <= 300; ++i) bound += std::ceil(M_E * 1.5 * std::log(i));
   EXPECT_LE(prm->edgeCount(), bound);
   EXPECT_GT(prm->edgeCount(), bound / 2);
+}
+
+// grow_until_timeout: solve() keeps growing until the termination condition, then searches.
+TEST(DeformationPRMstar, GrowUntilTimeout) {
+  World w = makeWorld(0.5);
+  auto planner = builtPlanner(w, 100);
+  EXPECT_TRUE(planner->params().setParam("grow_until_timeout", "1"));
+  EXPECT_TRUE(planner->getGrowUntilTimeout());
+  const std::size_t before = planner->milestoneCount();
+  auto pdef = makeQuery(w, 1, 1, 9, 9);
+  ASSERT_EQ(solveQuery(*planner, pdef, 0.2), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_GT(planner->milestoneCount(), before + 100);
+  ob::PlannerData pd(w.si);
+  planner->getPlannerData(pd);
+  const double truth = truthCost(pd, adjacency(pd, [&](const ob::State* a, const ob::State* b) {
+                                   return truthWeight(w, a, b);
+                                 }));
+  EXPECT_NEAR(planner->lastSolutionCost(), truth, 1e-9 * (1 + truth));
 }
 
 // getPlannerData carries the combined weights through PlannerDataStorage.

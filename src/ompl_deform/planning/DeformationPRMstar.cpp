@@ -57,6 +57,8 @@ DeformationPRMstar::DeformationPRMstar(const ob::SpaceInformationPtr& si)
                          &DeformationPRMstar::getMaxNearestNeighbors, "0:1:100");
   declareParam<unsigned>("threads", this, &DeformationPRMstar::setThreads,
                          &DeformationPRMstar::getThreads, "0:1:64");
+  declareParam<bool>("grow_until_timeout", this, &DeformationPRMstar::setGrowUntilTimeout,
+                     &DeformationPRMstar::getGrowUntilTimeout, "0,1");
 }
 
 DeformationPRMstar::~DeformationPRMstar() { freeGraph(); }
@@ -461,7 +463,7 @@ ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationConditio
   }
 
   std::size_t iterations = 0;
-  while (!connected()) {
+  while (growUntilTimeout_ ? !ptc : !connected()) {
     if (ptc) {
       costPendingEdges();  // keep the grown roadmap fully costed
       OMPL_INFORM("%s: start and goal not connected (%zu milestones, %zu edges)", getName().c_str(),
@@ -472,6 +474,11 @@ ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationConditio
     if (++iterations % kGoalPeriod == 0 && pis_.haveMoreGoalStates()) addGoal(pis_.nextGoal());
   }
   costPendingEdges();
+  if (!connected()) {  // only with grow_until_timeout
+    OMPL_INFORM("%s: start and goal not connected (%zu milestones, %zu edges)", getName().c_str(),
+                milestoneCount(), edgeCount());
+    return ob::PlannerStatus::TIMEOUT;
+  }
 
   std::vector<Vertex> vertices;
   double cost = 0;

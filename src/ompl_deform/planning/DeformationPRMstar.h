@@ -34,7 +34,8 @@ namespace ompl_deform::planning {
     runs A* with the objective's motionCostHeuristic, and returns an exact solution, or
     TIMEOUT when they stay disconnected until the termination condition (no approximate
     solutions). clearQuery() removes the query milestones and their edges. solve() returns as
-    soon as start and goal are connected (multi-query use: build first, then query). */
+    soon as start and goal are connected (multi-query use: build first, then query), or with
+    grow_until_timeout keeps growing until the termination condition. */
 class DeformationPRMstar : public ompl::base::Planner {
  public:
   /** \brief Cached costs of one roadmap edge (for tests, benchmarks and export). */
@@ -96,6 +97,13 @@ class DeformationPRMstar : public ompl::base::Planner {
   void setThreads(unsigned n) { threads_ = n; }
   /** \brief Worker threads for edge costing; 0 = hardware concurrency. */
   unsigned getThreads() const { return threads_; }
+
+  /** \brief If true, solve() grows the roadmap until the termination condition (PRM*-like,
+      for single-query benchmarks) and then searches; false (default): it stops growing as
+      soon as start and goal are connected (multi-query use). */
+  void setGrowUntilTimeout(bool grow) { growUntilTimeout_ = grow; }
+  /** \brief See setGrowUntilTimeout. */
+  bool getGrowUntilTimeout() const { return growUntilTimeout_; }
 
   /** \brief Call after moving cost function \p objectIndex of the objective with setPose()
       away from \p oldPose: re-costs exactly the edges whose segment may touch the object at
@@ -180,6 +188,7 @@ class DeformationPRMstar : public ompl::base::Planner {
 
   double alpha_ = -1, riskFactor_ = -1;  // < 0: take the objective's
   unsigned maxNearestNeighbors_ = 0, threads_ = 0;
+  bool growUntilTimeout_ = false;
   double edgeCostSeconds_ = 0;
   std::size_t edgeCostBatch_ = 0;
   double lastSolutionCost_ = 0;
