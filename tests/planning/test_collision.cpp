@@ -329,7 +329,9 @@ TEST(CollisionWorld, ClearanceMatchesAnalyticDistances) {
       for (const auto& o : s.obstacles)
         truth = std::min(truth, signedDistance(o, c, kMeshBox, kPlate) - r);
       if (truth < kBand) {
-        if (truth < -kBand) EXPECT_LE(w->clearance(pose(c)), 0) << backend << " " << c.transpose();
+        if (truth < -kBand) {
+          EXPECT_LE(w->clearance(pose(c)), 0) << backend << " " << c.transpose();
+        }
         continue;
       }
       ++compared;
@@ -355,14 +357,17 @@ TEST(CollisionWorld, ClearanceOfBoxRobotMatchesBoxAndSphereDistances) {
       // Axis-aligned robot and box: the distance of the two AABBs.
       const Eigen::Vector3d c = uniform(rng, -1.5, 1.5);
       const Eigen::Vector3d gap = (c.cwiseAbs() - Eigen::Vector3d(0.5, 0.3, 0.3)).cwiseMax(0.0);
-      if (gap.norm() > kBand)
+      if (gap.norm() > kBand) {
         EXPECT_NEAR(wb->clearance(pose(c)), gap.norm(), 1e-3) << backend << " " << c.transpose();
+      }
       // Rotated robot and sphere: the sphere centre's distance to the box minus the radius.
       const Eigen::Isometry3d T = pose(c, randomRotation(rng));
       const double d = boxDistance(T.inverse() * Eigen::Vector3d(0.2, -0.1, 0.3),
                                    Eigen::Vector3d(0.2, 0.1, 0.05)) -
                        0.3;
-      if (d > kBand) EXPECT_NEAR(ws->clearance(T), d, 1e-3) << backend << " " << c.transpose();
+      if (d > kBand) {
+        EXPECT_NEAR(ws->clearance(T), d, 1e-3) << backend << " " << c.transpose();
+      }
     }
   }
 }

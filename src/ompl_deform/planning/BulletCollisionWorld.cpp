@@ -72,8 +72,6 @@ struct TriangleDistance : btTriangleCallback {
   }
 };
 
-}  // namespace
-
 /** A btCollisionWorld with its own dispatcher, broadphase and collision objects over the
     shared (immutable) shapes. */
 struct QueryContext {
@@ -84,6 +82,8 @@ struct QueryContext {
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &config};
 };
+
+}  // namespace
 
 struct BulletCollisionWorld::Impl {
   struct Obstacle {
