@@ -87,7 +87,6 @@ struct QueryContext {
 
 struct BulletCollisionWorld::Impl {
   struct Obstacle {
-    std::unique_ptr<btCollisionShape> shape;
     btTransform transform;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     const RigidObstacle* source = nullptr;
@@ -96,6 +95,7 @@ struct BulletCollisionWorld::Impl {
     std::vector<btScalar> vertexData;  // mesh arrays referenced by `mesh`
     std::vector<int> indexData;
     std::unique_ptr<btTriangleIndexVertexArray> mesh;
+    std::unique_ptr<btCollisionShape> shape;  // last: destroyed before the mesh arrays
   };
   std::vector<RigidObstacle> shapes;
   std::vector<Obstacle> obstacles;
