@@ -165,6 +165,25 @@ TEST(Scene, Parses3dSceneWithRpyAndMeshScale) {
   EXPECT_TRUE((s.deformables[0].pose.linear() * Eigen::Vector3d::UnitX())
                   .isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
   EXPECT_EQ(s.start.size(), 7u);
+
+  // STL meshes (binary) read like OBJ ones; a 2D mesh position takes z = plane_height.
+  ompl_deform::fem::SurfaceMesh::box({0.2, 0.4, 0.6}).writeStlBinary((dir / "part.stl").string());
+  const std::string yaml2 =
+      "dimension: 2\n"
+      "bounds: {min: [0, 0], max: [1, 1]}\n"
+      "plane_height: 0.25\n"
+      "robot: {type: point}\n"
+      "obstacles:\n"
+      "  - {type: mesh, file: part.stl, position: [0.5, 0.5]}\n"
+      "start: [0.1, 0.1]\n"
+      "goal: [0.9, 0.9]\n";
+  const Scene p = Scene::parse(yaml2, (dir / "s2.yaml").string());
+  ASSERT_EQ(p.obstacles.size(), 1u);
+  EXPECT_EQ(p.obstacles[0].triangles.size(), 12u);
+  EXPECT_EQ(p.obstacles[0].vertices.size(), 8u);  // coincident STL vertices merged
+  EXPECT_TRUE(p.obstacles[0].pose.translation().isApprox(Eigen::Vector3d(0.5, 0.5, 0.25)));
+  EXPECT_EQ(p.robot.kind, RobotKind::Point);
+  EXPECT_DOUBLE_EQ(p.robot.height, 0.1);
   fs::remove_all(dir);
 }
 
