@@ -69,25 +69,31 @@ struct Rect {
   bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
 };
 
-/** Rigid walls; the independent truth is free(x, y). */
+/** Rigid walls; the independent truth is free(x, y). isValid() tests the walls grown by a
+    margin of half the motion-check step: discrete motion checking with samples at most one step
+    apart is then provably sound (every point of a segment is within half a step of a sample),
+    where plain walls let segments clip corners between two samples. */
 class WallChecker : public ob::StateValidityChecker {
  public:
   WallChecker(const ob::SpaceInformationPtr& si, std::vector<Rect> walls)
       : ob::StateValidityChecker(si), walls_(std::move(walls)) {}
-  bool free(double x, double y) const {
+  bool free(double x, double y, double margin = 0) const {
     if (x < 0 || x > 10 || y < 0 || y > 10) return false;
     for (const Rect& r : walls_)
-      if (r.contains(x, y)) return false;
+      if (Rect{r.x0 - margin, r.y0 - margin, r.x1 + margin, r.y1 + margin}.contains(x, y))
+        return false;
     return true;
   }
   bool isValid(const ob::State* s) const override {
     const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-    return free(r->values[0], r->values[1]);
+    return free(r->values[0], r->values[1], margin_);
   }
+  void setMargin(double m) { margin_ = m; }
   const std::vector<Rect>& walls() const { return walls_; }
 
  private:
   std::vector<Rect> walls_;
+  double margin_ = 0;
 };
 
 /** The test world: walls, deformables, objective. */
@@ -115,6 +121,7 @@ inline World makeWorld(double alpha = 0.5, std::vector<Rect> walls = {},
   w.si->setStateValidityChecker(w.checker);
   w.si->setStateValidityCheckingResolution(0.002);
   w.si->setup();
+  w.checker->setMargin(0.5 * w.space->getLongestValidSegmentLength() * (1 + 1e-9));
   w.discs = discs;
   std::vector<ompl_deform::planning::DeformationCostFunctionPtr> objs(discs.begin(), discs.end());
   w.objective = std::make_shared<DeformationCostObjective>(w.si, objs, alpha);
