@@ -509,6 +509,24 @@ TEST(DeformationPRMstar, GrowUntilTimeout) {
   EXPECT_NEAR(planner->lastSolutionCost(), truth, 1e-9 * (1 + truth));
 }
 
+// An objective with negative motion costs is reported (CRASH), not thrown through solve().
+TEST(DeformationPRMstar, NegativeWeightsAreReported) {
+  struct Negative : ob::OptimizationObjective {
+    explicit Negative(const ob::SpaceInformationPtr& si) : ob::OptimizationObjective(si) {}
+    ob::Cost stateCost(const ob::State*) const override { return ob::Cost(0); }
+    ob::Cost motionCost(const ob::State*, const ob::State*) const override { return ob::Cost(-1); }
+  };
+  World w = makeWorld(0.5);
+  auto negative = std::make_shared<Negative>(w.si);
+  auto planner = std::make_shared<DeformationPRMstar>(w.si);
+  planner->setProblemDefinition(makeQuery(w, 1, 1, 9, 9, negative));
+  planner->setup();
+  planner->growRoadmap(100);
+  auto pdef = makeQuery(w, 1, 1, 9, 9, negative);
+  EXPECT_EQ(solveQuery(*planner, pdef), ob::PlannerStatus::CRASH);
+  EXPECT_FALSE(pdef->hasSolution());
+}
+
 // getPlannerData carries the combined weights through PlannerDataStorage.
 TEST(DeformationPRMstar, PlannerDataStorageKeepsWeights) {
   World w = makeWorld(0.5);

@@ -482,8 +482,14 @@ ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationConditio
 
   std::vector<Vertex> vertices;
   double cost = 0;
-  if (!search(vertices, cost)) {  // cannot happen: connected() said a start reaches a goal
-    OMPL_ERROR("%s: A* found no path between connected milestones", getName().c_str());
+  try {
+    if (!search(vertices, cost)) {  // cannot happen: connected() said a start reaches a goal
+      OMPL_ERROR("%s: A* found no path between connected milestones", getName().c_str());
+      return ob::PlannerStatus::CRASH;
+    }
+  } catch (const boost::negative_edge&) {
+    OMPL_ERROR("%s: negative edge weight; the objective's motion costs must be >= 0",
+               getName().c_str());
     return ob::PlannerStatus::CRASH;
   }
   auto path = std::make_shared<og::PathGeometric>(si_);
