@@ -1,7 +1,8 @@
 // gp_benchmark: per-prediction latency and accuracy of GPF (n = 1000), GPD-SE, GPD-NN (M = 50),
 // GPO, IDW and scikit-learn's full GP on the same data in one invocation; training time on
 // 1,000 and 3,000 samples. Data: --data FILE (a project data set) or synthetic 2D and 3D sets.
-//   gp_benchmark [--data FILE]... [--queries N] [--no-3000] [--write-synthetic FILE --dim D --rows
+//   gp_benchmark [--data FILE]... [--queries N] [--no-3000] [--train-only]
+//   [--write-synthetic FILE --dim D --rows
 //   N]
 #include <unistd.h>
 
@@ -152,7 +153,7 @@ bool sklearnRow(const cost::DataSet& train, const cost::DataSet& test, int queri
   return true;
 }
 
-void benchmark(const cost::DataSet& raw, int queries, bool train3000) {
+void benchmark(const cost::DataSet& raw, int queries, bool train3000, bool trainOnly) {
   const cost::DataSet all = nonZeroShuffled(raw, 7);
   const int nTest = std::min(1000, all.size() / 5);
   const cost::DataSet test = subset(all, 0, nTest), train = subset(all, nTest, all.size());
@@ -160,89 +161,95 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000) {
   std::cout << "\n== data set '" << raw.info.object << "' (dim " << raw.info.dim
             << "): " << train.size() << " training rows (non-zero), " << nTest << " test rows, "
             << std::min(queries, nTest) << " timed queries ==\n";
-  std::vector<Row> rows;
-  auto fit = [&](const cost::DataSet& d, const std::string& k, Strategy s, int m, double& sec,
-                 const CostModel* hyper) {
-    CostModelOptions o;
-    o.kernel = k;
-    o.strategy = s;
-    o.neighbors = m;
-    if (hyper) {
-      o.presetKernel = hyper->kernel().clone();
-      o.presetLogNoise = hyper->logNoise();
+  if (!trainOnly) {
+    std::vector<Row> rows;
+    auto fit = [&](const cost::DataSet& d, const std::string& k, Strategy s, int m, double& sec,
+                   const CostModel* hyper) {
+      CostModelOptions o;
+      o.kernel = k;
+      o.strategy = s;
+      o.neighbors = m;
+      if (hyper) {
+        o.presetKernel = hyper->kernel().clone();
+        o.presetLogNoise = hyper->logNoise();
+      }
+      const auto t = Clock::now();
+      auto model = CostModel::fit(d, o);
+      sec = since(t) + (hyper ? hyper->trainResult().seconds : 0.0);
+      return model;
+    };
+    for (const std::string k : {"se", "nn"}) {
+      const std::string K = k == "se" ? "SE" : "NN";
+      double sec = 0;
+      std::cerr << "training GPF-" << K << " on " << train1000.size() << " rows\n";
+      const auto gpf = fit(train1000, k, Strategy::Full, 1, sec, nullptr);
+      rows.push_back(measure("GPF-" + K, *gpf, test, queries, sec));
+      // GPD: same hyperparameters (trained on <= 1000 rows), neighbours from all training rows.
+      const auto gpd = fit(train, k, Strategy::Decomposition, 50, sec, gpf.get());
+      rows.push_back(measure("GPD-" + K, *gpd, test, queries, sec));
+      const auto gpo = fit(train, k, Strategy::LocalOptimisation, 50, sec, gpf.get());
+      rows.push_back(measure("GPO-" + K, *gpo, test, std::min(queries, 100), sec));
     }
-    const auto t = Clock::now();
-    auto model = CostModel::fit(d, o);
-    sec = since(t) + (hyper ? hyper->trainResult().seconds : 0.0);
-    return model;
-  };
-  for (const std::string k : {"se", "nn"}) {
-    const std::string K = k == "se" ? "SE" : "NN";
     double sec = 0;
-    std::cerr << "training GPF-" << K << " on " << train1000.size() << " rows\n";
-    const auto gpf = fit(train1000, k, Strategy::Full, 1, sec, nullptr);
-    rows.push_back(measure("GPF-" + K, *gpf, test, queries, sec));
-    // GPD: same hyperparameters (trained on <= 1000 rows), neighbours from all training rows.
-    const auto gpd = fit(train, k, Strategy::Decomposition, 50, sec, gpf.get());
-    rows.push_back(measure("GPD-" + K, *gpd, test, queries, sec));
-    const auto gpo = fit(train, k, Strategy::LocalOptimisation, 50, sec, gpf.get());
-    rows.push_back(measure("GPO-" + K, *gpo, test, std::min(queries, 100), sec));
+    const auto idw = fit(train, "se", Strategy::InverseDistance, 10, sec, nullptr);
+    rows.push_back(measure("IDW", *idw, test, queries, sec));
+    Row sk;
+    std::cerr << "running scikit-learn GaussianProcessRegressor on " << train1000.size()
+              << " rows\n";
+    const bool haveSk = sklearnRow(train1000, test, queries, sk);
+    if (haveSk) rows.push_back(sk);
+
+    const double ref = rows[0].medianUs;
+    std::cout << std::left << std::setw(13) << "strategy" << std::right << std::setw(6) << "n"
+              << std::setw(6) << "M" << std::setw(12) << "median us" << std::setw(10) << "x GPF-SE"
+              << std::setw(11) << "batch1 us" << std::setw(11) << "batch2 us" << std::setw(10)
+              << "MAE" << std::setw(10) << "sMSE" << std::setw(9) << "MSLL" << std::setw(10)
+              << "train s"
+              << "\n";
+    for (const Row& r : rows)
+      std::cout << std::left << std::setw(13) << r.name << std::right << std::setw(6) << r.n
+                << std::setw(6) << r.m << std::fixed << std::setprecision(1) << std::setw(12)
+                << r.medianUs << std::setprecision(3) << std::setw(10) << r.medianUs / ref
+                << std::setprecision(1) << std::setw(11) << r.batch1Us << std::setw(11)
+                << r.batch2Us << std::setprecision(4) << std::setw(10) << r.s.mae << std::scientific
+                << std::setprecision(2) << std::setw(10) << r.s.smse << std::fixed
+                << std::setprecision(3) << std::setw(9) << r.s.msll << std::setprecision(2)
+                << std::setw(10) << r.trainS << "\n";
+    auto find = [&](const std::string& n) -> const Row& {
+      return *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.name == n; });
+    };
+    const Row &gpdNn = find("GPD-NN"), &gpfNn = find("GPF-NN");
+    std::cout << "target GPD-NN <= 20 us/prediction: " << gpdNn.medianUs << " us -> "
+              << (gpdNn.medianUs <= 20 ? "met" : "NOT met") << "\n"
+              << "target GPD-NN accuracy within 5 % of GPF-NN: MAE ratio "
+              << gpdNn.s.mae / gpfNn.s.mae << ", sMSE ratio " << gpdNn.s.smse / gpfNn.s.smse
+              << " -> " << (gpdNn.s.mae <= 1.05 * gpfNn.s.mae ? "met" : "NOT met") << " (MAE)\n";
+    if (haveSk)
+      std::cout << "scikit-learn full GP: " << sk.medianUs / gpdNn.medianUs
+                << "x the GPD-NN latency, sMSE " << sk.s.smse << "\n";
   }
-  double sec = 0;
-  const auto idw = fit(train, "se", Strategy::InverseDistance, 10, sec, nullptr);
-  rows.push_back(measure("IDW", *idw, test, queries, sec));
-  Row sk;
-  std::cerr << "running scikit-learn GaussianProcessRegressor on " << train1000.size() << " rows\n";
-  const bool haveSk = sklearnRow(train1000, test, queries, sk);
-  if (haveSk) rows.push_back(sk);
-
-  const double ref = rows[0].medianUs;
-  std::cout << std::left << std::setw(13) << "strategy" << std::right << std::setw(6) << "n"
-            << std::setw(6) << "M" << std::setw(12) << "median us" << std::setw(10) << "x GPF-SE"
-            << std::setw(11) << "batch1 us" << std::setw(11) << "batch2 us" << std::setw(10)
-            << "MAE" << std::setw(10) << "sMSE" << std::setw(9) << "MSLL" << std::setw(10)
-            << "train s"
-            << "\n";
-  for (const Row& r : rows)
-    std::cout << std::left << std::setw(13) << r.name << std::right << std::setw(6) << r.n
-              << std::setw(6) << r.m << std::fixed << std::setprecision(1) << std::setw(12)
-              << r.medianUs << std::setprecision(3) << std::setw(10) << r.medianUs / ref
-              << std::setprecision(1) << std::setw(11) << r.batch1Us << std::setw(11) << r.batch2Us
-              << std::setprecision(4) << std::setw(10) << r.s.mae << std::scientific
-              << std::setprecision(2) << std::setw(10) << r.s.smse << std::fixed
-              << std::setprecision(3) << std::setw(9) << r.s.msll << std::setprecision(2)
-              << std::setw(10) << r.trainS << "\n";
-  auto find = [&](const std::string& n) -> const Row& {
-    return *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.name == n; });
-  };
-  const Row &gpdNn = find("GPD-NN"), &gpfNn = find("GPF-NN");
-  std::cout << "target GPD-NN <= 20 us/prediction: " << gpdNn.medianUs << " us -> "
-            << (gpdNn.medianUs <= 20 ? "met" : "NOT met") << "\n"
-            << "target GPD-NN accuracy within 5 % of GPF-NN: MAE ratio "
-            << gpdNn.s.mae / gpfNn.s.mae << ", sMSE ratio " << gpdNn.s.smse / gpfNn.s.smse << " -> "
-            << (gpdNn.s.mae <= 1.05 * gpfNn.s.mae ? "met" : "NOT met") << " (MAE)\n";
-  if (haveSk)
-    std::cout << "scikit-learn full GP: " << sk.medianUs / gpdNn.medianUs
-              << "x the GPD-NN latency, sMSE " << sk.s.smse << "\n";
-
-  // Training time (hyperparameter optimisation with restarts) on 1,000 and 3,000 rows.
+  // Training time (hyperparameter optimisation with restarts) on 1,000 and 3,000 rows, with
+  // restarts on 1 and on 2 threads.
   for (int n : {1000, 3000}) {
     if (n > train.size() || (n == 3000 && !train3000)) continue;
-    for (const std::string k : {"se", "nn"}) {
-      const cost::DataSet d = subset(train, 0, n);
-      Eigen::MatrixXd x = TrajectoryFeatures::embed(d.inputs, d.info.dim);
-      Eigen::VectorXd y = d.costs.array() - d.costs.mean();
-      KernelPtr kern = makeKernel(k, d.info.dim);
-      double ln = 0;
-      TrainOptions o;
-      const TrainResult r = HyperparameterTrainer::train(*kern, ln, x, y, o);
-      std::cout << "training " << k << " on " << n << " rows: " << std::setprecision(2) << r.seconds
-                << " s (" << r.evaluations << " evaluations, log ML " << r.initialLml << " -> "
-                << r.finalLml << ")"
-                << (n == 1000 ? (r.seconds < 5 ? "  target < 5 s met" : "  target < 5 s NOT met")
-                              : "")
-                << "\n";
-    }
+    for (const std::string k : {"se", "nn"})
+      for (int threads : {1, 2}) {
+        const cost::DataSet d = subset(train, 0, n);
+        Eigen::MatrixXd x = TrajectoryFeatures::embed(d.inputs, d.info.dim);
+        Eigen::VectorXd y = d.costs.array() - d.costs.mean();
+        KernelPtr kern = makeKernel(k, d.info.dim);
+        double ln = 0;
+        TrainOptions o;
+        o.threads = threads;
+        const TrainResult r = HyperparameterTrainer::train(*kern, ln, x, y, o);
+        std::cout << "training " << k << " on " << n << " rows, " << threads
+                  << " thread(s): " << std::setprecision(2) << r.seconds << " s (" << r.restartsRun
+                  << " restarts, " << r.evaluations << " evaluations, log ML " << r.initialLml
+                  << " -> " << r.finalLml << ")"
+                  << (n == 1000 ? (r.seconds < 5 ? "  target < 5 s met" : "  target < 5 s NOT met")
+                                : "")
+                  << "\n";
+      }
   }
 }
 
@@ -251,7 +258,7 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000) {
 int main(int argc, char** argv) {
   std::vector<std::string> files;
   int queries = 1000, dim = 2, rowsN = 5000;
-  bool train3000 = true;
+  bool train3000 = true, trainOnly = false;
   std::string writeFile;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -265,6 +272,8 @@ int main(int argc, char** argv) {
       queries = std::stoi(next());
     else if (a == "--no-3000")
       train3000 = false;
+    else if (a == "--train-only")
+      trainOnly = true;
     else if (a == "--write-synthetic")
       writeFile = next();
     else if (a == "--dim")
@@ -272,7 +281,7 @@ int main(int argc, char** argv) {
     else if (a == "--rows")
       rowsN = std::stoi(next());
     else {
-      std::cerr << "usage: gp_benchmark [--data FILE]... [--queries N] [--no-3000]\n"
+      std::cerr << "usage: gp_benchmark [--data FILE]... [--queries N] [--no-3000] [--train-only]\n"
                    "       gp_benchmark --write-synthetic FILE [--dim 2|3] [--rows N]\n";
       return 2;
     }
@@ -288,12 +297,12 @@ int main(int argc, char** argv) {
           << "no --data given: synthetic smooth cost functions (2D 5,000 rows, 3D 8,000 rows)\n";
       auto d2 = gp::test::syntheticDataSet(5000, 2, 1, 7, 0.02);
       d2.info.object = "synthetic-2d";
-      benchmark(d2, queries, train3000);
+      benchmark(d2, queries, train3000, trainOnly);
       auto d3 = gp::test::syntheticDataSet(8000, 3, 2, 7, 0.02);
       d3.info.object = "synthetic-3d";
-      benchmark(d3, queries, train3000);
+      benchmark(d3, queries, train3000, trainOnly);
     }
-    for (const auto& f : files) benchmark(cost::DataSet::load(f), queries, train3000);
+    for (const auto& f : files) benchmark(cost::DataSet::load(f), queries, train3000, trainOnly);
   } catch (const std::exception& e) {
     std::cerr << "gp_benchmark: " << e.what() << "\n";
     return 1;

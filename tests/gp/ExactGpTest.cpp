@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
+#include <utility>
 
 #include "Synthetic.h"
 #include "ompl_deform/gp/CostModel.h"
@@ -81,33 +82,83 @@ TEST(ExactGp, MatchesDenseSolve) {
 }
 
 TEST(ExactGp, LogMarginalLikelihoodGradient) {
-  Eigen::MatrixXd x;
-  Eigen::VectorXd y;
-  makeData(30, 2, 3, x, y);
-  y.array() -= y.mean();
-  for (const auto& name : {"se", "nn"}) {
-    KernelPtr k = makeKernel(name, 2);
-    Eigen::VectorXd p = k->initialLogParams(x, y);
-    k->setLogParams(p);
-    const double ln = std::log(0.1);
-    Eigen::VectorXd g;
-    ExactGp::logMarginalLikelihood(*k, ln, x, y, &g);
-    for (int i = 0; i <= k->numParams(); ++i) {
-      auto f = [&](double h) {
-        Eigen::VectorXd q = p;
-        double lq = ln;
-        if (i < k->numParams())
-          q[i] += h;
-        else
-          lq += h;
-        KernelPtr c = k->clone();
-        c->setLogParams(q);
-        return ExactGp::logMarginalLikelihood(*c, lq, x, y);
-      };
-      const double fd = (f(1e-5) - f(-1e-5)) / 2e-5;
-      EXPECT_NEAR(g[i], fd, 1e-4 * (1 + std::abs(fd))) << name << " param " << i;
+  // n = 300 takes the blocked, threaded inverse (10 blocks over 1 and 3 threads).
+  for (const auto& [n, threads] : {std::pair{30, 0}, std::pair{300, 1}, std::pair{300, 3}}) {
+    Eigen::MatrixXd x;
+    Eigen::VectorXd y;
+    makeData(n, 2, 3, x, y);
+    y.array() -= y.mean();
+    for (const auto& name : {"se", "nn"}) {
+      KernelPtr k = makeKernel(name, 2);
+      Eigen::VectorXd p = k->initialLogParams(x, y);
+      k->setLogParams(p);
+      const double ln = std::log(0.1);
+      Eigen::VectorXd g;
+      ExactGp::logMarginalLikelihood(*k, ln, x, y, &g, threads);
+      for (int i = 0; i <= k->numParams(); ++i) {
+        auto f = [&](double h) {
+          Eigen::VectorXd q = p;
+          double lq = ln;
+          if (i < k->numParams())
+            q[i] += h;
+          else
+            lq += h;
+          KernelPtr c = k->clone();
+          c->setLogParams(q);
+          return ExactGp::logMarginalLikelihood(*c, lq, x, y);
+        };
+        const double fd = (f(1e-5) - f(-1e-5)) / 2e-5;
+        EXPECT_NEAR(g[i], fd, 1e-4 * (1 + std::abs(fd))) << name << " n " << n << " param " << i;
+      }
     }
   }
+}
+
+TEST(ExactGp, TrainingResultDoesNotDependOnThreads) {
+  // 3 restarts on a 300-row subset of 400 rows, then the polish on all rows.
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+  makeData(400, 2, 8, x, y);
+  y.array() -= y.mean();
+  for (const auto& name : {"se", "nn"}) {
+    TrainOptions o;
+    o.restarts = 3;
+    o.maxIterations = 30;
+    o.stopWhenConverged = false;
+    KernelPtr k1 = makeKernel(name, 2), k2 = makeKernel(name, 2);
+    double ln1 = 0, ln2 = 0;
+    o.threads = 1;
+    const TrainResult r1 = HyperparameterTrainer::train(*k1, ln1, x, y, o);
+    o.threads = 3;
+    const TrainResult r2 = HyperparameterTrainer::train(*k2, ln2, x, y, o);
+    EXPECT_EQ(r1.restartsRun, 3);
+    EXPECT_EQ(r2.restartsRun, 3);
+    EXPECT_NEAR(r1.finalLml, r2.finalLml, 1e-8 * std::abs(r1.finalLml)) << name;
+    EXPECT_LT((k1->logParams() - k2->logParams()).cwiseAbs().maxCoeff(), 1e-6) << name;
+    EXPECT_NEAR(ln1, ln2, 1e-6) << name;
+    EXPECT_GT(r1.finalLml, r1.initialLml) << name;
+  }
+}
+
+TEST(ExactGp, RestartsStopAtARepeatedOptimum) {
+  // A smooth problem with one optimum: later restarts find the first one's optimum again, so
+  // training stops early and loses nothing against running all six.
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+  makeData(120, 2, 9, x, y);
+  y.array() -= y.mean();
+  KernelPtr k = makeKernel("se", 2);
+  double ln = 0;
+  TrainOptions o;
+  o.restarts = 6;
+  const TrainResult r = HyperparameterTrainer::train(*k, ln, x, y, o);
+  o.stopWhenConverged = false;
+  KernelPtr k2 = makeKernel("se", 2);
+  double ln2 = 0;
+  const TrainResult all = HyperparameterTrainer::train(*k2, ln2, x, y, o);
+  EXPECT_EQ(all.restartsRun, 6);
+  EXPECT_LT(r.restartsRun, 6);
+  EXPECT_GE(r.finalLml, all.finalLml - 1e-4 * std::abs(all.finalLml) - 0.1);
 }
 
 TEST(ExactGp, TrainingRaisesLogMarginalLikelihood) {

@@ -80,9 +80,10 @@ Prediction ExactGp::predict(const Eigen::VectorXd& x) const {
 
 double ExactGp::logMarginalLikelihood(const Kernel& kernel, double logNoise,
                                       const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                                      Eigen::VectorXd* grad) {
+                                      Eigen::VectorXd* grad, int threads) {
   const int n = static_cast<int>(y.size());
-  Eigen::MatrixXd k = kernel.gram(x);
+  Eigen::MatrixXd k;
+  kernel.gramLowerPrepared(kernel.prepare(x), k);  // LLT reads the lower triangle only
   const double sn2 = std::exp(2.0 * logNoise);
   k.diagonal().array() += sn2;
   Eigen::LLT<Eigen::MatrixXd> llt;
@@ -92,20 +93,32 @@ double ExactGp::logMarginalLikelihood(const Kernel& kernel, double logNoise,
                      0.5 * n * std::log(2.0 * M_PI);
   if (!std::isfinite(lml)) throw GpError("log marginal likelihood is not finite");
   if (grad) {
-    // W = alpha alpha^T - K^-1, with K^-1 = L^-T L^-1 (Eq. 5.15).
-    Eigen::MatrixXd w = Eigen::MatrixXd::Identity(n, n), kinv(n, n);
+    // W = alpha alpha^T - K^-1, with K^-1 = L^-T L^-1 (Eq. 5.15). Both steps skip the zero
+    // triangles: column block J of X = L^-1 solves L[c0:, c0:] X[c0:, J] = I, and the lower
+    // part of K^-1[:, J] is X[c0:, c0:]^T X[c0:, J] (about 2n^3/3 flops instead of 2n^3).
+    // Blocks are independent: they are dealt round-robin to threads (Eigen runs without
+    // OpenMP here).
+    Eigen::MatrixXd linv = Eigen::MatrixXd::Zero(n, n), kinv(n, n);
     const Eigen::MatrixXd& l = llt.matrixLLT();
-    // Columns of L^-1 and of K^-1 are independent: split them over threads (Eigen itself is
-    // built without OpenMP here), about 2/3 of the cost of one evaluation for n ~ 1000.
-    const int nt =
-        n >= 256 ? std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4) : 1;
+    constexpr int kBlock = 32;
+    const int blocks = (n + kBlock - 1) / kBlock;
+    const int cores = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+    const int nt = n >= 256 ? std::clamp(cores, 1, 4) : 1;
     auto block = [&](int t, bool second) {
-      const int c0 = t * n / nt, c1 = (t + 1) * n / nt;
-      if (!second)
-        l.triangularView<Eigen::Lower>().solveInPlace(w.middleCols(c0, c1 - c0));  // L^-1
-      else
-        kinv.middleCols(c0, c1 - c0).noalias() =
-            w.transpose().triangularView<Eigen::Upper>() * w.middleCols(c0, c1 - c0);
+      for (int b = t; b < blocks; b += nt) {
+        const int c0 = b * kBlock;  // neighbouring blocks cost about the same
+        const int bs = std::min(kBlock, n - c0), m = n - c0;
+        if (!second) {
+          linv.block(c0, c0, bs, bs).setIdentity();
+          l.block(c0, c0, m, m)
+              .triangularView<Eigen::Lower>()
+              .solveInPlace(linv.block(c0, c0, m, bs));
+        } else {
+          kinv.block(c0, c0, m, bs).noalias() =
+              linv.block(c0, c0, m, m).transpose().triangularView<Eigen::Upper>() *
+              linv.block(c0, c0, m, bs);
+        }
+      }
     };
     for (bool second : {false, true}) {
       std::vector<std::thread> pool;
@@ -113,6 +126,8 @@ double ExactGp::logMarginalLikelihood(const Kernel& kernel, double logNoise,
       block(0, second);
       for (auto& th : pool) th.join();
     }
+    kinv.triangularView<Eigen::StrictlyUpper>() = kinv.transpose();
+    Eigen::MatrixXd& w = linv;
     w.noalias() = alpha * alpha.transpose() - kinv;
     grad->resize(kernel.numParams() + 1);
     grad->head(kernel.numParams()) = 0.5 * kernel.gradientTrace(x, w);

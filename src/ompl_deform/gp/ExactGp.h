@@ -46,10 +46,11 @@ class ExactGp {
 
   /** \brief Log marginal likelihood of zero-mean targets \p y at feature rows \p x for
       \p kernel and noise; if \p grad is given, fills the gradient in
-      [kernel log-params, log sigma_n]. Throws GpError if factorisation fails. */
+      [kernel log-params, log sigma_n], with up to \p threads threads for n >= 256 (0: all
+      cores, at most 4). Throws GpError if factorisation fails. */
   static double logMarginalLikelihood(const Kernel& kernel, double logNoise,
                                       const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                                      Eigen::VectorXd* grad = nullptr);
+                                      Eigen::VectorXd* grad = nullptr, int threads = 0);
   /** \brief Factorise \p k in place, adding jitter on failure; returns the jitter used. */
   static double factorise(Eigen::MatrixXd& k, Eigen::LLT<Eigen::MatrixXd>& llt);
 

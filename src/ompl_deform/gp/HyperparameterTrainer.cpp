@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "ompl_deform/gp/ExactGp.h"
 #include "ompl_deform/gp/GpError.h"
@@ -22,6 +25,7 @@ struct Objective {
   Kernel& kernel;
   const Eigen::MatrixXd& x;
   const Eigen::VectorXd& y;
+  int threads = 1;  // of one evaluation
   int evaluations = 0, failures = 0;
   double bestF = std::numeric_limits<double>::infinity();
   Eigen::VectorXd bestTheta;
@@ -32,7 +36,7 @@ struct Objective {
     try {
       kernel.setLogParams(theta.head(p));
       Eigen::VectorXd g;
-      const double lml = ExactGp::logMarginalLikelihood(kernel, theta[p], x, y, &g);
+      const double lml = ExactGp::logMarginalLikelihood(kernel, theta[p], x, y, &g, threads);
       if (!g.allFinite()) throw GpError("non-finite gradient");
       grad = -g;
       if (-lml < bestF) {
@@ -96,9 +100,21 @@ TrainResult HyperparameterTrainer::train(Kernel& kernel, double& logNoise, const
   theta0 = theta0.cwiseMax(lb).cwiseMin(ub);
 
   TrainResult res;
-  Objective full{kernel, x, y, 0, 0, std::numeric_limits<double>::infinity(), {}};
-  Eigen::VectorXd g;
-  res.initialLml = -full(theta0, g);
+  const int threads = opt.threads > 0
+                          ? opt.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  Objective full{kernel, x, y, threads, 0, 0, std::numeric_limits<double>::infinity(), {}};
+  {
+    // The start's value only (no gradient), for the report and as the fallback result.
+    ++full.evaluations;
+    kernel.setLogParams(theta0.head(p));
+    try {
+      res.initialLml = ExactGp::logMarginalLikelihood(kernel, theta0[p], x, y, nullptr, threads);
+    } catch (const GpError&) {
+      ++full.failures;
+      res.initialLml = -std::numeric_limits<double>::infinity();
+    }
+  }
 
   std::mt19937_64 rng(opt.seed);
   Eigen::MatrixXd xs = x;
@@ -115,31 +131,72 @@ TrainResult HyperparameterTrainer::train(Kernel& kernel, double& logNoise, const
       ys[i] = y[idx[i]];
     }
   }
-  Objective sub{kernel, xs, ys, 0, 0, std::numeric_limits<double>::infinity(), {}};
+  // Starts are drawn in order, restarts run in batches of `threads` on kernel copies and are
+  // then taken in order, so the result is the same for any thread count.
+  const int restarts = std::max(1, opt.restarts);
   std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<Eigen::VectorXd> starts(restarts, theta0);
+  for (int r = 1; r < restarts; ++r)
+    for (int k = 0; k < theta0.size(); ++k) starts[r][k] += normal(rng);
+  struct Run {
+    double f = std::numeric_limits<double>::infinity();
+    Eigen::VectorXd theta;
+    int evaluations = 0, failures = 0;
+    std::exception_ptr error;
+  };
+  std::vector<Run> runs(restarts);
+  auto runOne = [&](int r) {
+    try {
+      const KernelPtr k = kernel.clone();
+      // Restarts side by side run their evaluations single-threaded.
+      Objective f{*k,
+                  useSubset ? xs : x,
+                  useSubset ? ys : y,
+                  threads > 1 ? 1 : threads,
+                  0,
+                  0,
+                  std::numeric_limits<double>::infinity(),
+                  {}};
+      optimise(f, starts[r], lb, ub, opt.maxIterations);
+      runs[r] = {f.bestF, f.bestTheta, f.evaluations, f.failures, nullptr};
+    } catch (...) {
+      runs[r].error = std::current_exception();
+    }
+  };
   Eigen::VectorXd bestStart = theta0;
   double bestSub = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < std::max(1, opt.restarts); ++r) {
-    Eigen::VectorXd start = theta0;
-    if (r > 0)
-      for (int k = 0; k < start.size(); ++k) start[k] += normal(rng);
-    Objective& f = useSubset ? sub : full;
-    f.bestF = std::numeric_limits<double>::infinity();
-    optimise(f, start, lb, ub, opt.maxIterations);
-    std::ostringstream os;
-    os << "restart " << r + 1 << "/" << opt.restarts << " on " << (useSubset ? xs.rows() : n)
-       << " rows: log marginal likelihood " << -f.bestF;
-    say(os.str());
-    if (f.bestF < bestSub && f.bestTheta.size()) {
-      bestSub = f.bestF;
-      bestStart = f.bestTheta;
+  int subEvaluations = 0, subFailures = 0;
+  bool converged = false;
+  for (int r0 = 0; r0 < restarts && !converged; r0 += threads) {
+    const int r1 = std::min(restarts, r0 + threads);
+    std::vector<std::thread> pool;
+    for (int r = r0 + 1; r < r1; ++r) pool.emplace_back(runOne, r);
+    runOne(r0);
+    for (auto& t : pool) t.join();
+    for (int r = r0; r < r1 && !converged; ++r) {
+      if (runs[r].error) std::rethrow_exception(runs[r].error);
+      const Run& u = runs[r];
+      subEvaluations += u.evaluations;
+      subFailures += u.failures;
+      ++res.restartsRun;
+      std::ostringstream os;
+      os << "restart " << r + 1 << "/" << restarts << " on " << (useSubset ? xs.rows() : n)
+         << " rows: log marginal likelihood " << -u.f;
+      say(os.str());
+      if (!u.theta.size()) continue;
+      converged = opt.stopWhenConverged && std::isfinite(bestSub) &&
+                  std::abs(u.f - bestSub) <= 1e-4 * std::abs(bestSub) + 0.1 &&
+                  (u.theta - bestStart).cwiseAbs().maxCoeff() <= 0.1;
+      if (u.f < bestSub) {
+        bestSub = u.f;
+        bestStart = u.theta;
+      }
+      if (converged && r + 1 < restarts) say("restarts stopped: two reached the same optimum");
     }
   }
   full.bestF = -res.initialLml;
   full.bestTheta = theta0;
   if (useSubset) {
-    Eigen::VectorXd gg;
-    full(bestStart, gg);
     optimise(full, bestStart, lb, ub, opt.polishIterations);
     std::ostringstream os;
     os << "polish on " << n << " rows: log marginal likelihood " << -full.bestF;
@@ -151,8 +208,8 @@ TrainResult HyperparameterTrainer::train(Kernel& kernel, double& logNoise, const
   kernel.setLogParams(full.bestTheta.head(p));
   logNoise = full.bestTheta[p];
   res.finalLml = -full.bestF;
-  res.evaluations = full.evaluations + sub.evaluations;
-  res.failedFactorisations = full.failures + sub.failures;
+  res.evaluations = full.evaluations + subEvaluations;
+  res.failedFactorisations = full.failures + subFailures;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

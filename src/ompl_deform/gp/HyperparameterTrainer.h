@@ -19,6 +19,14 @@ struct TrainOptions {
   int maxIterations = 150;
   /** \brief L-BFGS-B iterations of the final polish on all rows. */
   int polishIterations = 8;
+  /** \brief Stop restarting once a restart reaches the optimum an earlier one found (log
+      marginal likelihood within 1e-4 relative + 0.1, every log-hyperparameter within 0.1). */
+  bool stopWhenConverged = true;
+  /** \brief Threads (0: all cores): restarts run side by side, each single-threaded, and
+      evaluations on more than 255 rows (the polish) split their inverse over the threads.
+      The result does not depend on it: restarts are started, compared and stopped in
+      order. */
+  int threads = 0;
   /** \brief Seed of restart starts and subsets. */
   std::uint64_t seed = 1;
   /** \brief Called with one line per stage (may be empty). */
@@ -31,6 +39,8 @@ struct TrainResult {
   double initialLml = 0;
   /** \brief Log marginal likelihood at the result, on all rows. */
   double finalLml = 0;
+  /** \brief Restarts run (fewer than asked if stopWhenConverged cut them short). */
+  int restartsRun = 0;
   /** \brief Objective evaluations in total. */
   int evaluations = 0;
   /** \brief Factorisations that failed even with jitter (treated as a bad step). */
