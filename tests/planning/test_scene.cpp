@@ -419,3 +419,16 @@ TEST(Scene, DemoScenesLoadAndTheirStartAndGoalAreFree) {
     EXPECT_TRUE(makeCollisionWorld(s.rigidView())->inCollision(centre)) << name;
   }
 }
+
+TEST(Scene, CostWeightIsReadAndChecked) {
+  const fs::path dir = sceneDir("weight");
+  const std::string src = (dir / "scene.yaml").string();
+  EXPECT_DOUBLE_EQ(Scene::parse(text(kScene2d), src).deformables[0].costWeight, 1.0);
+  const std::string line12 =
+      "  - {name: cube1, model: model.gpm, object: foam_cube, position: [1, 2.5], cost_weight: ";
+  EXPECT_DOUBLE_EQ(
+      Scene::parse(text(kScene2d, 12, line12 + "0.25}"), src).deformables[0].costWeight, 0.25);
+  const std::string msg = errorOf(text(kScene2d, 12, line12 + "-1}"), src);
+  EXPECT_NE(msg.find(src + ":12"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("cost_weight"), std::string::npos) << msg;
+}

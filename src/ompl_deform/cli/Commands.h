@@ -12,4 +12,7 @@ addGenerateCommand(CLI::App& app);
 /** \brief Register `ompl-deform evaluate` (cross-validated GP scores). */ void addEvaluateCommand(
     CLI::App& app);
 
+/** \brief Register `ompl-deform plan` (plans under the deformation-aware view and baselines). */
+void addPlanCommand(CLI::App& app);
+
 }  // namespace ompl_deform::cli

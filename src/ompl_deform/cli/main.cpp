@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   ompl_deform::cli::addGenerateCommand(app);
   ompl_deform::cli::addTrainCommand(app);
   ompl_deform::cli::addEvaluateCommand(app);
+  ompl_deform::cli::addPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

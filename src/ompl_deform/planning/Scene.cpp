@@ -316,7 +316,7 @@ RigidObstacle readObstacle(const Reader& r, const YAML::Node& node, const std::s
 
 DeformableInstance readDeformable(const Reader& r, const YAML::Node& node, const std::string& ctx,
                                   const Scene& s) {
-  std::vector<std::string> keys{"name", "model", "object", "position", "yaw_deg"};
+  std::vector<std::string> keys{"name", "model", "object", "position", "yaw_deg", "cost_weight"};
   if (s.dimension == 3) keys.push_back("rpy_deg");
   r.checkKeys(node, ctx, keys);
   DeformableInstance d;
@@ -340,6 +340,10 @@ DeformableInstance readDeformable(const Reader& r, const YAML::Node& node, const
   d.pose.translation() =
       readPosition(r, r.required(node, "position", ctx), ctx + ".position", s, false);
   d.pose.linear() = readOrientation(r, node, ctx, s.dimension);
+  if (const YAML::Node w = node["cost_weight"]) {
+    d.costWeight = r.number(w, ctx + ".cost_weight");
+    if (d.costWeight < 0) r.fail(w, ctx + ".cost_weight", "must be >= 0");
+  }
   return d;
 }
 

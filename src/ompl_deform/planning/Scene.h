@@ -65,6 +65,9 @@ struct DeformableInstance {
   /** \brief Pose of the object frame (the frame of the model's bounding sphere / circle) in
       the world. Dimension 2: translation (x, y, planeHeight) and a yaw about z. */
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  /** \brief Price of this object's deformation per J in the planning objective (YAML
+      `cost_weight`, default 1): how dear a deformation of it is next to 1 m of travel. */
+  double costWeight = 1.0;
 };
 
 /** \brief A planning problem with deformable objects, read from a YAML scene file (format:

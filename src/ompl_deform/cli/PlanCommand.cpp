@@ -1,0 +1,140 @@
+// `ompl-deform plan`: plan in a scene under one or more views of its deformables (ours and the
+// baselines of thesis 6.1) and report each plan's cost as predicted and as simulated.
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/cli/PlanReport.h"
+#include "ompl_deform/cli/ScenePicture.h"
+#include "ompl_deform/planning/DeformationPRMstar.h"
+#include "ompl_deform/planning/PlannerFactory.h"
+#include "ompl_deform/planning/SceneSetup.h"
+
+namespace ompl_deform::cli {
+namespace {
+
+struct PlanArgs {
+  std::string scene, planner = "deformation_prmstar", views = "aware", collision = "bullet", svg,
+                     csv;
+  std::vector<std::string> params;
+  double alpha = 0.5, risk = 0, time = 2;
+  unsigned milestones = 0;
+  std::uint32_t seed = 1;
+  bool noSimulate = false, verbose = false;
+};
+
+const char* colourOf(std::size_t i) {
+  static const char* c[] = {"#222", "#999", "#e67e22", "#8e44ad", "#27ae60", "#c0392b", "#2980b9"};
+  return c[i % 7];
+}
+
+void runPlan(const PlanArgs& a) {
+  if (!a.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::RNG::setSeed(a.seed);
+  const planning::Scene scene = planning::Scene::load(a.scene);
+  std::map<std::string, std::string> params;
+  for (const auto& p : a.params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::runtime_error("--set '" + p + "': expected NAME=VALUE");
+    params[p.substr(0, eq)] = p.substr(eq + 1);
+  }
+  ScenePicture picture(scene);
+  std::vector<PlanRow> rows;
+  bool roadmapDrawn = false;
+  for (const ViewSpec& v : parseViews(a.views, a.alpha)) {
+    planning::SetupOptions o;
+    o.view = v.view;
+    o.alpha = v.alpha;
+    o.riskFactor = a.risk;
+    o.collision = a.collision;
+    planning::SceneSetup setup(scene, o);
+    auto planner = setup.setPlanner(a.planner, params);
+    auto& ss = *setup.simpleSetup();
+    ss.setup();
+    std::cerr << "plan: " << v.label << " with " << a.planner << " ..." << std::flush;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
+        prm && a.milestones > 0)
+      prm->growRoadmap(a.milestones);
+    const ompl::base::PlannerStatus status = ss.solve(a.time);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    PlanRow row = evaluatePlan(setup, v.label, status, seconds, !a.noSimulate);
+    std::cerr << " " << row.status << " in " << std::fixed << std::setprecision(2) << seconds
+              << " s\n";
+    for (std::size_t i = 0; i < setup.predictors().size(); ++i)
+      picture.setBoundingRadius(i, setup.predictors()[i]->radius());
+    if (!roadmapDrawn && v.view == planning::PlanningView::Aware) {
+      picture.setRoadmap(roadmapEdges(*planner, *setup.space().geometry()));
+      roadmapDrawn = true;
+    }
+    picture.addPath(v.label, colourOf(rows.size()), row.points);
+    rows.push_back(std::move(row));
+  }
+  printPlanTable(std::cout, rows, !a.noSimulate);
+  if (!a.svg.empty()) {
+    picture.save(a.svg);
+    std::cout << "wrote " << a.svg << "\n";
+  }
+  if (!a.csv.empty()) {
+    writePathsCsv(a.csv, rows);
+    std::cout << "wrote " << a.csv << "\n";
+  }
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app) {
+  auto a = std::make_shared<PlanArgs>();
+  CLI::App* c = app.add_subcommand(
+      "plan",
+      "Plan a path in a scene (docs/scene-format.md) under one or more views of its "
+      "deformables: aware (ours, GP costs, Eq. 6.1), ignore (deformables invisible), rigid "
+      "(deformables are obstacles), online (costs simulated at query time). Prints travel "
+      "length and deformation cost as predicted and as simulated along the whole path; "
+      "optionally draws an SVG of scene, roadmap and paths.");
+  c->add_option("scene", a->scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  c->add_option("--views", a->views,
+                "comma list of views, each aware|ignore|rigid|online with an optional @ALPHA, "
+                "e.g. ignore,rigid,aware@0.2,aware@0.8")
+      ->capture_default_str();
+  c->add_option(
+       "--planner", a->planner,
+       "planner: " +
+           [] {
+             std::string s;
+             for (const auto& n : planning::PlannerFactory::names())
+               s += (s.empty() ? "" : ", ") + n;
+             return s;
+           }())
+      ->capture_default_str();
+  c->add_option("--set", a->params, "planner parameter NAME=VALUE (repeatable)");
+  c->add_option("--alpha", a->alpha, "alpha of Eq. 6.1 for views without @ALPHA")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  c->add_option("--risk", a->risk, "k of mean + k stddev (risk-averse plans)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c->add_option("--time", a->time, "planning time limit per view in s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c->add_option("--milestones", a->milestones,
+                "deformation_prmstar: grow the roadmap to this many milestones before the query")
+      ->capture_default_str();
+  c->add_option("--collision", a->collision, "rigid collision backend")
+      ->check(CLI::IsMember({"bullet", "fcl"}))
+      ->capture_default_str();
+  c->add_option("--seed", a->seed, "OMPL random seed")->capture_default_str();
+  c->add_option("--svg", a->svg, "write a top view of scene, roadmap and paths (SVG)");
+  c->add_option("--csv", a->csv, "write the paths' world points (CSV: view,index,x,y,z)");
+  c->add_flag("--no-simulate", a->noSimulate, "skip simulating the paths");
+  c->add_flag("-v,--verbose", a->verbose, "OMPL's informational output");
+  c->callback([a] { runPlan(*a); });
+}
+
+}  // namespace ompl_deform::cli

@@ -1,0 +1,125 @@
+#include "ompl_deform/cli/PlanReport.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "ompl_deform/cost/AtomicFile.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_deform::cli {
+
+std::vector<ViewSpec> parseViews(const std::string& list, double defaultAlpha) {
+  std::vector<ViewSpec> out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    ViewSpec v;
+    const auto at = item.find('@');
+    v.view = planning::viewFromName(item.substr(0, at));
+    v.alpha = defaultAlpha;
+    if (at != std::string::npos) {
+      std::size_t used = 0;
+      try {
+        v.alpha = std::stod(item.substr(at + 1), &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || at + 1 + used != item.size() || !(v.alpha >= 0 && v.alpha <= 1))
+        throw std::runtime_error("--views: '" + item + "': alpha must be a number in [0, 1]");
+    }
+    const bool usesAlpha =
+        v.view == planning::PlanningView::Aware || v.view == planning::PlanningView::Online;
+    std::ostringstream label;
+    label << planning::viewName(v.view);
+    if (usesAlpha) label << " (alpha " << v.alpha << ")";
+    v.label = label.str();
+    out.push_back(v);
+  }
+  if (out.empty()) throw std::runtime_error("--views: no view given");
+  return out;
+}
+
+PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label,
+                     const ob::PlannerStatus& status, double seconds, bool simulate) {
+  PlanRow row;
+  row.label = label;
+  row.status = status.asString();
+  row.seconds = seconds;
+  auto& ss = *setup.simpleSetup();
+  row.solved = status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
+  if (!row.solved) return row;
+  const og::PathGeometric& path = ss.getSolutionPath();
+  row.cost = setup.evaluator(simulate).evaluate(path);
+  const auto& geometry = *setup.space().geometry();
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    row.points.push_back(geometry.position(path.getState(i)));
+  double deformation = 0;
+  const auto& d = setup.scene().deformables;
+  for (std::size_t i = 0; i < row.cost.objects.size() && i < d.size(); ++i)
+    deformation += d[i].costWeight * row.cost.objects[i].predicted.mean;
+  const double alpha = setup.options().alpha;
+  row.objective = alpha * deformation + (1 - alpha) * row.cost.travelLength;
+  return row;
+}
+
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmapEdges(
+    const ob::Planner& planner, const planning::StateGeometry& geometry) {
+  ob::PlannerData data(planner.getSpaceInformation());
+  planner.getPlannerData(data);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> edges;
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    std::vector<unsigned> out;
+    data.getEdges(i, out);
+    for (unsigned j : out)
+      if (i < j)
+        edges.emplace_back(geometry.position(data.getVertex(i).getState()),
+                           geometry.position(data.getVertex(j).getState()));
+  }
+  return edges;
+}
+
+void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool simulated) {
+  out << std::left << std::setw(22) << "view" << std::right << std::setw(10) << "solved"
+      << std::setw(10) << "time s" << std::setw(11) << "length m" << std::setw(15) << "C_def pred J"
+      << std::setw(11) << "+- 1 sd";
+  if (simulated) out << std::setw(14) << "C_def sim J";
+  out << std::setw(12) << "objective"
+      << "\n";
+  out << std::fixed;
+  for (const auto& r : rows) {
+    out << std::left << std::setw(22) << r.label << std::right << std::setw(10)
+        << (r.solved ? "yes" : "no") << std::setw(10) << std::setprecision(2) << r.seconds;
+    if (!r.solved) {
+      out << std::setw(11) << "-" << std::setw(15) << "-" << std::setw(11) << "-";
+      if (simulated) out << std::setw(14) << "-";
+      out << std::setw(12) << "-"
+          << "\n";
+      continue;
+    }
+    out << std::setw(11) << std::setprecision(3) << r.cost.travelLength << std::setw(15)
+        << std::setprecision(2) << r.cost.predicted.mean << std::setw(11)
+        << std::sqrt(r.cost.predicted.variance);
+    if (simulated) out << std::setw(14) << r.cost.simulatedCost;
+    out << std::setw(12) << std::setprecision(3) << r.objective << "\n";
+  }
+  out.unsetf(std::ios::fixed);
+}
+
+void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows) {
+  cost::writeFileAtomically(path, [&](std::ostream& out) {
+    out << "view,index,x,y,z\n" << std::setprecision(9);
+    for (const auto& r : rows)
+      for (std::size_t i = 0; i < r.points.size(); ++i)
+        out << '"' << r.label << "\"," << i << ',' << r.points[i].x() << ',' << r.points[i].y()
+            << ',' << r.points[i].z() << "\n";
+  });
+}
+
+}  // namespace ompl_deform::cli

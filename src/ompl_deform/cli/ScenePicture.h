@@ -1,0 +1,43 @@
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ompl_deform/planning/Scene.h"
+
+namespace ompl_deform::cli {
+
+/** \brief A top view (xy) of a planning scene as SVG: bounds, rigid obstacles (grey),
+    deformables (their rest surface, blue, with the dashed bounding circle of their cost model),
+    an optional roadmap (thin lines), paths with a legend, start and goal. */
+class ScenePicture {
+ public:
+  /** \brief Picture of \p scene; \p pixelsPerMetre sets the scale. */
+  explicit ScenePicture(const planning::Scene& scene, double pixelsPerMetre = 150);
+  /** \brief Draw the roadmap edges (world xy of their end points). */
+  void setRoadmap(std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> edges);
+  /** \brief Bounding radius to draw around deformable \p index (0: none). */
+  void setBoundingRadius(std::size_t index, double radius);
+  /** \brief Add a path (world points) with a legend \p label and a CSS colour. An empty path is
+      listed in the legend as "no solution". */
+  void addPath(const std::string& label, const std::string& colour,
+               std::vector<Eigen::Vector3d> points);
+  /** \brief The SVG document. */
+  std::string svg() const;
+  /** \brief Write the SVG to \p path atomically (errors name the file). */
+  void save(const std::string& path) const;
+
+ private:
+  struct Path {
+    std::string label, colour;
+    std::vector<Eigen::Vector3d> points;
+  };
+  planning::Scene scene_;
+  double scale_;
+  std::vector<double> radii_;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmap_;
+  std::vector<Path> paths_;
+};
+
+}  // namespace ompl_deform::cli

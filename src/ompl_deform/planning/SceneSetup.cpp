@@ -1,0 +1,143 @@
+#include "ompl_deform/planning/SceneSetup.h"
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+
+#include "ompl_deform/cost/DataSetGenerator.h"
+#include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/planning/DeformableStateValidityChecker.h"
+#include "ompl_deform/planning/PlannerFactory.h"
+#include "ompl_deform/planning/PlanningError.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_deform::planning {
+
+std::string viewName(PlanningView view) {
+  switch (view) {
+    case PlanningView::Aware:
+      return "aware";
+    case PlanningView::Ignore:
+      return "ignore";
+    case PlanningView::Rigid:
+      return "rigid";
+    case PlanningView::Online:
+      return "online";
+  }
+  return "aware";
+}
+
+PlanningView viewFromName(const std::string& name) {
+  for (PlanningView v :
+       {PlanningView::Aware, PlanningView::Ignore, PlanningView::Rigid, PlanningView::Online})
+    if (viewName(v) == name) return v;
+  throw PlanningError("unknown view '" + name + "' (known: aware, ignore, rigid, online)");
+}
+
+cost::RobotShape SceneSetup::simulationRobot(const Scene& scene,
+                                             const cost::DeformableObject& object) {
+  const double r = std::max(scene.robot.radius, CollisionWorld::kPointRadius);
+  if (scene.dimension == 2) {
+    const auto [lo, hi] = object.mesh.bounds();
+    return cost::RobotShape::cylinder(r, lo.z() - r, hi.z() + r);
+  }
+  if (scene.robot.kind == RobotKind::RigidBody)
+    return cost::RobotShape::box(scene.robot.boxSize / 2);
+  return cost::RobotShape::sphere(r);
+}
+
+cost::DeformableObjectPtr SceneSetup::loadObject(const Scene& scene, const DeformableInstance& d) {
+  if (cost::ObjectLibrary::has(d.object))
+    return std::make_shared<const cost::DeformableObject>(cost::ObjectLibrary::make(d.object));
+  throw PlanningError(scene.source + ": deformable '" + d.name + "': object '" + d.object +
+                      "' is not a built-in object; mesh files need a material: train the model "
+                      "with `ompl-deform generate` and use a built-in object for simulation");
+}
+
+SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
+    : scene_(scene), options_(options) {
+  space_ = std::make_shared<SceneSpace>(scene_);
+  setup_ = std::make_shared<og::SimpleSetup>(space_->space());
+  const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
+
+  const Scene collisionScene = options_.view == PlanningView::Rigid ? scene_.rigidView() : scene_;
+  world_ = makeCollisionWorld(collisionScene, options_.collision);
+  setup_->setStateValidityChecker(
+      std::make_shared<DeformableStateValidityChecker>(si, world_, space_->geometry()));
+  si->setStateValidityCheckingResolution(options_.validityResolution);
+
+  for (const auto& d : scene_.deformables) {
+    if (d.modelFile.empty()) continue;
+    try {
+      predictors_.push_back(GpDeformationCost::load(scene_.resolve(d.modelFile), d.name, d.pose));
+    } catch (const std::exception& e) {
+      throw PlanningError(scene_.source + ": deformable '" + d.name + "': " + e.what());
+    }
+  }
+
+  ob::OptimizationObjectivePtr objective;
+  if (options_.view == PlanningView::Aware || options_.view == PlanningView::Online) {
+    std::vector<DeformationCostFunctionPtr> costs;
+    if (options_.view == PlanningView::Aware) {
+      if (predictors_.size() != scene_.deformables.size())
+        throw PlanningError(scene_.source +
+                            ": the aware view needs a model file for every deformable");
+      costs = predictors_;
+    } else {
+      for (const auto& s : simulators()) costs.push_back(s);
+    }
+    deformation_ =
+        std::make_shared<DeformationCostObjective>(si, costs, options_.alpha, space_->geometry());
+    deformation_->setRiskFactor(options_.riskFactor);
+    for (std::size_t i = 0; i < scene_.deformables.size(); ++i)
+      deformation_->setObjectWeight(i, scene_.deformables[i].costWeight);
+    objective = deformation_;
+  } else {
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  }
+  setup_->setOptimizationObjective(objective);
+  setup_->setStartAndGoalStates(space_->start(), space_->goal(), scene_.goalTolerance);
+}
+
+ob::PlannerPtr SceneSetup::setPlanner(const std::string& name,
+                                      const std::map<std::string, std::string>& params) {
+  ob::PlannerPtr planner = PlannerFactory::make(name, setup_->getSpaceInformation());
+  PlannerFactory::setParams(*planner, params);
+  setup_->setPlanner(planner);
+  return planner;
+}
+
+const std::vector<SimulatedDeformationCostPtr>& SceneSetup::simulators() const {
+  if (simulators_.empty() && !scene_.deformables.empty()) {
+    std::vector<SimulatedDeformationCostPtr> sims;
+    for (std::size_t i = 0; i < scene_.deformables.size(); ++i) {
+      const auto& d = scene_.deformables[i];
+      const auto object = loadObject(scene_, d);
+      const cost::RobotShape robot = simulationRobot(scene_, *object);
+      const auto* gpCost = i < predictors_.size()
+                               ? dynamic_cast<const GpDeformationCost*>(predictors_[i].get())
+                               : nullptr;
+      if (gpCost != nullptr) {
+        sims.push_back(SimulatedDeformationCost::forModel(gpCost->model(), object, robot,
+                                                          options_.contact, d.name, d.pose));
+      } else {
+        const double radius = scene_.dimension == 2
+                                  ? cost::DataSetGenerator::defaultRadius(*object, robot, 2)
+                                  : cost::DataSetGenerator::defaultRadius(*object, robot, 3);
+        sims.push_back(SimulatedDeformationCost::create(object, robot, options_.contact,
+                                                        scene_.dimension, radius, d.name, d.pose));
+      }
+    }
+    simulators_ = std::move(sims);
+  }
+  return simulators_;
+}
+
+PathEvaluator SceneSetup::evaluator(bool simulate) const {
+  std::vector<DeformationCostFunctionPtr> objects = predictors_;
+  std::vector<SimulatedDeformationCostPtr> sims;
+  if (simulate && predictors_.size() == scene_.deformables.size()) sims = simulators();
+  return PathEvaluator(space_->geometry(), objects, sims);
+}
+
+}  // namespace ompl_deform::planning

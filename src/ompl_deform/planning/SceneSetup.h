@@ -1,0 +1,99 @@
+#pragma once
+#include <ompl/geometric/SimpleSetup.h>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ompl_deform/cost/ContactSimulator.h"
+#include "ompl_deform/planning/CollisionWorld.h"
+#include "ompl_deform/planning/DeformationCostObjective.h"
+#include "ompl_deform/planning/GpDeformationCost.h"
+#include "ompl_deform/planning/PathEvaluator.h"
+#include "ompl_deform/planning/Scene.h"
+#include "ompl_deform/planning/SceneSpace.h"
+
+namespace ompl_deform::planning {
+
+/** \brief How a planner sees the deformable objects (the thesis's planner and its baselines).
+ */
+enum class PlanningView {
+  Aware,   ///< C_free + C_def valid, GP deformation costs (Eq. 6.1): ours
+  Ignore,  ///< deformables invisible: shortest path
+  Rigid,   ///< deformables are rigid obstacles: fails when they block the way
+  Online   ///< as Aware with costs simulated at query time: the accuracy reference
+};
+
+/** \brief Name of \p view: aware, ignore, rigid, online. */
+std::string viewName(PlanningView view);
+/** \brief View of name \p name; throws PlanningError listing the names. */
+PlanningView viewFromName(const std::string& name);
+
+/** \brief Options of a SceneSetup. */
+struct SetupOptions {
+  /** \brief The view of the deformables. */
+  PlanningView view = PlanningView::Aware;
+  /** \brief Rigid collision backend: bullet or fcl. */
+  std::string collision = "bullet";
+  /** \brief alpha of Eq. 6.1 (Aware, Online). */
+  double alpha = 0.5;
+  /** \brief k of mean + k stddev (Aware). */
+  double riskFactor = 0;
+  /** \brief OMPL state validity checking resolution, as a fraction of the space's extent. */
+  double validityResolution = 0.005;
+  /** \brief Contact simulation settings of the Online view and of simulated path costs. */
+  cost::ContactSettings contact;
+};
+
+/** \brief Builds an OMPL SimpleSetup for a scene and a view: the robot's state space with the
+    scene's bounds, a DeformableStateValidityChecker over the rigid obstacles (plus, for the
+    Rigid view, the deformables as meshes), the objective (DeformationCostObjective with GP
+    costs for Aware, simulated costs for Online; path length for Ignore and Rigid), start and
+    goal. It also keeps the GP predictors and the contact simulators of all deformables, so that
+    every plan, from any view, can be costed as predicted and as simulated (evaluator()). */
+class SceneSetup {
+ public:
+  /** \brief Setup of \p scene under \p options; loads every deformable's model file (errors
+      name the scene and instance). */
+  SceneSetup(const Scene& scene, const SetupOptions& options);
+  /** \brief The OMPL setup (set a planner on it, or use setPlanner). */
+  const ompl::geometric::SimpleSetupPtr& simpleSetup() const { return setup_; }
+  /** \brief Use planner \p name (PlannerFactory) with parameters \p params. */
+  ompl::base::PlannerPtr setPlanner(const std::string& name,
+                                    const std::map<std::string, std::string>& params = {});
+  /** \brief The scene. */
+  const Scene& scene() const { return scene_; }
+  /** \brief The options. */
+  const SetupOptions& options() const { return options_; }
+  /** \brief The state space and start/goal. */
+  const SceneSpace& space() const { return *space_; }
+  /** \brief The deformation objective (Aware, Online), else nullptr. */
+  const DeformationCostObjectivePtr& deformationObjective() const { return deformation_; }
+  /** \brief GP predictors, one per deformable with a model file. */
+  const std::vector<DeformationCostFunctionPtr>& predictors() const { return predictors_; }
+  /** \brief Contact simulators, one per deformable (built on first use). */
+  const std::vector<SimulatedDeformationCostPtr>& simulators() const;
+  /** \brief Evaluator of paths with the GP predictors and (if \p simulate) the simulators. */
+  PathEvaluator evaluator(bool simulate = true) const;
+  /** \brief Simulation robot of the scene's robot for \p object: a vertical cylinder over the
+      object's height in dimension 2 (as DataSetGenerator::defaultRobot), else a sphere or
+      box. */
+  static cost::RobotShape simulationRobot(const Scene& scene, const cost::DeformableObject& object);
+  /** \brief Deformable object of instance \p d (ObjectLibrary name or mesh file). */
+  static cost::DeformableObjectPtr loadObject(const Scene& scene, const DeformableInstance& d);
+
+ private:
+  Scene scene_;
+  SetupOptions options_;
+  std::shared_ptr<SceneSpace> space_;
+  ompl::geometric::SimpleSetupPtr setup_;
+  CollisionWorldPtr world_;
+  std::vector<DeformationCostFunctionPtr> predictors_;
+  mutable std::vector<SimulatedDeformationCostPtr> simulators_;
+  DeformationCostObjectivePtr deformation_;
+};
+
+/** \brief Shared pointer to a scene setup. */
+using SceneSetupPtr = std::shared_ptr<SceneSetup>;
+
+}  // namespace ompl_deform::planning
