@@ -1,0 +1,97 @@
+// Shared fixtures of the objective tests: a small curtain 2D data set generated in the test
+// (fast contact settings) and a GPD-NN model fitted to it. ctest runs every test in its own
+// process, so both are cached in the temporary folder under a key of the generator's
+// fingerprint and the test binary's modification time (any rebuild makes new ones).
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "ompl_deform/cost/DataSetGenerator.h"
+#include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/gp/CostModel.h"
+
+namespace ompl_deform::planning::test {
+
+/** The curtain (1.0 m wide along x, 2 cm thick along y, 1.2 m high), shared. */
+inline cost::DeformableObjectPtr curtain() {
+  static const cost::DeformableObjectPtr obj =
+      std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make("curtain"));
+  return obj;
+}
+
+/** Contact settings of the test data: 2 cm steps (twice the default) to keep tests fast. */
+inline cost::ContactSettings fastContact() {
+  cost::ContactSettings s;
+  s.stepLength = 0.02;
+  s.referenceStep = 0.02;
+  return s;
+}
+
+/** Generator settings of the test data set: 2D, default robot and radius. */
+inline cost::GeneratorSettings curtainSettings(std::uint64_t count, std::uint64_t seed) {
+  cost::GeneratorSettings s;
+  s.dim = 2;
+  s.count = count;
+  s.seed = seed;
+  s.rowsPerTrajectory = 5;
+  s.contact = fastContact();
+  s.threads = 2;
+  return s;
+}
+
+/** The generator of the training data (160 trajectories, seed 11). */
+inline const cost::DataSetGenerator& curtainGenerator() {
+  static const cost::DataSetGenerator gen(curtain(), curtainSettings(160, 11));
+  return gen;
+}
+
+/** Cache file \p name of this binary's build. */
+inline std::string cachePath(const std::string& name) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto stamp = fs::last_write_time("/proc/self/exe", ec).time_since_epoch().count();
+  const std::size_t key =
+      std::hash<std::string>()(curtainGenerator().fingerprint() + "|" + std::to_string(stamp));
+  const fs::path dir = fs::temp_directory_path() / "ompl_deform_objective_tests";
+  fs::create_directories(dir, ec);
+  return (dir / (std::to_string(key) + "_" + name)).string();
+}
+
+/** The training data set. */
+inline const cost::DataSet& curtainData() {
+  static const cost::DataSet data = [] {
+    const std::string path = cachePath("curtain_2d.ds");
+    try {
+      if (std::filesystem::exists(path)) return cost::DataSet::load(path);
+    } catch (const std::exception&) {  // a stale or broken cache file: make it again
+    }
+    cost::DataSet d = curtainGenerator().run().data;
+    d.save(path);  // atomic: parallel test processes never read half a file
+    return d;
+  }();
+  return data;
+}
+
+/** GPD-NN model fitted to curtainData(). */
+inline gp::CostModelPtr curtainModel() {
+  static const gp::CostModelPtr model = [] {
+    const std::string path = cachePath("curtain_2d.gpm");
+    try {
+      if (std::filesystem::exists(path)) return gp::CostModel::load(path, "curtain");
+    } catch (const std::exception&) {
+    }
+    gp::CostModelOptions o;
+    o.kernel = "nn";
+    o.strategy = gp::Strategy::Decomposition;
+    o.neighbors = 30;
+    o.train.restarts = 2;
+    gp::CostModelPtr m = gp::CostModel::fit(curtainData(), o);
+    m->save(path);
+    return gp::CostModel::load(path, "curtain");  // every process uses the saved model
+  }();
+  return model;
+}
+
+}  // namespace ompl_deform::planning::test
