@@ -315,6 +315,29 @@ TEST(DeformationPRMstar, ParallelCostingIsBitwiseSerial) {
             << " s, 4 threads " << parallel << " s\n";
 }
 
+// The objective's per-object prices scale exactly that object's share of each edge's cost.
+TEST(DeformationPRMstar, ObjectWeightsScaleCachedCosts) {
+  World w = makeWorld(0.5);
+  auto planner = builtPlanner(w, 300, 1);
+  const auto base = planner->edgeCosts();
+  w.objective->setObjectWeight(0, 0.25);
+  w.objective->setObjectWeight(1, 0.0);
+  planner->recostAllEdges();
+  const auto scaled = planner->edgeCosts();
+  ASSERT_EQ(base.size(), scaled.size());
+  int touched = 0;
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    const ob::State* a = planner->milestoneState(scaled[i].u);
+    const ob::State* b = planner->milestoneState(scaled[i].v);
+    const Eigen::Vector3d pa(x(a), y(a), 0), pb(x(b), y(b), 0);
+    const double gap = w.discs[0]->mayAffect(pa, pb) ? w.discs[0]->segmentCost(pa, pb).mean : 0.0;
+    EXPECT_NEAR(scaled[i].deformationMean, 0.25 * gap, 1e-12);
+    EXPECT_EQ(scaled[i].travel, base[i].travel);
+    touched += gap > 0;
+  }
+  EXPECT_GT(touched, 0);
+}
+
 // Figures (no timing asserts): edge costing of a roadmap with a deliberately slow analytic cost
 // (about 20 us per segment, like a local GP), 1 thread vs 2, bitwise equal.
 TEST(DeformationPRMstar, SlowCostFigures) {

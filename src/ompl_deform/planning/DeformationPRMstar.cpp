@@ -246,11 +246,12 @@ void DeformationPRMstar::costEdges(const std::vector<Edge>& edges) {
       const auto& objects = d->objects();
       if (!objects.empty()) {
         const Eigen::Vector3d pa = d->geometry().position(a), pb = d->geometry().position(b);
-        for (const auto& o : objects) {
-          if (!o->mayAffect(pa, pb)) continue;
-          const gp::Prediction q = o->segmentCost(pa, pb);
-          p.mean += q.mean;
-          p.stddev += std::sqrt(std::max(0.0, q.variance));
+        for (std::size_t i = 0; i < objects.size(); ++i) {
+          const double w = d->objectWeight(i);  // the scene's price of this object
+          if (w == 0 || !objects[i]->mayAffect(pa, pb)) continue;
+          const gp::Prediction q = objects[i]->segmentCost(pa, pb);
+          p.mean += w * q.mean;
+          p.stddev += w * std::sqrt(std::max(0.0, q.variance));
         }
       }
     } else {

@@ -24,9 +24,10 @@ namespace ompl_deform::planning {
     call const methods of the objective, its geometry and its cost functions).
 
     With a DeformationCostObjective each edge keeps C_travel, the summed deformation mean and
-    the summed per-object standard deviation, so setAlpha / setRiskFactor only re-combine:
-    weight = alpha * max(0, mean + risk * stddev) + (1 - alpha) * travel (negative GP means are
-    clamped to 0 so that A* stays valid). Any other objective: weight = motionCost (assumed
+    the summed per-object standard deviation (each times the objective's object weight; change
+    weights before costing or call recostAllEdges() after), so setAlpha / setRiskFactor only
+   re-combine: weight = alpha * max(0, mean + risk * stddev) + (1 - alpha) * travel (negative GP
+   means are clamped to 0 so that A* stays valid). Any other objective: weight = motionCost (assumed
     additive and non-negative). Costs of an edge are computed once; a change of objective
     re-costs all edges, objectMoved() only the touched ones.
 
