@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "ompl_deform/cli/Commands.h"
@@ -45,36 +46,61 @@ void runPlan(const PlanArgs& a) {
   }
   ScenePicture picture(scene);
   std::vector<PlanRow> rows;
-  bool roadmapDrawn = false;
+  // With deformation_prmstar, the aware and ignore views query one roadmap (multi-query: the
+  // ignore view is alpha = 0 on it, the shortest path with deformables invisible); rigid and
+  // online views get their own setup.
+  std::unique_ptr<planning::SceneSetup> shared;
+  ompl::base::PlannerPtr sharedPlanner;
   for (const ViewSpec& v : parseViews(a.views, a.alpha)) {
+    const bool share =
+        a.planner == "deformation_prmstar" &&
+        (v.view == planning::PlanningView::Aware || v.view == planning::PlanningView::Ignore) &&
+        !scene.deformables.empty();
     planning::SetupOptions o;
-    o.view = v.view;
-    o.alpha = v.alpha;
+    o.view = share ? planning::PlanningView::Aware : v.view;
+    o.alpha = v.view == planning::PlanningView::Ignore ? 0.0 : v.alpha;
     o.riskFactor = a.risk;
     o.collision = a.collision;
-    planning::SceneSetup setup(scene, o);
-    auto planner = setup.setPlanner(a.planner, params);
-    auto& ss = *setup.simpleSetup();
-    ss.setup();
-    std::cerr << "plan: " << v.label << " with " << a.planner << " ..." << std::flush;
+    std::unique_ptr<planning::SceneSetup> own;
+    ompl::base::PlannerPtr planner;
+    planning::SceneSetup* setup = nullptr;
     const auto t0 = std::chrono::steady_clock::now();
-    if (auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
-        prm && a.milestones > 0)
-      prm->growRoadmap(a.milestones);
-    const ompl::base::PlannerStatus status = ss.solve(a.time);
+    if (share && shared) {
+      setup = shared.get();
+      planner = sharedPlanner;
+      planner->clearQuery();
+      setup->simpleSetup()->getProblemDefinition()->clearSolutionPaths();
+      planner->params().setParam("alpha", std::to_string(o.alpha));
+    } else {
+      own = std::make_unique<planning::SceneSetup>(scene, o);
+      setup = own.get();
+      planner = setup->setPlanner(a.planner, params);
+      setup->simpleSetup()->setup();
+      if (auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
+          prm && a.milestones > 0) {
+        std::cerr << "plan: building a roadmap of " << a.milestones << " milestones ..."
+                  << std::flush;
+        prm->growRoadmap(a.milestones);
+        std::cerr << " " << prm->edgeCount() << " edges, deformation costs in " << std::fixed
+                  << std::setprecision(3) << prm->edgeCostSeconds() << " s\n";
+      }
+    }
+    std::cerr << "plan: " << v.label << " with " << a.planner << " ..." << std::flush;
+    const ompl::base::PlannerStatus status = setup->simpleSetup()->solve(a.time);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    PlanRow row = evaluatePlan(setup, v.label, status, seconds, !a.noSimulate);
+    PlanRow row = evaluatePlan(*setup, v.label, o.alpha, status, seconds, !a.noSimulate);
     std::cerr << " " << row.status << " in " << std::fixed << std::setprecision(2) << seconds
               << " s\n";
-    for (std::size_t i = 0; i < setup.predictors().size(); ++i)
-      picture.setBoundingRadius(i, setup.predictors()[i]->radius());
-    if (!roadmapDrawn && v.view == planning::PlanningView::Aware) {
-      picture.setRoadmap(roadmapEdges(*planner, *setup.space().geometry()));
-      roadmapDrawn = true;
-    }
+    for (std::size_t i = 0; i < setup->predictors().size(); ++i)
+      picture.setBoundingRadius(i, setup->predictors()[i]->radius());
+    if (share && !shared) picture.setRoadmap(roadmapEdges(*planner, *setup->space().geometry()));
     picture.addPath(v.label, colourOf(rows.size()), row.points);
     rows.push_back(std::move(row));
+    if (share && !shared) {
+      shared = std::move(own);
+      sharedPlanner = planner;
+    }
   }
   printPlanTable(std::cout, rows, !a.noSimulate);
   if (!a.svg.empty()) {

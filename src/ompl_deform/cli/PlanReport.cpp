@@ -46,7 +46,7 @@ std::vector<ViewSpec> parseViews(const std::string& list, double defaultAlpha) {
   return out;
 }
 
-PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label,
+PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label, double alpha,
                      const ob::PlannerStatus& status, double seconds, bool simulate) {
   PlanRow row;
   row.label = label;
@@ -64,7 +64,6 @@ PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label
   const auto& d = setup.scene().deformables;
   for (std::size_t i = 0; i < row.cost.objects.size() && i < d.size(); ++i)
     deformation += d[i].costWeight * row.cost.objects[i].predicted.mean;
-  const double alpha = setup.options().alpha;
   row.objective = alpha * deformation + (1 - alpha) * row.cost.travelLength;
   return row;
 }

@@ -43,8 +43,8 @@ struct PlanRow {
 };
 
 /** \brief Costs of the solution of \p setup (if \p status is an exact solution), simulated too
-    if \p simulate. */
-PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label,
+    if \p simulate; the objective column uses \p alpha. */
+PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label, double alpha,
                      const ompl::base::PlannerStatus& status, double seconds, bool simulate);
 
 /** \brief World end points of the edges of \p planner's roadmap (its PlannerData). */

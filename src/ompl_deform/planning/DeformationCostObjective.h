@@ -37,6 +37,9 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1,
                                        const ompl::base::State* s2) const override;
 
+  /** \brief False: Eq. 6.2 depends on the direction of a motion, so planners (RRTstar's
+      rewiring) must not reuse the cost of s1 -> s2 for s2 -> s1. */
+  bool isSymmetric() const override { return false; }
   /** \brief C_travel: distance(s1, s2) in the state space. */
   double travelCost(const ompl::base::State* s1, const ompl::base::State* s2) const;
   /** \brief C_def: sum over objects of mean + riskFactor * stddev of the segment cost. */
