@@ -32,7 +32,8 @@ void FastMath::asinArray(const double* in, double* out, int n, double scale) {
     const double a = std::min(std::fabs(x), 1.0);
     const bool small = a < 0.5;
     const double z = small ? a * a : 0.5 * (1.0 - a);
-    const double s = small ? a : std::sqrt(z);
+    const double root = std::sqrt(z);  // z >= 0; computed for both branches
+    const double s = small ? a : root;
     const double p = z * (kP0 + z * (kP1 + z * (kP2 + z * (kP3 + z * (kP4 + z * kP5)))));
     const double q = 1.0 + z * (kQ1 + z * (kQ2 + z * (kQ3 + z * kQ4)));
     const double v = s + s * (p / q);
