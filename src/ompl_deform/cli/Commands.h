@@ -15,4 +15,7 @@ addGenerateCommand(CLI::App& app);
 /** \brief Register `ompl-deform plan` (plans under the deformation-aware view and baselines). */
 void addPlanCommand(CLI::App& app);
 
+/** \brief Register `ompl-deform bench` (OMPL benchmark configs, OMPL .log files). */
+void addBenchCommand(CLI::App& app);
+
 }  // namespace ompl_deform::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   ompl_deform::cli::addTrainCommand(app);
   ompl_deform::cli::addEvaluateCommand(app);
   ompl_deform::cli::addPlanCommand(app);
+  ompl_deform::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

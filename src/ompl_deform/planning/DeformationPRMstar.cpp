@@ -88,7 +88,8 @@ void DeformationPRMstar::clear() {
   ob::Planner::clear();
   freeGraph();
   if (nn_) nn_->clear();
-  sampler_.reset();
+  // The sampler is kept: clear() leaves the planner set up (Benchmark calls clear() between
+  // runs and then solve() without setup()).
   costedWith_.reset();
   dobj_ = nullptr;
   adoptCosts_ = false;
