@@ -1,6 +1,7 @@
 #include "ompl_deform/cli/ScenePicture.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -29,7 +30,13 @@ ScenePicture::ScenePicture(const planning::Scene& scene, double pixelsPerMetre)
     : scene_(scene), scale_(pixelsPerMetre), radii_(scene.deformables.size(), 0.0) {}
 
 void ScenePicture::setRoadmap(std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> edges) {
-  roadmap_ = std::move(edges);
+  // Every k-th edge, at most kMaxEdges: a denser drawing is grey paint and megabytes of SVG.
+  constexpr std::size_t kMaxEdges = 4000;
+  const std::size_t k = (edges.size() + kMaxEdges - 1) / kMaxEdges;
+  roadmap_.clear();
+  for (std::size_t i = 0; i < edges.size(); i += std::max<std::size_t>(k, 1))
+    roadmap_.push_back(edges[i]);
+  roadmapTotal_ = edges.size();
 }
 
 void ScenePicture::setBoundingRadius(std::size_t index, double radius) {
@@ -43,7 +50,7 @@ void ScenePicture::addPath(const std::string& label, const std::string& colour,
 
 std::string ScenePicture::svg() const {
   const Eigen::Vector3d lo = scene_.boundsMin, hi = scene_.boundsMax;
-  const double m = 20, legend = 24.0 * (paths_.size() + 1);
+  const double m = 20, legend = 24.0 * (paths_.size() + 2);
   const double w = (hi.x() - lo.x()) * scale_ + 2 * m, h = (hi.y() - lo.y()) * scale_ + 2 * m;
   auto X = [&](double x) { return m + (x - lo.x()) * scale_; };
   auto Y = [&](double y) { return m + (hi.y() - y) * scale_; };  // y up
@@ -95,6 +102,12 @@ std::string ScenePicture::svg() const {
       << "</text>\n";
   }
   double ly = h + 16;
+  if (roadmapTotal_ > 0) {
+    s << "<text x='" << m << "' y='" << ly << "' fill='#888'>roadmap: " << roadmapTotal_ << " edges"
+      << (roadmap_.size() < roadmapTotal_ ? " (" + std::to_string(roadmap_.size()) + " drawn)" : "")
+      << "</text>\n";
+    ly += 22;
+  }
   for (const auto& p : paths_) {
     if (p.points.size() >= 2) {
       s << "<polyline fill='none' stroke='" << p.colour << "' stroke-width='2.5' points='";

@@ -15,7 +15,8 @@ class ScenePicture {
  public:
   /** \brief Picture of \p scene; \p pixelsPerMetre sets the scale. */
   explicit ScenePicture(const planning::Scene& scene, double pixelsPerMetre = 150);
-  /** \brief Draw the roadmap edges (world xy of their end points). */
+  /** \brief Draw the roadmap edges (world xy of their end points; at most 4,000 of them, evenly
+      thinned, with the total in the legend). */
   void setRoadmap(std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> edges);
   /** \brief Bounding radius to draw around deformable \p index (0: none). */
   void setBoundingRadius(std::size_t index, double radius);
@@ -37,6 +38,7 @@ class ScenePicture {
   double scale_;
   std::vector<double> radii_;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmap_;
+  std::size_t roadmapTotal_ = 0;
   std::vector<Path> paths_;
 };
 
