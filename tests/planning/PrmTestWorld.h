@@ -64,6 +64,18 @@ class DiscCost : public DeformationCostFunction {
   double density_, varDensity_;
 };
 
+/** Direction-dependent disc (an asymmetric Eq. 6.2 stand-in): charges the DiscCost of a motion
+    only if it moves in +x (b.x > a.x, world frame); motions in -x or along y are free. */
+class DirectedDiscCost : public DiscCost {
+ public:
+  using DiscCost::DiscCost;
+  ompl_deform::gp::Prediction segmentCost(const Eigen::Vector3d& a,
+                                          const Eigen::Vector3d& b) const override {
+    const ompl_deform::gp::Prediction p = DiscCost::segmentCost(a, b);  // counts the call
+    return b.x() > a.x() ? p : ompl_deform::gp::Prediction{0, 0};
+  }
+};
+
 struct Rect {
   double x0, y0, x1, y1;
   bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <iostream>
 #include <random>
+#include <tuple>
 
 #include "PrmTestWorld.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
@@ -226,11 +227,14 @@ TEST(DeformationPRMstar, ObjectMovedRecostsExactlyTheAffectedEdges) {
     const ob::State* b = planner->milestoneState(after[i].v);
     const bool touched = near(a, b, oldPose) || near(a, b, newPose);
     expected += touched;
-    const double t = truthWeight(w, a, b);
+    const double t = truthWeight(w, a, b), r = truthWeight(w, b, a);
     EXPECT_NEAR(after[i].weight, t, 1e-12 * (1 + t));
+    EXPECT_NEAR(after[i].weightReverse, r, 1e-12 * (1 + r));
     if (!touched) {
       EXPECT_EQ(after[i].weight, before[i].weight);
+      EXPECT_EQ(after[i].weightReverse, before[i].weightReverse);
       EXPECT_EQ(after[i].deformationMean, before[i].deformationMean);
+      EXPECT_EQ(after[i].deformationMeanReverse, before[i].deformationMeanReverse);
     }
     changed += after[i].weight != before[i].weight;
   }
@@ -244,7 +248,10 @@ TEST(DeformationPRMstar, ObjectMovedRecostsExactlyTheAffectedEdges) {
     nearNew += near(planner->milestoneState(e.u), planner->milestoneState(e.v), newPose);
   EXPECT_EQ(planner->objectMoved(0, newPose), nearNew);
   const auto same = planner->edgeCosts();
-  for (std::size_t i = 0; i < same.size(); ++i) ASSERT_EQ(same[i].weight, after[i].weight);
+  for (std::size_t i = 0; i < same.size(); ++i) {
+    ASSERT_EQ(same[i].weight, after[i].weight);
+    ASSERT_EQ(same[i].weightReverse, after[i].weightReverse);
+  }
   EXPECT_THROW(planner->objectMoved(5, oldPose), ompl_deform::planning::PlanningError);
 }
 
@@ -306,11 +313,22 @@ TEST(DeformationPRMstar, ParallelCostingIsBitwiseSerial) {
     ASSERT_EQ(std::memcmp(&one[i].deformationStddev, &four[i].deformationStddev, sizeof(double)),
               0);
     ASSERT_EQ(std::memcmp(&one[i].weight, &four[i].weight, sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(&one[i].travelReverse, &four[i].travelReverse, sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(&one[i].deformationMeanReverse, &four[i].deformationMeanReverse,
+                          sizeof(double)),
+              0);
+    ASSERT_EQ(std::memcmp(&one[i].deformationStddevReverse, &four[i].deformationStddevReverse,
+                          sizeof(double)),
+              0);
+    ASSERT_EQ(std::memcmp(&one[i].weightReverse, &four[i].weightReverse, sizeof(double)), 0);
   }
   planner->setThreads(0);
   planner->recostAllEdges();
   const auto hw = planner->edgeCosts();
-  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i].weight, hw[i].weight);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(one[i].weight, hw[i].weight);
+    ASSERT_EQ(one[i].weightReverse, hw[i].weightReverse);
+  }
   std::cout << "[ figures  ] " << one.size() << " edges (analytic costs): 1 thread " << serial
             << " s, 4 threads " << parallel << " s\n";
 }
@@ -331,8 +349,11 @@ TEST(DeformationPRMstar, ObjectWeightsScaleCachedCosts) {
     const ob::State* b = planner->milestoneState(scaled[i].v);
     const Eigen::Vector3d pa(x(a), y(a), 0), pb(x(b), y(b), 0);
     const double gap = w.discs[0]->mayAffect(pa, pb) ? w.discs[0]->segmentCost(pa, pb).mean : 0.0;
+    const double back = w.discs[0]->mayAffect(pa, pb) ? w.discs[0]->segmentCost(pb, pa).mean : 0.0;
     EXPECT_NEAR(scaled[i].deformationMean, 0.25 * gap, 1e-12);
+    EXPECT_NEAR(scaled[i].deformationMeanReverse, 0.25 * back, 1e-12);
     EXPECT_EQ(scaled[i].travel, base[i].travel);
+    EXPECT_EQ(scaled[i].travelReverse, base[i].travel);
     touched += gap > 0;
   }
   EXPECT_GT(touched, 0);
@@ -357,15 +378,28 @@ TEST(DeformationPRMstar, SlowCostFigures) {
   planner->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
   planner->setup();
   const auto t0 = std::chrono::steady_clock::now();
+  const long calls0 = w.discs[0]->calls;
   planner->growRoadmap(250);
+  const long evaluations = w.discs[0]->calls - calls0;
+  // Each edge the disc may touch is evaluated once per direction.
+  long touched = 0;
+  for (const auto& e : planner->edgeCosts()) {
+    const ob::State *a = planner->milestoneState(e.u), *b = planner->milestoneState(e.v);
+    touched += w.discs[0]->mayAffect({x(a), y(a), 0}, {x(b), y(b), 0});
+  }
+  EXPECT_EQ(evaluations, 2 * touched);
   const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double serial = planner->edgeCostSeconds();
   const auto one = planner->edgeCosts();
   planner->setThreads(2);
   planner->recostAllEdges();
   const auto two = planner->edgeCosts();
-  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i].weight, two[i].weight);
-  std::cout << "[ figures  ] 250 milestones, " << one.size() << " edges, grow+cost " << build
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(one[i].weight, two[i].weight);
+    ASSERT_EQ(one[i].weightReverse, two[i].weightReverse);
+  }
+  std::cout << "[ figures  ] 250 milestones, " << one.size() << " edges, " << evaluations
+            << " segment evaluations (both directions), grow+cost " << build
             << " s; costing (slow cost): 1 thread " << serial << " s, 2 threads "
             << planner->edgeCostSeconds() << " s\n";
 }
@@ -406,8 +440,9 @@ TEST(DeformationPRMstar, ClearQueryRestoresTheRoadmap) {
   EXPECT_EQ(planner->milestoneCount(), v + 2);
   const std::size_t queryEdges = planner->edgeCount() - e;
   EXPECT_GT(queryEdges, 0u);
-  // Only the query's edges were costed (each evaluates at most one segment per disc).
-  EXPECT_LE(w.discs[0]->calls + w.discs[1]->calls - calls, static_cast<long>(2 * queryEdges));
+  // Only the query's edges were costed (each evaluates at most one segment per disc and
+  // direction).
+  EXPECT_LE(w.discs[0]->calls + w.discs[1]->calls - calls, static_cast<long>(4 * queryEdges));
   planner->clearQuery();
   EXPECT_EQ(planner->milestoneCount(), v);
   EXPECT_EQ(planner->edgeCount(), e);
@@ -416,6 +451,7 @@ TEST(DeformationPRMstar, ClearQueryRestoresTheRoadmap) {
   for (std::size_t i = 0; i < costs.size(); ++i) {
     EXPECT_EQ(again[i].u, costs[i].u);
     EXPECT_EQ(again[i].weight, costs[i].weight);
+    EXPECT_EQ(again[i].weightReverse, costs[i].weightReverse);
   }
   ob::PlannerData pd(w.si);
   planner->getPlannerData(pd);
@@ -465,6 +501,7 @@ TEST(DeformationPRMstar, PathLengthObjective) {
   for (const auto& e : planner->edgeCosts()) {
     const ob::State *a = planner->milestoneState(e.u), *b = planner->milestoneState(e.v);
     ASSERT_NEAR(e.weight, std::hypot(x(a) - x(b), y(a) - y(b)), 1e-12);
+    ASSERT_EQ(e.weightReverse, e.weight);  // symmetric objective: not evaluated twice
     ASSERT_EQ(e.deformation, 0);
   }
   auto pdef = makeQuery(w, 1, 1, 9, 9, length);
@@ -599,4 +636,125 @@ TEST(DeformationPRMstar, DisconnectedAndInvalidQueries) {
     ASSERT_NEAR(e.weight, t, 1e-12 * (1 + t));
   }
   EXPECT_EQ(solveQuery(*planner, makeQuery(w, 5, 5, 9, 9)), ob::PlannerStatus::INVALID_START);
+}
+
+namespace {
+
+// Sum of the objective's motion costs along the path in the direction of travel.
+double forwardCost(const ob::OptimizationObjective& opt, const og::PathGeometric& path) {
+  double c = 0;
+  for (std::size_t i = 1; i < path.getStateCount(); ++i)
+    c += opt.motionCost(path.getState(i - 1), path.getState(i)).value();
+  return c;
+}
+
+World directedWorld(double alpha) {
+  return makeWorld(alpha, {},
+                   {std::make_shared<DirectedDiscCost>("gap", 5, 7, 1.3, 3.0, 0.5),
+                    std::make_shared<DirectedDiscCost>("left", 2.5, 5, 1.0, 1.0, 0.2)});
+}
+
+}  // namespace
+
+// Direction-dependent deformation costs (only motion in +x is charged): each edge caches both
+// directions, A* charges the one it traverses, and the solution cost is the forward sum of the
+// objective's motion costs, equal to Dijkstra over a directed truth graph.
+TEST(DeformationPRMstar, DirectionDependentCostsAreChargedForward) {
+  World w = directedWorld(0.5);
+  w.objective->setRiskFactor(1.0);
+  auto planner = builtPlanner(w, 500);
+  std::size_t asymmetric = 0;
+  for (const auto& e : planner->edgeCosts()) {
+    const ob::State *a = planner->milestoneState(e.u), *b = planner->milestoneState(e.v);
+    const double f = truthWeight(w, a, b), r = truthWeight(w, b, a);
+    ASSERT_NEAR(e.weight, f, 1e-12 * (1 + f));
+    ASSERT_NEAR(e.weightReverse, r, 1e-12 * (1 + r));
+    ASSERT_EQ(e.travel, e.travelReverse);
+    asymmetric += std::abs(f - r) > 0.1;
+  }
+  EXPECT_GT(asymmetric, 20u);
+
+  std::mt19937 rng(13);
+  std::pair<double, double> from, to;
+  for (int q = 0; q < 12; ++q) {
+    if (q % 2 == 0) {
+      from = randomFree(w, rng);
+      to = randomFree(w, rng);
+    } else {  // every other query is the reverse of the previous one
+      std::swap(from, to);
+    }
+    auto pdef = makeQuery(w, from.first, from.second, to.first, to.second);
+    ASSERT_EQ(solveQuery(*planner, pdef), ob::PlannerStatus::EXACT_SOLUTION);
+    const double cost = planner->lastSolutionCost();
+    // No prediction is negative here, so the clamp never acts: exact forward sum.
+    EXPECT_NEAR(cost, forwardCost(*w.objective, solution(pdef)), 1e-9 * (1 + cost)) << q;
+    ob::PlannerData pd(w.si);
+    planner->getPlannerData(pd);
+    for (unsigned i = 0; i < pd.numVertices(); ++i) {  // each arc carries its own direction
+      std::vector<unsigned> out;
+      pd.getEdges(i, out);
+      for (unsigned j : out) {
+        ob::Cost c;
+        ASSERT_TRUE(pd.getEdgeWeight(i, j, &c));
+        const double t = truthWeight(w, pd.getVertex(i).getState(), pd.getVertex(j).getState());
+        ASSERT_NEAR(c.value(), t, 1e-12 * (1 + t));
+      }
+    }
+    const double truth = truthCost(pd, adjacency(pd, [&](const ob::State* a, const ob::State* b) {
+                                     return truthWeight(w, a, b);
+                                   }));
+    EXPECT_NEAR(cost, truth, 1e-9 * (1 + truth)) << "query " << q;
+  }
+
+  // Eastward through the wide gap is charged, westward is free: the two directions of the
+  // same pair take different corridors.
+  auto east = makeQuery(w, 1, 7, 9, 7), west = makeQuery(w, 9, 7, 1, 7);
+  ASSERT_EQ(solveQuery(*planner, east), ob::PlannerStatus::EXACT_SOLUTION);
+  const double eastCost = planner->lastSolutionCost();
+  EXPECT_LT(crossingY(solution(east)), 3.01);
+  ASSERT_EQ(solveQuery(*planner, west), ob::PlannerStatus::EXACT_SOLUTION);
+  const double westCost = planner->lastSolutionCost();
+  EXPECT_GT(crossingY(solution(west)), 6);
+  EXPECT_EQ(parts(w, solution(west)).deformation, 0);
+  EXPECT_LT(westCost, eastCost);
+  EXPECT_NEAR(westCost, forwardCost(*w.objective, solution(west)), 1e-9 * (1 + westCost));
+  std::cout << "[ figures  ] directed discs: east " << eastCost << " (crossing y "
+            << crossingY(solution(east)) << "), west " << westCost << " (crossing y "
+            << crossingY(solution(west)) << ")\n";
+}
+
+// A non-deformation objective that is not symmetric: the reverse direction is evaluated with
+// motionCost(b, a) and the solution is the forward sum.
+TEST(DeformationPRMstar, AsymmetricGenericObjective) {
+  struct Uphill : ob::OptimizationObjective {
+    explicit Uphill(const ob::SpaceInformationPtr& si) : ob::OptimizationObjective(si) {}
+    ob::Cost stateCost(const ob::State*) const override { return ob::Cost(0); }
+    ob::Cost motionCost(const ob::State* a, const ob::State* b) const override {
+      return ob::Cost(si_->distance(a, b) + 4 * std::max(0.0, y(b) - y(a)));  // climbing costs
+    }
+    bool isSymmetric() const override { return false; }
+  };
+  World w = makeWorld(0.5);
+  auto uphill = std::make_shared<Uphill>(w.si);
+  auto planner = std::make_shared<DeformationPRMstar>(w.si);
+  planner->setProblemDefinition(makeQuery(w, 1, 1, 9, 9, uphill));
+  planner->setup();
+  planner->growRoadmap(300);
+  for (const auto& e : planner->edgeCosts()) {
+    const ob::State *a = planner->milestoneState(e.u), *b = planner->milestoneState(e.v);
+    ASSERT_EQ(e.weight, uphill->motionCost(a, b).value());
+    ASSERT_EQ(e.weightReverse, uphill->motionCost(b, a).value());
+  }
+  for (auto [sx, sy, gx, gy] : {std::tuple{1.0, 1.0, 9.0, 9.0}, std::tuple{9.0, 9.0, 1.0, 1.0}}) {
+    auto pdef = makeQuery(w, sx, sy, gx, gy, uphill);
+    ASSERT_EQ(solveQuery(*planner, pdef), ob::PlannerStatus::EXACT_SOLUTION);
+    const double cost = planner->lastSolutionCost();
+    EXPECT_NEAR(cost, forwardCost(*uphill, solution(pdef)), 1e-9 * (1 + cost));
+    ob::PlannerData pd(w.si);
+    planner->getPlannerData(pd);
+    const double truth = truthCost(pd, adjacency(pd, [&](const ob::State* a, const ob::State* b) {
+                                     return uphill->motionCost(a, b).value();
+                                   }));
+    EXPECT_NEAR(cost, truth, 1e-9 * (1 + truth));
+  }
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "PrmTestWorld.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
@@ -69,7 +70,7 @@ TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
   std::ifstream probe(file + ".tmp." + std::to_string(::getpid()));
   EXPECT_FALSE(probe.good()) << "temporary file left behind";
   const std::string text = slurp(file);
-  EXPECT_EQ(text.rfind("ompl_deform_roadmap 1\nspace 2 2 ", 0), 0u) << text.substr(0, 80);
+  EXPECT_EQ(text.rfind("ompl_deform_roadmap 2\nspace 2 2 ", 0), 0u) << text.substr(0, 80);
 
   const long calls = w.discs[0]->calls + w.discs[1]->calls;
   auto b = planner(w);
@@ -85,6 +86,10 @@ TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
     ASSERT_EQ(ca[i].deformationMean, cb[i].deformationMean);
     ASSERT_EQ(ca[i].deformationStddev, cb[i].deformationStddev);
     ASSERT_EQ(ca[i].weight, cb[i].weight);
+    ASSERT_EQ(ca[i].travelReverse, cb[i].travelReverse);
+    ASSERT_EQ(ca[i].deformationMeanReverse, cb[i].deformationMeanReverse);
+    ASSERT_EQ(ca[i].deformationStddevReverse, cb[i].deformationStddevReverse);
+    ASSERT_EQ(ca[i].weightReverse, cb[i].weightReverse);
   }
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0, 10);
@@ -155,13 +160,19 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
     return body + buf;
   };
   const std::string version = tempFile("version.roadmap");
-  spit(version, withChecksum("ompl_deform_roadmap 2\n"));
-  expectRejected(*b, version, "version 2");
+  spit(version, withChecksum("ompl_deform_roadmap 3\n"));
+  expectRejected(*b, version, "version 3");
   const std::string badEdge = tempFile("badedge.roadmap");
-  spit(badEdge, withChecksum("ompl_deform_roadmap 1\nspace 2 2 " + w.space->getName() +
+  spit(badEdge, withChecksum("ompl_deform_roadmap 2\nspace 2 2 " + w.space->getName() +
                              "\ncosts deformation\nobjects 0\nvertices 1\nedges 1\n"
-                             "v 0x1p+0 0x1p+0\ne 0 3 0x1p+0 0 0\n"));
+                             "v 0x1p+0 0x1p+0\ne 0 3 0x1p+0 0 0 0x1p+0 0 0\n"));
   expectRejected(*b, badEdge, ":8:");
+  // A version 2 edge line with only one direction's costs.
+  const std::string oneWay = tempFile("oneway.roadmap");
+  spit(oneWay, withChecksum("ompl_deform_roadmap 2\nspace 2 2 " + w.space->getName() +
+                            "\ncosts deformation\nobjects 0\nvertices 2\nedges 1\n"
+                            "v 0x1p+0 0x1p+0\nv 0x1p+1 0x1p+0\ne 0 1 0x1p+0 0 0\n"));
+  expectRejected(*b, oneWay, ":9: missing reverse travel cost");
 
   // Another state space (R^3) is rejected naming both spaces.
   auto r3 = std::make_shared<ob::RealVectorStateSpace>(3);
@@ -180,7 +191,7 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
   EXPECT_EQ(b->milestoneCount(), v);
   b->loadRoadmap(good);
   EXPECT_EQ(b->milestoneCount(), a->milestoneCount());
-  for (const auto& f : {good, truncated, cut, corrupt, foreign, version, badEdge, other})
+  for (const auto& f : {good, truncated, cut, corrupt, foreign, version, badEdge, oneWay, other})
     std::remove(f.c_str());
 }
 
@@ -220,6 +231,87 @@ TEST(RoadmapFile, CostKindMismatchRecosts) {
   for (const auto& e : b->edgeCosts()) {
     const double t = truthWeight(w, b->milestoneState(e.u), b->milestoneState(e.v));
     ASSERT_NEAR(e.weight, t, 1e-12 * (1 + t));
+  }
+  std::remove(file.c_str());
+}
+
+// Version 1 files (deformation costs of one direction per edge, written before the roadmap
+// became direction-aware) are rejected naming the file and the version, even when intact.
+TEST(RoadmapFile, Version1FilesAreRejected) {
+  World w = makeWorld(0.5);
+  auto a = planner(w);
+  a->growRoadmap(50);
+  const std::string file = tempFile("v2.roadmap");
+  a->saveRoadmap(file);
+  // Rewrite it as version 1 would have: header 1, edge lines with three costs, fresh checksum.
+  std::istringstream in(slurp(file));
+  std::string body, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("checksum ", 0) == 0) break;
+    if (line.rfind("ompl_deform_roadmap ", 0) == 0) line = "ompl_deform_roadmap 1";
+    if (line.rfind("e ", 0) == 0) {
+      std::istringstream f(line);
+      std::string tok[8];
+      for (auto& t : tok) f >> t;
+      line = "e " + tok[1] + " " + tok[2] + " " + tok[3] + " " + tok[4] + " " + tok[5];
+    }
+    body += line + "\n";
+  }
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : body) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char sum[40];
+  std::snprintf(sum, sizeof sum, "checksum %016llx\n", static_cast<unsigned long long>(h));
+  const std::string old = tempFile("v1.roadmap");
+  spit(old, body + sum);
+  auto b = planner(w);
+  expectRejected(*b, old, "unsupported roadmap format version 1");
+  expectRejected(*b, old, "both directions");
+  EXPECT_EQ(b->milestoneCount(), 0u);
+  std::remove(file.c_str());
+  std::remove(old.c_str());
+}
+
+// Direction-dependent costs survive the round trip: both directions of every edge, and the
+// loaded planner charges them the same way.
+TEST(RoadmapFile, BothDirectionsRoundTrip) {
+  World w = makeWorld(0.5, {},
+                      {std::make_shared<DirectedDiscCost>("gap", 5, 7, 1.3, 3.0, 0.5),
+                       std::make_shared<DirectedDiscCost>("left", 2.5, 5, 1.0, 1.0, 0.2)});
+  w.objective->setRiskFactor(0.5);
+  auto a = planner(w);
+  a->growRoadmap(300);
+  const std::string file = tempFile("directed.roadmap");
+  a->saveRoadmap(file);
+  const long calls = w.discs[0]->calls + w.discs[1]->calls;
+  auto b = planner(w);
+  b->loadRoadmap(file);
+  EXPECT_EQ(w.discs[0]->calls + w.discs[1]->calls, calls) << "loading re-evaluated costs";
+  const auto ca = a->edgeCosts(), cb = b->edgeCosts();
+  ASSERT_EQ(ca.size(), cb.size());
+  std::size_t asymmetric = 0;
+  for (std::size_t i = 0; i < ca.size(); ++i) {
+    ASSERT_EQ(ca[i].u, cb[i].u);
+    ASSERT_EQ(ca[i].v, cb[i].v);
+    ASSERT_EQ(ca[i].deformationMean, cb[i].deformationMean);
+    ASSERT_EQ(ca[i].deformationMeanReverse, cb[i].deformationMeanReverse);
+    ASSERT_EQ(ca[i].deformationStddevReverse, cb[i].deformationStddevReverse);
+    ASSERT_EQ(ca[i].weight, cb[i].weight);
+    ASSERT_EQ(ca[i].weightReverse, cb[i].weightReverse);
+    const double r = truthWeight(w, b->milestoneState(cb[i].v), b->milestoneState(cb[i].u));
+    ASSERT_NEAR(cb[i].weightReverse, r, 1e-12 * (1 + r));
+    asymmetric += cb[i].weight != cb[i].weightReverse;
+  }
+  EXPECT_GT(asymmetric, 10u);
+  for (auto [sx, sy, gx, gy] : {std::tuple{1.0, 7.0, 9.0, 7.0}, std::tuple{9.0, 7.0, 1.0, 7.0}}) {
+    auto pa = makeQuery(w, sx, sy, gx, gy), pb = makeQuery(w, sx, sy, gx, gy);
+    a->setProblemDefinition(pa);
+    b->setProblemDefinition(pb);
+    ASSERT_EQ(a->solve(ob::timedPlannerTerminationCondition(5)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(b->solve(ob::timedPlannerTerminationCondition(5)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(a->lastSolutionCost(), b->lastSolutionCost());
   }
   std::remove(file.c_str());
 }

@@ -8,7 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
-#include <boost/graph/astar_search.hpp>
+#include <boost/graph/exception.hpp>
 #include <boost/math/constants/constants.hpp>
 #include <chrono>
 #include <cmath>
@@ -16,6 +16,7 @@
 #include <limits>
 #include <mutex>
 #include <numeric>
+#include <queue>
 #include <stdexcept>
 #include <thread>
 
@@ -33,11 +34,6 @@ namespace {
 constexpr std::size_t kInitialGoals = 10;
 // Growth iterations between attempts to add one more goal milestone.
 constexpr std::size_t kGoalPeriod = 50;
-
-template <typename Vertex>
-struct FoundGoal {
-  Vertex v;
-};
 
 }  // namespace
 
@@ -220,43 +216,63 @@ bool DeformationPRMstar::syncObjective() {
   return false;
 }
 
-double DeformationPRMstar::combined(const EdgeProps& e) const {
-  if (!dobj_) return e.travel;
+double DeformationPRMstar::combined(const ArcCosts& c) const {
+  if (!dobj_) return c.travel;
   const double k = dobj_->riskFactor();
-  const double def = std::max(0.0, k > 0 ? e.mean + k * e.stddev : e.mean);
-  return dobj_->combine(def, e.travel);
+  const double def = std::max(0.0, k > 0 ? c.mean + k * c.stddev : c.mean);
+  return dobj_->combine(def, c.travel);
+}
+
+std::size_t DeformationPRMstar::direction(const Edge& e) const {
+  // Out-edges of an undirected graph have the vertex they leave as source.
+  return boost::source(e, g_) == g_[e].from ? 0 : 1;
+}
+
+DeformationPRMstar::Vertex DeformationPRMstar::otherEnd(const Edge& e) const {
+  return boost::source(e, g_) == g_[e].from ? boost::target(e, g_) : boost::source(e, g_);
 }
 
 void DeformationPRMstar::recombine() {
   for (auto e : boost::make_iterator_range(boost::edges(g_)))
-    if (g_[e].costed) g_[e].weight = combined(g_[e]);
+    if (g_[e].costed)
+      for (ArcCosts& c : g_[e].dir) c.weight = combined(c);
 }
 
 void DeformationPRMstar::costEdges(const std::vector<Edge>& edges) {
   const auto t0 = std::chrono::steady_clock::now();
   const DeformationCostObjective* d = dobj_;
   const ob::OptimizationObjective* opt = costedWith_ ? costedWith_.get() : objective().get();
-  // Workers read states and const objective methods and write only their own edge's props.
+  const bool symmetric = !d && opt->isSymmetric();
+  // Workers read states and const objective methods and write only their own edge's props;
+  // one worker costs both directions of an edge, in a fixed order (bitwise deterministic).
   auto costOne = [&](const Edge& e) {
-    const ob::State* a = g_[boost::source(e, g_)].state;
-    const ob::State* b = g_[boost::target(e, g_)].state;
     EdgeProps& p = g_[e];
-    p.mean = p.stddev = 0;
+    const Vertex from = p.from;
+    const Vertex to = otherEnd(e);
+    const ob::State* a = g_[from].state;
+    const ob::State* b = g_[to].state;
+    ArcCosts& fwd = p.dir[0];
+    ArcCosts& rev = p.dir[1];
+    fwd.mean = fwd.stddev = rev.mean = rev.stddev = 0;
     if (d) {
-      p.travel = d->travelCost(a, b);
+      fwd.travel = rev.travel = d->travelCost(a, b);  // the distance is symmetric
       const auto& objects = d->objects();
       if (!objects.empty()) {
         const Eigen::Vector3d pa = d->geometry().position(a), pb = d->geometry().position(b);
         for (std::size_t i = 0; i < objects.size(); ++i) {
           const double w = d->objectWeight(i);  // the scene's price of this object
-          if (w == 0 || !objects[i]->mayAffect(pa, pb)) continue;
+          if (w == 0 || !objects[i]->mayAffect(pa, pb)) continue;  // symmetric test
           const gp::Prediction q = objects[i]->segmentCost(pa, pb);
-          p.mean += w * q.mean;
-          p.stddev += w * std::sqrt(std::max(0.0, q.variance));
+          fwd.mean += w * q.mean;
+          fwd.stddev += w * std::sqrt(std::max(0.0, q.variance));
+          const gp::Prediction r = objects[i]->segmentCost(pb, pa);  // Eq. 6.2 is directed
+          rev.mean += w * r.mean;
+          rev.stddev += w * std::sqrt(std::max(0.0, r.variance));
         }
       }
     } else {
-      p.travel = opt->motionCost(a, b).value();
+      fwd.travel = opt->motionCost(a, b).value();
+      rev.travel = symmetric ? fwd.travel : opt->motionCost(b, a).value();
     }
   };
   unsigned workers = threads_ ? threads_ : std::max(1u, std::thread::hardware_concurrency());
@@ -284,7 +300,7 @@ void DeformationPRMstar::costEdges(const std::vector<Edge>& edges) {
   }
   for (const Edge& e : edges) {
     g_[e].costed = true;
-    g_[e].weight = combined(g_[e]);
+    for (ArcCosts& c : g_[e].dir) c.weight = combined(c);
   }
   edgeCostSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   edgeCostBatch_ = edges.size();
@@ -302,8 +318,7 @@ void DeformationPRMstar::costPendingEdges() {
   }
 }
 
-DeformationPRMstar::Vertex DeformationPRMstar::addMilestone(ob::State* state, bool query,
-                                                            bool goal) {
+DeformationPRMstar::Vertex DeformationPRMstar::addMilestone(ob::State* state, bool query) {
   std::size_t k = maxNearestNeighbors_;
   if (k == 0) {
     const double e = boost::math::constants::e<double>();
@@ -321,8 +336,10 @@ DeformationPRMstar::Vertex DeformationPRMstar::addMilestone(ob::State* state, bo
   if (nn_->size() > 0 && k > 0) nn_->nearestK(v, k, nbh);
   for (Vertex n : nbh) {
     if (!si_->checkMotion(state, g_[n].state)) continue;
-    // Edges are costed from source to target: goal edges point from the roadmap to the goal.
-    pending_.push_back((goal ? boost::add_edge(n, v, g_) : boost::add_edge(v, n, g_)).first);
+    // Both directions are costed, so the orientation (new milestone -> neighbour) is a label.
+    const Edge e = boost::add_edge(v, n, g_).first;
+    g_[e].from = v;
+    pending_.push_back(e);
     unite(g_[v].index, g_[n].index);
   }
   nn_->add(v);
@@ -373,66 +390,65 @@ bool DeformationPRMstar::connected() {
 }
 
 bool DeformationPRMstar::search(std::vector<Vertex>& path, double& cost) {
+  // Plain A* over the out-edges: boost::astar_search (its relax()) also relaxes an undirected
+  // edge backwards with the forward weight, which is wrong for direction-dependent costs.
   const std::size_t n = boost::num_vertices(g_);
-  std::vector<char> isGoal(n, 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const ob::OptimizationObjective* opt = costedWith_.get();
+  std::vector<char> isGoal(n, 0), closed(n, 0);
   for (Vertex g : goalM_) isGoal[g_[g].index] = 1;
-  const ob::OptimizationObjectivePtr opt = costedWith_;
-  auto index = boost::get(&VertexProps::index, g_);
-
-  struct Heuristic : boost::astar_heuristic<Graph, double> {
-    const DeformationPRMstar* self;
-    const ob::OptimizationObjective* opt;
-    double operator()(Vertex v) const {
-      double h = std::numeric_limits<double>::infinity();
-      for (Vertex g : self->goalM_)
-        h = std::min(h, opt->motionCostHeuristic(self->g_[v].state, self->g_[g].state).value());
-      return h;
+  std::vector<double> dist(n, inf), h(n, -1);
+  std::vector<std::size_t> pred(n, n);
+  auto heuristic = [&](std::size_t i) {
+    if (h[i] < 0) {
+      double best = inf;
+      for (Vertex g : goalM_)
+        best = std::min(best, opt->motionCostHeuristic(g_[byIndex_[i]].state, g_[g].state).value());
+      h[i] = best;
     }
+    return h[i];
   };
-  struct Visitor : boost::default_astar_visitor {
-    const std::vector<char>* isGoal;
-    void examine_vertex(Vertex u, const Graph& g) const {
-      if ((*isGoal)[g[u].index]) throw FoundGoal<Vertex>{u};
-    }
-  };
-  Heuristic h;
-  h.self = this;
-  h.opt = opt.get();
-  Visitor vis;
-  vis.isGoal = &isGoal;
-
-  bool found = false;
-  cost = std::numeric_limits<double>::infinity();
+  using Item = std::pair<double, std::size_t>;  // (f = g + h, index); ties by index
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   for (Vertex s : startM_) {
+    const std::size_t i = g_[s].index;
     bool reachable = false;
-    for (Vertex g : goalM_) reachable = reachable || findSet(g_[s].index) == findSet(g_[g].index);
-    if (!reachable) continue;
-    std::vector<Vertex> pred(n);
-    std::vector<double> dist(n), rank(n);
-    std::vector<boost::default_color_type> color(n);
-    try {
-      boost::astar_search(
-          g_, s, h,
-          boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), index))
-              .distance_map(boost::make_iterator_property_map(dist.begin(), index))
-              .rank_map(boost::make_iterator_property_map(rank.begin(), index))
-              .color_map(boost::make_iterator_property_map(color.begin(), index))
-              .weight_map(boost::get(&EdgeProps::weight, g_))
-              .vertex_index_map(index)
-              .visitor(vis));
-    } catch (const FoundGoal<Vertex>& f) {
-      const double c = dist[g_[f.v].index];
-      if (!found || c < cost) {
-        found = true;
-        cost = c;
-        path.clear();
-        for (Vertex x = f.v; x != s; x = pred[g_[x].index]) path.push_back(x);
-        path.push_back(s);
-        std::reverse(path.begin(), path.end());
+    for (Vertex g : goalM_) reachable = reachable || findSet(i) == findSet(g_[g].index);
+    if (!reachable || dist[i] == 0) continue;
+    dist[i] = 0;
+    pred[i] = i;
+    open.push({heuristic(i), i});
+  }
+  while (!open.empty()) {
+    const auto [f, i] = open.top();
+    open.pop();
+    if (closed[i] || f != dist[i] + h[i]) continue;  // stale entry
+    if (isGoal[i]) {
+      cost = dist[i];
+      path.clear();
+      for (std::size_t x = i;; x = pred[x]) {
+        path.push_back(byIndex_[x]);
+        if (pred[x] == x) break;
+      }
+      std::reverse(path.begin(), path.end());
+      return true;
+    }
+    closed[i] = 1;
+    for (auto e : boost::make_iterator_range(boost::out_edges(byIndex_[i], g_))) {
+      const double w = arc(e).weight;  // the direction i -> j
+      if (w < 0) throw boost::negative_edge();
+      const std::size_t j = g_[boost::target(e, g_)].index;
+      const double d = dist[i] + w;
+      if (d < dist[j]) {  // reopens j if closed (heuristics need not be consistent)
+        dist[j] = d;
+        pred[j] = i;
+        closed[j] = 0;
+        open.push({d + heuristic(j), j});
       }
     }
   }
-  return found;
+  cost = inf;
+  return false;
 }
 
 ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -453,7 +469,7 @@ ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationConditio
     return ob::PlannerStatus::INVALID_START;
   }
   auto addGoal = [&](const ob::State* st) {
-    if (st) goalM_.push_back(addMilestone(si_->cloneState(st), true, true));
+    if (st) goalM_.push_back(addMilestone(si_->cloneState(st), true));
     return st != nullptr;
   };
   if (goalM_.empty()) addGoal(pis_.nextGoal(ptc));
@@ -518,10 +534,10 @@ void DeformationPRMstar::getPlannerData(ob::PlannerData& data) const {
                       : data.addVertex(pv);
   }
   for (auto e : boost::make_iterator_range(boost::edges(g_))) {
+    const std::size_t d = direction(e);  // the arc source -> target is dir[d]
     const unsigned a = id[g_[boost::source(e, g_)].index], b = id[g_[boost::target(e, g_)].index];
-    const ob::Cost w(g_[e].weight);
-    data.addEdge(a, b, ob::PlannerDataEdge(), w);
-    data.addEdge(b, a, ob::PlannerDataEdge(), w);
+    data.addEdge(a, b, ob::PlannerDataEdge(), ob::Cost(g_[e].dir[d].weight));
+    data.addEdge(b, a, ob::PlannerDataEdge(), ob::Cost(g_[e].dir[1 - d].weight));
   }
 }
 
@@ -622,11 +638,21 @@ void DeformationPRMstar::saveRoadmap(const std::string& path) {
     f.vertices.push_back(std::move(reals));
   }
   for (auto e : boost::make_iterator_range(boost::edges(g_))) {
-    const auto& a = g_[boost::source(e, g_)];
-    const auto& b = g_[boost::target(e, g_)];
+    const EdgeProps& p = g_[e];
+    const Vertex to = otherEnd(e);
+    const auto& a = g_[p.from];
+    const auto& b = g_[to];
     if (a.query || b.query) continue;
-    f.edges.push_back(
-        {fileIndex[a.index], fileIndex[b.index], g_[e].travel, g_[e].mean, g_[e].stddev});
+    RoadmapFile::Edge fe;
+    fe.u = fileIndex[a.index];
+    fe.v = fileIndex[b.index];
+    fe.travel = p.dir[0].travel;
+    fe.mean = p.dir[0].mean;
+    fe.stddev = p.dir[0].stddev;
+    fe.travelReverse = p.dir[1].travel;
+    fe.meanReverse = p.dir[1].mean;
+    fe.stddevReverse = p.dir[1].stddev;
+    f.edges.push_back(fe);
   }
   f.write(path);
 }
@@ -659,10 +685,15 @@ void DeformationPRMstar::loadRoadmap(const std::string& path) {
   }
   for (const auto& e : f.edges) {
     const Edge ed = boost::add_edge(vs[e.u], vs[e.v], g_).first;
-    g_[ed].travel = e.travel;
-    g_[ed].mean = e.mean;
-    g_[ed].stddev = e.stddev;
-    g_[ed].costed = true;
+    EdgeProps& p = g_[ed];
+    p.from = vs[e.u];
+    p.dir[0].travel = e.travel;
+    p.dir[0].mean = e.mean;
+    p.dir[0].stddev = e.stddev;
+    p.dir[1].travel = e.travelReverse;
+    p.dir[1].mean = e.meanReverse;
+    p.dir[1].stddev = e.stddevReverse;
+    p.costed = true;
   }
   nn_->add(vs);
   renumber();
@@ -689,16 +720,25 @@ std::vector<DeformationPRMstar::EdgeCosts> DeformationPRMstar::edgeCosts() const
   std::vector<EdgeCosts> out;
   out.reserve(boost::num_edges(g_));
   const double k = dobj_ ? dobj_->riskFactor() : 0.0;
+  auto deformation = [&](const ArcCosts& a) {
+    return dobj_ ? std::max(0.0, k > 0 ? a.mean + k * a.stddev : a.mean) : 0.0;
+  };
   for (auto e : boost::make_iterator_range(boost::edges(g_))) {
     const EdgeProps& p = g_[e];
+    const Vertex to = otherEnd(e);
     EdgeCosts c;
-    c.u = g_[boost::source(e, g_)].index;
-    c.v = g_[boost::target(e, g_)].index;
-    c.travel = p.travel;
-    c.deformationMean = p.mean;
-    c.deformationStddev = p.stddev;
-    c.deformation = dobj_ ? std::max(0.0, k > 0 ? p.mean + k * p.stddev : p.mean) : 0.0;
-    c.weight = p.weight;
+    c.u = g_[p.from].index;
+    c.v = g_[to].index;
+    c.travel = p.dir[0].travel;
+    c.deformationMean = p.dir[0].mean;
+    c.deformationStddev = p.dir[0].stddev;
+    c.deformation = deformation(p.dir[0]);
+    c.weight = p.dir[0].weight;
+    c.travelReverse = p.dir[1].travel;
+    c.deformationMeanReverse = p.dir[1].mean;
+    c.deformationStddevReverse = p.dir[1].stddev;
+    c.deformationReverse = deformation(p.dir[1]);
+    c.weightReverse = p.dir[1].weight;
     out.push_back(c);
   }
   return out;

@@ -116,6 +116,9 @@ void RoadmapFile::write(const std::string& path) const {
     putReal(body, e.travel);
     putReal(body, e.mean);
     putReal(body, e.stddev);
+    putReal(body, e.travelReverse);
+    putReal(body, e.meanReverse);
+    putReal(body, e.stddevReverse);
     body += "\n";
   }
   char sum[64];
@@ -161,6 +164,11 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     if (format != formatName)
       p.fail("not a roadmap file (format '" + format + "', expected '" + formatName + "')");
     const std::size_t version = p.count("version");
+    if (version == 1)
+      p.fail(
+          "unsupported roadmap format version 1 (deformation costs of one direction per edge; "
+          "this build reads version " +
+          std::to_string(formatVersion) + " with both directions: rebuild the roadmap)");
     if (version != static_cast<std::size_t>(formatVersion))
       p.fail("unsupported roadmap format version " + std::to_string(version) +
              " (this build reads " + std::to_string(formatVersion) + ")");
@@ -235,6 +243,9 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     e.travel = p.real("travel cost");
     e.mean = p.real("deformation mean");
     e.stddev = p.real("deformation stddev");
+    e.travelReverse = p.real("reverse travel cost");
+    e.meanReverse = p.real("reverse deformation mean");
+    e.stddevReverse = p.real("reverse deformation stddev");
     p.end();
     f.edges.push_back(e);
   }

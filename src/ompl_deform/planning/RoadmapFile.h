@@ -5,12 +5,12 @@
 
 namespace ompl_deform::planning {
 
-/** \brief Contents of a roadmap file (format "ompl_deform_roadmap", version 1), a plain value
+/** \brief Contents of a roadmap file (format "ompl_deform_roadmap", version 2), a plain value
     type written and read by DeformationPRMstar::saveRoadmap / loadRoadmap.
 
     Text format, one record a line, reals as C99 hex floats (exact round trip):
     \code
-    ompl_deform_roadmap 1
+    ompl_deform_roadmap 2
     space <dimension> <reals per state> <state space name>
     costs deformation|generic
     objects <k>
@@ -18,29 +18,38 @@ namespace ompl_deform::planning {
     vertices <n>
     edges <m>
     v <real> ...                      (n lines, vertex i is the i-th)
-    e <u> <v> <travel> <mean> <std>   (m lines)
+    e <u> <v> <travel> <mean> <std> <travel'> <mean'> <std'>   (m lines)
     checksum <FNV-1a 64 of all bytes before this line, 16 hex digits>
     \endcode
-    "deformation": travel is the distance, mean/std the summed deformation mean and standard
-    deviation; "generic": travel is the objective's motion cost, mean = std = 0. The object
+    Each edge line holds the costs of the motion u -> v, then (primed) of v -> u: deformation
+    costs depend on the direction (Eq. 6.2). "deformation": travel is the distance, mean/std
+    the summed deformation mean and standard deviation; "generic": travel is the objective's
+    motion cost, mean = std = 0. Version 1 files (one direction per edge) are rejected. The object
     lines record the deformable objects the costs were computed with (empty for "generic"), so
     that a loaded roadmap is re-costed when the objects differ. */
 struct RoadmapFile {
   /** \brief Format name of the first line. */
   static constexpr const char* formatName = "ompl_deform_roadmap";
-  /** \brief Version written; the only one read. */
-  static constexpr int formatVersion = 1;
+  /** \brief Version written; the only one read (2: costs of both directions per edge). */
+  static constexpr int formatVersion = 2;
 
-  /** \brief One edge between vertex indices u and v with its cached costs. */
+  /** \brief One edge between vertex indices u and v with its cached costs of u -> v and
+      (...Reverse) of v -> u. */
   struct Edge {
     /** \brief Vertex indices. */
     std::size_t u = 0, v = 0;
-    /** \brief Travel cost (or generic motion cost). */
+    /** \brief Travel cost (or generic motion cost) of u -> v. */
     double travel = 0;
-    /** \brief Summed deformation mean. */
+    /** \brief Summed deformation mean of u -> v. */
     double mean = 0;
-    /** \brief Summed per-object deformation standard deviation. */
+    /** \brief Summed per-object deformation standard deviation of u -> v. */
     double stddev = 0;
+    /** \brief Travel cost (or generic motion cost) of v -> u. */
+    double travelReverse = 0;
+    /** \brief Summed deformation mean of v -> u. */
+    double meanReverse = 0;
+    /** \brief Summed per-object deformation standard deviation of v -> u. */
+    double stddevReverse = 0;
   };
 
   /** \brief Name of the state space (StateSpace::getName). */
