@@ -37,6 +37,8 @@ namespace ompl_deform::planning {
     once (both directions by the same worker, so parallel costing is bitwise the serial one); a
     change of objective re-costs all edges, objectMoved() only the touched ones. A solution's
     cost is the sum of the forward-direction motion costs along its path (up to the clamp).
+    The search is a plain A* over out-edges, not boost::astar_search: boost's relax() also
+    relaxes an undirected edge backwards with the forward weight.
 
     A query adds its start and goal states as milestones (only their new edges are costed),
     runs A* with the objective's motionCostHeuristic, and returns an exact solution, or
