@@ -19,8 +19,8 @@ namespace ompl_deform::cli {
 namespace {
 
 struct PlanArgs {
-  std::string scene, planner = "deformation_prmstar", views = "aware", collision = "bullet", svg,
-                     csv;
+  std::string scene, planner = "deformation_prmstar", views = "aware", collision = "bullet";
+  std::string svg, csv, roadmapIn, roadmapOut;
   std::vector<std::string> params;
   double alpha = 0.5, risk = 0, time = 2;
   unsigned milestones = 0;
@@ -76,8 +76,12 @@ void runPlan(const PlanArgs& a) {
       setup = own.get();
       planner = setup->setPlanner(a.planner, params);
       setup->simpleSetup()->setup();
-      if (auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
-          prm && a.milestones > 0) {
+      auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
+      if (prm && share && !a.roadmapIn.empty()) {
+        prm->loadRoadmap(a.roadmapIn);
+        std::cerr << "plan: loaded " << a.roadmapIn << ": " << prm->milestoneCount()
+                  << " milestones, " << prm->edgeCount() << " edges\n";
+      } else if (prm && a.milestones > 0) {
         std::cerr << "plan: building a roadmap of " << a.milestones << " milestones ..."
                   << std::flush;
         prm->growRoadmap(a.milestones);
@@ -97,6 +101,12 @@ void runPlan(const PlanArgs& a) {
     if (share && !shared) picture.setRoadmap(roadmapEdges(*planner, *setup->space().geometry()));
     picture.addPath(v.label, colourOf(rows.size()), row.points);
     rows.push_back(std::move(row));
+    if (share && !shared && !a.roadmapOut.empty()) {
+      auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
+      prm->clearQuery();
+      prm->saveRoadmap(a.roadmapOut);
+      std::cerr << "plan: saved the roadmap to " << a.roadmapOut << "\n";
+    }
     if (share && !shared) {
       shared = std::move(own);
       sharedPlanner = planner;
@@ -158,6 +168,11 @@ void addPlanCommand(CLI::App& app) {
   c->add_option("--seed", a->seed, "OMPL random seed")->capture_default_str();
   c->add_option("--svg", a->svg, "write a top view of scene, roadmap and paths (SVG)");
   c->add_option("--csv", a->csv, "write the paths' world points (CSV: view,index,x,y,z)");
+  c->add_option("--roadmap-in", a->roadmapIn,
+                "deformation_prmstar: answer the aware/ignore queries on this saved roadmap")
+      ->check(CLI::ExistingFile);
+  c->add_option("--roadmap-out", a->roadmapOut,
+                "deformation_prmstar: save the shared roadmap with its edge costs");
   c->add_flag("--no-simulate", a->noSimulate, "skip simulating the paths");
   c->add_flag("-v,--verbose", a->verbose, "OMPL's informational output");
   c->callback([a] { runPlan(*a); });
