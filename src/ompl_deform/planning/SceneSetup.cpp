@@ -108,6 +108,7 @@ ob::PlannerPtr SceneSetup::setPlanner(const std::string& name,
 }
 
 const std::vector<SimulatedDeformationCostPtr>& SceneSetup::simulators() const {
+  const std::lock_guard<std::mutex> lock(simulatorsMutex_);
   if (simulators_.empty() && !scene_.deformables.empty()) {
     std::vector<SimulatedDeformationCostPtr> sims;
     for (std::size_t i = 0; i < scene_.deformables.size(); ++i) {

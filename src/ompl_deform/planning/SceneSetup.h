@@ -2,6 +2,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -71,7 +72,7 @@ class SceneSetup {
   const DeformationCostObjectivePtr& deformationObjective() const { return deformation_; }
   /** \brief GP predictors, one per deformable with a model file. */
   const std::vector<DeformationCostFunctionPtr>& predictors() const { return predictors_; }
-  /** \brief Contact simulators, one per deformable (built on first use). */
+  /** \brief Contact simulators, one per deformable (built on first use; thread safe). */
   const std::vector<SimulatedDeformationCostPtr>& simulators() const;
   /** \brief Evaluator of paths with the GP predictors and (if \p simulate) the simulators. */
   PathEvaluator evaluator(bool simulate = true) const;
@@ -89,6 +90,7 @@ class SceneSetup {
   ompl::geometric::SimpleSetupPtr setup_;
   CollisionWorldPtr world_;
   std::vector<DeformationCostFunctionPtr> predictors_;
+  mutable std::mutex simulatorsMutex_;
   mutable std::vector<SimulatedDeformationCostPtr> simulators_;
   DeformationCostObjectivePtr deformation_;
 };
