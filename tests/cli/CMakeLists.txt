@@ -62,3 +62,24 @@ foreach(case "bad_key|bad_key.yaml:4: unknown key 'material.young'"
   set_tests_properties(cli_simulate_error_${name} PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "${regex}")
 endforeach()
+# ompl-deform plan / bench: output files checked by PlanBench.cmake.
+set(plan_bench_script ${CMAKE_CURRENT_SOURCE_DIR}/PlanBench.cmake)
+foreach(mode plan bench)
+  add_test(NAME cli_${mode}_outputs
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${mode}_outputs -DSRC=${PROJECT_SOURCE_DIR}
+      -DMODE=${mode} -P ${plan_bench_script})
+  set_tests_properties(cli_${mode}_outputs PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+# Bench config errors: an unknown key is named, an unknown planner lists the known ones.
+foreach(case "bad_key|unknown key \\[problem\\] colour"
+             "bad_planner|unknown planner 'no_such_planner' \\(known: deformation_prmstar, .*prmstar")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  add_test(NAME cli_bench_error_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench_error_${name} -DSRC=${PROJECT_SOURCE_DIR}
+      -DMODE=error -DCONFIG=bench_${name}.cfg "-DREGEX=${regex}" -P ${plan_bench_script})
+  set_tests_properties(cli_bench_error_${name} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

@@ -243,23 +243,34 @@ TEST(SceneSetup, ReloadedRoadmapGivesIdenticalSolutions) {
     EXPECT_EQ(pathA[i].reals(), pathB[i].reals()) << "state " << i;
 }
 
-// PathEvaluator's predicted deformation is the objective's per-segment cost summed (weights 1).
+// PathEvaluator's predicted deformation is the objective's per-segment cost summed (weights 1),
+// on the planner's path and on the straight start-goal path through the left curtain.
 TEST(SceneSetup, PathEvaluatorMatchesObjectiveSegmentCosts) {
   Planned p = corridorPrm(300, "bullet", 0.8);
   const auto& obj = p.setup->deformationObjective();
   for (std::size_t i = 0; i < obj->objects().size(); ++i) obj->setObjectWeight(i, 1.0);
   p.prm->recostAllEdges();
   ASSERT_EQ(p.setup->simpleSetup()->solve(2.0), ob::PlannerStatus::EXACT_SOLUTION);
-  const og::PathGeometric& path = p.setup->simpleSetup()->getSolutionPath();
-  double deformation = 0, travel = 0;
-  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
-    deformation += obj->deformationCost(path.getState(i), path.getState(i + 1));
-    travel += obj->travelCost(path.getState(i), path.getState(i + 1));
+  og::PathGeometric straight(p.setup->simpleSetup()->getSpaceInformation(),
+                             p.setup->space().start().get(), p.setup->space().goal().get());
+  const PathEvaluator evaluator = p.setup->evaluator(false);
+  for (const og::PathGeometric* path : {&p.setup->simpleSetup()->getSolutionPath(), &straight}) {
+    double deformation = 0, travel = 0;
+    for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i) {
+      deformation += obj->deformationCost(path->getState(i), path->getState(i + 1));
+      travel += obj->travelCost(path->getState(i), path->getState(i + 1));
+    }
+    const PathCost c = evaluator.evaluate(*path);
+    EXPECT_NEAR(c.predicted.mean, deformation, 1e-9 * (1 + deformation));
+    EXPECT_NEAR(c.travelLength, travel, 1e-9 * (1 + travel));
+    ASSERT_EQ(c.objects.size(), 2u);
+    EXPECT_NEAR(c.objects[0].predicted.mean + c.objects[1].predicted.mean, c.predicted.mean,
+                1e-9 * (1 + deformation));
+    // The planner's path may slip between the curtains at a predicted cost of 0; the straight
+    // one pushes the left curtain.
+    if (path == &straight) {
+      EXPECT_GT(deformation, 1.0);
+      EXPECT_GT(c.objects[0].predicted.mean, 1.0);
+    }
   }
-  const PathCost c = p.setup->evaluator(false).evaluate(path);
-  EXPECT_GT(deformation, 0) << "the corridor path must push a curtain";
-  EXPECT_NEAR(c.predicted.mean, deformation, 1e-9 * (1 + deformation));
-  EXPECT_NEAR(c.travelLength, travel, 1e-9 * (1 + travel));
-  ASSERT_EQ(c.objects.size(), 2u);
-  EXPECT_NEAR(c.objects[0].predicted.mean + c.objects[1].predicted.mean, c.predicted.mean, 1e-9);
 }
