@@ -27,5 +27,6 @@ cmake --install build --prefix build/install >/dev/null
 cmake -S tests/downstream -B build/downstream -DCMAKE_PREFIX_PATH="$PWD/build/install" >/dev/null
 cmake --build build/downstream -j"$jobs"
 ./build/downstream/downstream_fem
+./build/downstream/downstream_plan "$PWD/demos/models/curtain_2d.gpm"
 
 echo "== all tests passed in $(( $(date +%s) - start )) s"
