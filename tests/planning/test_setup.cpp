@@ -274,3 +274,19 @@ TEST(SceneSetup, PathEvaluatorMatchesObjectiveSegmentCosts) {
     }
   }
 }
+
+// KNOWN BUG (disabled so the suite stays green): loadRoadmap compares StateSpace::getName, which
+// OMPL numbers per process, so a roadmap saved from one setup does not load into a second setup
+// of the same scene (also `ompl-deform plan --views rigid,aware --roadmap-in F`: "roadmap of
+// state space 'SE2CompoundSpace0' ... but the planner's space is 'SE2CompoundSpace3'").
+TEST(SceneSetup, DISABLED_RoadmapLoadsIntoAnotherSetupOfTheSameScene) {
+  const std::string file =
+      (std::filesystem::temp_directory_path() / ("h7_roadmap2_" + std::to_string(::getpid())))
+          .string();
+  Planned a = corridorPrm(100);
+  a.prm->saveRoadmap(file);
+  Planned b = corridorPrm(0);
+  EXPECT_NO_THROW(b.prm->loadRoadmap(file));
+  std::filesystem::remove(file);
+  EXPECT_EQ(b.prm->milestoneCount(), a.prm->milestoneCount());
+}
