@@ -91,22 +91,25 @@ std::vector<ob::ScopedState<>> densify(const ob::SpaceInformationPtr& si,
   return out;
 }
 
-// Independent rigid check of a corridor path: the other backend and the analytic walls.
-void expectCollisionFree(const SceneSetup& setup, const og::PathGeometric& path,
-                         const CollisionWorld& independent, const std::string& what) {
+// Independent rigid check of a corridor path: densified states that the other backend or the
+// analytic disc-vs-wall test finds in collision.
+int collisions(const SceneSetup& setup, const og::PathGeometric& path,
+               const CollisionWorld& independent, const std::string& what) {
   const Scene& scene = setup.scene();
   const double r = scene.robot.radius;
   const auto& geometry = *setup.space().geometry();
+  int n = 0;
   for (const auto& s : densify(setup.simpleSetup()->getSpaceInformation(), path)) {
     const Eigen::Isometry3d pose = geometry.pose(s.get());
-    ASSERT_FALSE(independent.inCollision(pose))
-        << what << ": " << independent.name() << " collision at " << pose.translation().transpose();
+    bool hit = independent.inCollision(pose);
     for (const auto& o : scene.obstacles) {
-      ASSERT_EQ(o.kind, ShapeKind::Box);
-      ASSERT_GT(boxDistance(o, pose.translation().x(), pose.translation().y()), r)
-          << what << ": disc at " << pose.translation().transpose() << " touches " << o.name;
+      EXPECT_EQ(o.kind, ShapeKind::Box);
+      hit = hit || boxDistance(o, pose.translation().x(), pose.translation().y()) <= r;
     }
+    if (hit && n++ == 0 && !what.empty())
+      ADD_FAILURE() << what << ": robot at " << pose.translation().transpose() << " touches a wall";
   }
+  return n;
 }
 
 // A random valid SE(2) state of the setup.
@@ -141,9 +144,21 @@ TEST(SceneSetup, DeformationPrmPathsNeverTouchRigidObstacles) {
     ss->setStartAndGoalStates(a, b, 1e-6);
     if (ss->solve(2.0) != ob::PlannerStatus::EXACT_SOLUTION) continue;
     ++solved;
-    expectCollisionFree(*p.setup, ss->getSolutionPath(), *fcl, "query " + std::to_string(q));
+    EXPECT_EQ(collisions(*p.setup, ss->getSolutionPath(), *fcl, "query " + std::to_string(q)), 0);
   }
   EXPECT_GE(solved, 25);
+  // Control: the independent check is not vacuous (a motion through wall_left and one grazing
+  // the end of wall_right by 1 cm).
+  const auto& si = ss->getSpaceInformation();
+  auto motion = [&](double x0, double y0, double x1, double y1) {
+    ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
+    a = std::vector<double>{x0, y0, 0};
+    b = std::vector<double>{x1, y1, 0};
+    return og::PathGeometric(si, a.get(), b.get());
+  };
+  EXPECT_GT(collisions(*p.setup, motion(0.45, 0.5, 0.45, 2.5), *fcl, ""), 0);
+  EXPECT_GT(collisions(*p.setup, motion(2.96, 0.5, 2.96, 2.5), *fcl, ""), 0);
+  EXPECT_EQ(collisions(*p.setup, motion(2.94, 0.5, 2.94, 2.5), *fcl, ""), 0);
 }
 
 // A stock planner (PRMstar) with the DeformationCostObjective, planning with FCL, checked with
@@ -164,7 +179,7 @@ TEST(SceneSetup, StockPrmStarPathsNeverTouchRigidObstacles) {
     ss->setStartAndGoalStates(a, b, 1e-6);
     if (ss->solve(0.15) != ob::PlannerStatus::EXACT_SOLUTION) continue;
     ++solved;
-    expectCollisionFree(setup, ss->getSolutionPath(), *bullet, "query " + std::to_string(q));
+    EXPECT_EQ(collisions(setup, ss->getSolutionPath(), *bullet, "query " + std::to_string(q)), 0);
   }
   EXPECT_GE(solved, 20);
 }
