@@ -146,6 +146,7 @@ TEST(SceneSetup, DeformationPrmPathsNeverTouchRigidObstacles) {
     ++solved;
     EXPECT_EQ(collisions(*p.setup, ss->getSolutionPath(), *fcl, "query " + std::to_string(q)), 0);
   }
+  std::cout << solved << " of 30 queries solved\n";
   EXPECT_GE(solved, 25);
   // Control: the independent check is not vacuous (a motion through wall_left and one grazing
   // the end of wall_right by 1 cm).
@@ -181,6 +182,7 @@ TEST(SceneSetup, StockPrmStarPathsNeverTouchRigidObstacles) {
     ++solved;
     EXPECT_EQ(collisions(setup, ss->getSolutionPath(), *bullet, "query " + std::to_string(q)), 0);
   }
+  std::cout << solved << " of 30 queries solved\n";
   EXPECT_GE(solved, 20);
 }
 
