@@ -292,11 +292,9 @@ TEST(SceneSetup, PathEvaluatorMatchesObjectiveSegmentCosts) {
   }
 }
 
-// KNOWN BUG (disabled so the suite stays green): loadRoadmap compares StateSpace::getName, which
-// OMPL numbers per process, so a roadmap saved from one setup does not load into a second setup
-// of the same scene (also `ompl-deform plan --views rigid,aware --roadmap-in F`: "roadmap of
-// state space 'SE2CompoundSpace0' ... but the planner's space is 'SE2CompoundSpace3'").
-TEST(SceneSetup, DISABLED_RoadmapLoadsIntoAnotherSetupOfTheSameScene) {
+// loadRoadmap compares StateSpace::getName, which OMPL numbers per process; SceneSpace gives its
+// spaces fixed names so that a roadmap saved from one setup loads into another of the scene.
+TEST(SceneSetup, RoadmapLoadsIntoAnotherSetupOfTheSameScene) {
   const std::string file =
       (std::filesystem::temp_directory_path() / ("h7_roadmap2_" + std::to_string(::getpid())))
           .string();

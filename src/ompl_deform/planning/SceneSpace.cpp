@@ -84,6 +84,10 @@ SceneSpace::SceneSpace(const Scene& scene)
       break;
     }
   }
+  // A fixed name instead of OMPL's per-process numbering (SE2CompoundSpace3, ...), so that a
+  // roadmap file saved from one setup of a scene loads into another.
+  static const char* names[] = {"scene_R2", "scene_R3", "scene_SE2", "scene_SE3"};
+  space_->setName(names[static_cast<int>(kind_)]);
   space_->setup();
   geometry_ = std::make_shared<const StateGeometry>(space_.get(), scene.planeHeight);
 }
