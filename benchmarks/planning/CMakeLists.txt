@@ -1,0 +1,9 @@
+# Planning benchmarks of thesis 6.1 (edge costing, query time against PRMstar, GP plan against
+# the online-simulation plan). Not a test (no add_test): run build/benchmarks/planning/
+# bench_planning by hand (see its --help).
+if(NOT TARGET ompl_deform_planning)
+  return()
+endif()
+add_executable(bench_planning bench_planning.cpp)
+target_link_libraries(bench_planning PRIVATE ompl_deform::planning Threads::Threads)
+target_compile_definitions(bench_planning PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
