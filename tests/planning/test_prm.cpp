@@ -108,6 +108,26 @@ PathParts parts(const World& w, const og::PathGeometric& path) {
   return p;
 }
 
+// Checks that every exported arc (each direction its own) carries the independent truth weight,
+// and returns the Dijkstra cost of the query over the exported graph with those weights.
+double exportedTruthCost(const World& w, const DeformationPRMstar& planner) {
+  ob::PlannerData pd(w.si);
+  planner.getPlannerData(pd);
+  for (unsigned i = 0; i < pd.numVertices(); ++i) {
+    std::vector<unsigned> out;
+    pd.getEdges(i, out);
+    for (unsigned j : out) {
+      ob::Cost c;
+      EXPECT_TRUE(pd.getEdgeWeight(i, j, &c));
+      const double t = truthWeight(w, pd.getVertex(i).getState(), pd.getVertex(j).getState());
+      EXPECT_NEAR(c.value(), t, 1e-12 * (1 + t));
+    }
+  }
+  return truthCost(pd, adjacency(pd, [&](const ob::State* a, const ob::State* b) {
+                     return truthWeight(w, a, b);
+                   }));
+}
+
 }  // namespace
 
 // (a) A* over the planner's graph equals Dijkstra over the exported graph with weights
@@ -122,21 +142,7 @@ TEST(DeformationPRMstar, AStarCostEqualsBruteForceDijkstra) {
     auto pdef = makeQuery(w, sx, sy, gx, gy);
     ASSERT_EQ(solveQuery(*planner, pdef), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_FALSE(pdef->hasApproximateSolution());
-    ob::PlannerData pd(w.si);
-    planner->getPlannerData(pd);
-    for (unsigned i = 0; i < pd.numVertices(); ++i) {
-      std::vector<unsigned> out;
-      pd.getEdges(i, out);
-      for (unsigned j : out) {
-        ob::Cost c;
-        ASSERT_TRUE(pd.getEdgeWeight(i, j, &c));
-        const double t = truthWeight(w, pd.getVertex(i).getState(), pd.getVertex(j).getState());
-        ASSERT_NEAR(c.value(), t, 1e-12 * (1 + t));
-      }
-    }
-    const double truth = truthCost(pd, adjacency(pd, [&](const ob::State* a, const ob::State* b) {
-                                     return truthWeight(w, a, b);
-                                   }));
+    const double truth = exportedTruthCost(w, *planner);
     EXPECT_NEAR(planner->lastSolutionCost(), truth, 1e-9 * (1 + truth)) << "query " << q;
     // The returned path has that cost under the analytic truth.
     const og::PathGeometric& path = solution(pdef);
@@ -688,21 +694,7 @@ TEST(DeformationPRMstar, DirectionDependentCostsAreChargedForward) {
     const double cost = planner->lastSolutionCost();
     // No prediction is negative here, so the clamp never acts: exact forward sum.
     EXPECT_NEAR(cost, forwardCost(*w.objective, solution(pdef)), 1e-9 * (1 + cost)) << q;
-    ob::PlannerData pd(w.si);
-    planner->getPlannerData(pd);
-    for (unsigned i = 0; i < pd.numVertices(); ++i) {  // each arc carries its own direction
-      std::vector<unsigned> out;
-      pd.getEdges(i, out);
-      for (unsigned j : out) {
-        ob::Cost c;
-        ASSERT_TRUE(pd.getEdgeWeight(i, j, &c));
-        const double t = truthWeight(w, pd.getVertex(i).getState(), pd.getVertex(j).getState());
-        ASSERT_NEAR(c.value(), t, 1e-12 * (1 + t));
-      }
-    }
-    const double truth = truthCost(pd, adjacency(pd, [&](const ob::State* a, const ob::State* b) {
-                                     return truthWeight(w, a, b);
-                                   }));
+    const double truth = exportedTruthCost(w, *planner);
     EXPECT_NEAR(cost, truth, 1e-9 * (1 + truth)) << "query " << q;
   }
 
