@@ -38,7 +38,7 @@ struct Args {
   std::string scene =
       std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/scenes/curtain_corridor_2d.yaml";
   std::size_t edges = 6400;
-  unsigned queries = 20, reps = 5, sampleEdges = 30, onlineMilestones = 60, onlineNeighbors = 8;
+  unsigned queries = 20, reps = 5, sampleEdges = 30, onlineMilestones = 60, onlineNeighbors = 0;
   std::vector<int> figures{1, 2, 3};
   double alpha = 0.5;
   std::uint32_t seed = 1;
@@ -283,7 +283,8 @@ struct PlanRow {
 
 void figureGpVsOnline(const Args& a, const Scene& scene) {
   std::printf(
-      "\n== 3. GP plan vs online-simulation plan (same roadmap, %u milestones, k = %u) ==\n",
+      "\n== 3. GP plan vs online-simulation plan (same roadmap, %u milestones, k = %u; 0: PRM* "
+      "rule) ==\n",
       a.onlineMilestones, a.onlineNeighbors);
   SetupOptions go;
   go.view = PlanningView::Aware;
@@ -292,6 +293,7 @@ void figureGpVsOnline(const Args& a, const Scene& scene) {
   ob::PlannerPtr planner = gp.setPlanner("deformation_prmstar");
   DeformationPRMstar& prm = prmOf(planner);
   prm.setThreads(2);
+  prm.setMaxNearestNeighbors(a.onlineNeighbors);
   gp.simpleSetup()->setup();
   const auto tb = Clock::now();
   prm.growRoadmap(a.onlineMilestones);
