@@ -1,6 +1,7 @@
 #include "ompl_deform/planning/DeformationCostObjective.h"
 
 #include <ompl/base/SpaceInformation.h>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,30 +52,31 @@ double DeformationCostObjective::travelCost(const ob::State* s1, const ob::State
   return si_->distance(s1, s2);
 }
 
-gp::Prediction DeformationCostObjective::deformationPrediction(const ob::State* s1,
-                                                               const ob::State* s2) const {
-  gp::Prediction sum;
-  if (objects_.empty()) return sum;
-  const Eigen::Vector3d a = geometry_->position(s1), b = geometry_->position(s2);
+DeformationCostObjective::DeformationParts DeformationCostObjective::deformationParts(
+    const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  DeformationParts sum;
   for (std::size_t i = 0; i < objects_.size(); ++i) {
-    if (weights_[i] == 0 || !objects_[i]->mayAffect(a, b)) continue;
+    const double w = weights_[i];
+    if (w == 0 || !objects_[i]->mayAffect(a, b)) continue;
     const gp::Prediction p = objects_[i]->segmentCost(a, b);
-    sum.mean += weights_[i] * p.mean;
-    sum.variance += weights_[i] * weights_[i] * p.variance;
+    sum.mean += w * p.mean;
+    sum.stddev += w * std::sqrt(std::max(0.0, p.variance));
+    sum.variance += w * w * p.variance;
   }
   return sum;
 }
 
+gp::Prediction DeformationCostObjective::deformationPrediction(const ob::State* s1,
+                                                               const ob::State* s2) const {
+  if (objects_.empty()) return {};
+  const DeformationParts p = deformationParts(geometry_->position(s1), geometry_->position(s2));
+  return {p.mean, p.variance};
+}
+
 double DeformationCostObjective::deformationCost(const ob::State* s1, const ob::State* s2) const {
   if (objects_.empty()) return 0;
-  const Eigen::Vector3d a = geometry_->position(s1), b = geometry_->position(s2);
-  double sum = 0;
-  for (std::size_t i = 0; i < objects_.size(); ++i) {
-    if (weights_[i] == 0 || !objects_[i]->mayAffect(a, b)) continue;
-    const gp::Prediction p = objects_[i]->segmentCost(a, b);
-    sum += weights_[i] * (p.mean + (riskFactor_ > 0 ? riskFactor_ * std::sqrt(p.variance) : 0.0));
-  }
-  return sum;
+  const DeformationParts p = deformationParts(geometry_->position(s1), geometry_->position(s2));
+  return p.mean + (riskFactor_ > 0 ? riskFactor_ * p.stddev : 0.0);
 }
 
 bool DeformationCostObjective::affects(std::size_t index, const ob::State* s1,

@@ -48,6 +48,20 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
       add). */
   gp::Prediction deformationPrediction(const ompl::base::State* s1,
                                        const ompl::base::State* s2) const;
+  /** \brief Weighted per-object sums of the world segment \p a -> \p b: mean, standard
+      deviation (summed, as the risk term adds k sd per object) and variance (summed). */
+  struct DeformationParts {
+    /** \brief Sum of weight * mean. */
+    double mean = 0;
+    /** \brief Sum of weight * stddev. */
+    double stddev = 0;
+    /** \brief Sum of weight^2 * variance. */
+    double variance = 0;
+  };
+  /** \brief The sums over objects behind deformationCost and deformationPrediction, for the
+      robot reference point moving from \p a to \p b (world frame); objects whose bounding
+      sphere the segment misses, or whose weight is 0, are skipped. */
+  DeformationParts deformationParts(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   /** \brief Combine precomputed parts: alpha * deformation + (1 - alpha) * travel. */
   double combine(double deformation, double travel) const {
     return alpha_ * deformation + (1 - alpha_) * travel;

@@ -256,19 +256,13 @@ void DeformationPRMstar::costEdges(const std::vector<Edge>& edges) {
     fwd.mean = fwd.stddev = rev.mean = rev.stddev = 0;
     if (d) {
       fwd.travel = rev.travel = d->travelCost(a, b);  // the distance is symmetric
-      const auto& objects = d->objects();
-      if (!objects.empty()) {
+      if (!d->objects().empty()) {
         const Eigen::Vector3d pa = d->geometry().position(a), pb = d->geometry().position(b);
-        for (std::size_t i = 0; i < objects.size(); ++i) {
-          const double w = d->objectWeight(i);  // the scene's price of this object
-          if (w == 0 || !objects[i]->mayAffect(pa, pb)) continue;  // symmetric test
-          const gp::Prediction q = objects[i]->segmentCost(pa, pb);
-          fwd.mean += w * q.mean;
-          fwd.stddev += w * std::sqrt(std::max(0.0, q.variance));
-          const gp::Prediction r = objects[i]->segmentCost(pb, pa);  // Eq. 6.2 is directed
-          rev.mean += w * r.mean;
-          rev.stddev += w * std::sqrt(std::max(0.0, r.variance));
-        }
+        const auto f = d->deformationParts(pa, pb), r = d->deformationParts(pb, pa);  // directed
+        fwd.mean = f.mean;
+        fwd.stddev = f.stddev;
+        rev.mean = r.mean;
+        rev.stddev = r.stddev;
       }
     } else {
       fwd.travel = opt->motionCost(a, b).value();
