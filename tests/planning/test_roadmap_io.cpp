@@ -39,6 +39,21 @@ void spit(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
+// Every cached cost of an edge, both directions, bit for bit.
+void expectSameCosts(const DeformationPRMstar::EdgeCosts& a,
+                     const DeformationPRMstar::EdgeCosts& b) {
+  ASSERT_EQ(a.u, b.u);
+  ASSERT_EQ(a.v, b.v);
+  ASSERT_EQ(a.travel, b.travel);
+  ASSERT_EQ(a.deformationMean, b.deformationMean);
+  ASSERT_EQ(a.deformationStddev, b.deformationStddev);
+  ASSERT_EQ(a.weight, b.weight);
+  ASSERT_EQ(a.travelReverse, b.travelReverse);
+  ASSERT_EQ(a.deformationMeanReverse, b.deformationMeanReverse);
+  ASSERT_EQ(a.deformationStddevReverse, b.deformationStddevReverse);
+  ASSERT_EQ(a.weightReverse, b.weightReverse);
+}
+
 // loadRoadmap(path) must throw a PlanningError naming the file and containing \p what.
 void expectRejected(DeformationPRMstar& planner, const std::string& path, const std::string& what) {
   try {
@@ -80,16 +95,7 @@ TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
   ASSERT_EQ(b->edgeCount(), a->edgeCount());
   const auto ca = a->edgeCosts(), cb = b->edgeCosts();
   for (std::size_t i = 0; i < ca.size(); ++i) {
-    ASSERT_EQ(ca[i].u, cb[i].u);
-    ASSERT_EQ(ca[i].v, cb[i].v);
-    ASSERT_EQ(ca[i].travel, cb[i].travel);
-    ASSERT_EQ(ca[i].deformationMean, cb[i].deformationMean);
-    ASSERT_EQ(ca[i].deformationStddev, cb[i].deformationStddev);
-    ASSERT_EQ(ca[i].weight, cb[i].weight);
-    ASSERT_EQ(ca[i].travelReverse, cb[i].travelReverse);
-    ASSERT_EQ(ca[i].deformationMeanReverse, cb[i].deformationMeanReverse);
-    ASSERT_EQ(ca[i].deformationStddevReverse, cb[i].deformationStddevReverse);
-    ASSERT_EQ(ca[i].weightReverse, cb[i].weightReverse);
+    ASSERT_NO_FATAL_FAILURE(expectSameCosts(ca[i], cb[i]));
   }
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0, 10);
@@ -293,13 +299,7 @@ TEST(RoadmapFile, BothDirectionsRoundTrip) {
   ASSERT_EQ(ca.size(), cb.size());
   std::size_t asymmetric = 0;
   for (std::size_t i = 0; i < ca.size(); ++i) {
-    ASSERT_EQ(ca[i].u, cb[i].u);
-    ASSERT_EQ(ca[i].v, cb[i].v);
-    ASSERT_EQ(ca[i].deformationMean, cb[i].deformationMean);
-    ASSERT_EQ(ca[i].deformationMeanReverse, cb[i].deformationMeanReverse);
-    ASSERT_EQ(ca[i].deformationStddevReverse, cb[i].deformationStddevReverse);
-    ASSERT_EQ(ca[i].weight, cb[i].weight);
-    ASSERT_EQ(ca[i].weightReverse, cb[i].weightReverse);
+    ASSERT_NO_FATAL_FAILURE(expectSameCosts(ca[i], cb[i]));
     const double r = truthWeight(w, b->milestoneState(cb[i].v), b->milestoneState(cb[i].u));
     ASSERT_NEAR(cb[i].weightReverse, r, 1e-12 * (1 + r));
     asymmetric += cb[i].weight != cb[i].weightReverse;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/cli/PlanReport.h"
 #include "ompl_deform/planning/BenchmarkConfig.h"
 #include "ompl_deform/planning/PlannerFactory.h"
 #include "ompl_deform/planning/SceneSetup.h"
@@ -106,22 +107,15 @@ void runBench(const BenchArgs& a) {
       planning::PlannerFactory::setParams(*planner, p.params);
       b.addPlanner(planner);
     }
-    const double alpha =
-        o.view == planning::PlanningView::Ignore || o.view == planning::PlanningView::Rigid
-            ? c.alpha
-            : setup.deformationObjective()->alpha();
     b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
       const auto pdef = planner->getProblemDefinition();
       if (!pdef->hasExactSolution()) return;
       const auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
       const planning::PathCost cost = evaluator.evaluate(*path);
-      double weighted = 0;
-      for (std::size_t i = 0; i < cost.objects.size(); ++i)
-        weighted += scene.deformables[i].costWeight * cost.objects[i].predicted.mean;
       run["travel cost REAL"] = std::to_string(cost.travelLength);
       run["deformation cost REAL"] = std::to_string(cost.predicted.mean);
       run["deformation cost stddev REAL"] = std::to_string(std::sqrt(cost.predicted.variance));
-      run["objective REAL"] = std::to_string(alpha * weighted + (1 - alpha) * cost.travelLength);
+      run["objective REAL"] = std::to_string(weightedObjective(cost, scene, c.alpha));
       if (cost.simulated) run["simulated deformation REAL"] = std::to_string(cost.simulatedCost);
     });
     ot::Benchmark::Request req(c.timeLimit, c.memLimit, c.runCount);

@@ -122,9 +122,8 @@ const std::vector<SimulatedDeformationCostPtr>& SceneSetup::simulators() const {
         sims.push_back(SimulatedDeformationCost::forModel(gpCost->model(), object, robot,
                                                           options_.contact, d.name, d.pose));
       } else {
-        const double radius = scene_.dimension == 2
-                                  ? cost::DataSetGenerator::defaultRadius(*object, robot, 2)
-                                  : cost::DataSetGenerator::defaultRadius(*object, robot, 3);
+        const double radius =
+            cost::DataSetGenerator::defaultRadius(*object, robot, scene_.dimension);
         sims.push_back(SimulatedDeformationCost::create(object, robot, options_.contact,
                                                         scene_.dimension, radius, d.name, d.pose));
       }
