@@ -5,3 +5,17 @@ if(NOT TARGET ompl_deform_cost)
 endif()
 add_executable(bench_generate bench_generate.cpp)
 target_link_libraries(bench_generate PRIVATE ompl_deform::cost Threads::Threads)
+
+# Contact trajectories against Bullet's deformable solver (issue #3). Not a test: run
+# build/benchmarks/cost/bench_contact_vs_bullet by hand (see its --help). Built only when
+# Bullet is found.
+find_package(Bullet QUIET)  # CMake's FindBullet: the default (single-precision) libraries
+if(NOT BULLET_FOUND)
+  message(STATUS "Bullet not found: bench_contact_vs_bullet is not built")
+  return()
+endif()
+add_executable(bench_contact_vs_bullet bench_contact_vs_bullet.cpp)
+# Bullet headers trip -Wmaybe-uninitialized after inlining, even as system headers.
+target_compile_options(bench_contact_vs_bullet PRIVATE -Wno-maybe-uninitialized)
+target_include_directories(bench_contact_vs_bullet SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(bench_contact_vs_bullet PRIVATE ompl_deform::cost ${BULLET_LIBRARIES})
