@@ -1,2 +1,26 @@
 file(GLOB gp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 ompl_deform_add_test(test_gp gp ${gp_tests})
+# `ompl-deform train` / `evaluate` with the log target on the shipped curtain data set.
+if(TARGET ompl-deform)
+  set(gp_cli_data ${PROJECT_SOURCE_DIR}/demos/models/curtain_2d.ds)
+  add_test(NAME gp_cli_train_target_log
+    COMMAND $<TARGET_FILE:ompl-deform> train --data ${gp_cli_data}
+      --out ${CMAKE_CURRENT_BINARY_DIR}/curtain_log.gpm --target log --max-train 200 --restarts 1
+      --quiet)
+  set_tests_properties(gp_cli_train_target_log PROPERTIES LABELS "gp;cli" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "target     log: z = log\\(1 \\+ y / c\\), c = [0-9.e+-]+, back-transform median")
+  add_test(NAME gp_cli_train_target_idw_error
+    COMMAND $<TARGET_FILE:ompl-deform> train --data ${gp_cli_data}
+      --out ${CMAKE_CURRENT_BINARY_DIR}/curtain_idw.gpm --target log --strategy idw)
+  set_tests_properties(gp_cli_train_target_idw_error PROPERTIES LABELS "gp;cli"
+    PASS_REGULAR_EXPRESSION "option 'target' = 'log' applies to the GP strategies")
+  add_test(NAME gp_cli_train_help COMMAND $<TARGET_FILE:ompl-deform> train --help)
+  set_tests_properties(gp_cli_train_help PROPERTIES LABELS "gp;cli"
+    PASS_REGULAR_EXPRESSION "--target.*--target-scale.*--back-transform")
+  add_test(NAME gp_cli_evaluate_target_log
+    COMMAND $<TARGET_FILE:ompl-deform> evaluate --data ${gp_cli_data} --folds 2 --kernels nn
+      --strategies gpd,idw --max-train 200 --max-test 50 --restarts 1 --target log
+      --back-transform mean)
+  set_tests_properties(gp_cli_evaluate_target_log PROPERTIES LABELS "gp;cli" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "GP target log \\(mean\\).*GPD-NN")
+endif()

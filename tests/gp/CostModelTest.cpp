@@ -132,9 +132,9 @@ TEST(CostModel, ModelFileRejections) {
   writeAll(path, good.substr(0, 30));
   expectLoadError(path, "truncated");
   std::string v7 = good;
-  v7.replace(v7.find(" 1\n"), 3, " 7\n");
+  v7.replace(v7.find("\n") - 2, 3, " 7\n");
   writeAll(path, v7);
-  expectLoadError(path, "version 7, this build reads 1");
+  expectLoadError(path, "version 7, this build reads 1 to 2");
   writeAll(path, "ompl_deform_dataset 1\n{}\n");
   expectLoadError(path, "not an ompl_deform GP model");
   std::string flipped = good;

@@ -26,7 +26,8 @@ using Clock = std::chrono::steady_clock;
 using gp::Strategy;
 
 struct EvalArgs {
-  std::string data, curveSize, curveNeighbors, svg, svgKernel = "nn";
+  std::string data, curveSize, curveNeighbors, svg, svgKernel = "nn", target = "none",
+                                                    backTransform = "median";
   std::vector<std::string> kernels{"se", "nn"}, strategies{"gpd", "gpo", "gpf", "idw"};
   int folds = 10, neighbors = 0, idwNeighbors = 10, maxTrain = 1000, maxFull = 1000;
   int maxTest = 300, gpoMaxTest = 50, restarts = 2, threads = 1;
@@ -88,6 +89,7 @@ Trained trainKernel(const cost::DataSet& train, const std::string& kernel, const
   o.kernel = kernel;
   o.strategy = Strategy::Decomposition;
   o.neighbors = 1;
+  o.target = a.target;
   o.maxTrainSamples = a.maxTrain;
   o.train.restarts = a.restarts;
   o.train.seed = a.seed;
@@ -104,6 +106,10 @@ Run runOne(const cost::DataSet& train, const cost::DataSet& test, const std::str
   o.neighbors = m;
   o.maxFullSamples = a.maxFull;
   o.maxTrainSamples = a.maxTrain;
+  if (s != Strategy::InverseDistance) {  // IDW interpolates the costs
+    o.target = a.target;
+    o.backTransform = a.backTransform;
+  }
   if (hyper) {
     o.presetKernel = hyper->kernel;
     o.presetLogNoise = hyper->logNoise;
@@ -171,7 +177,9 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
   }
   std::cout << "data set " << a.data << " (object '" << d.info.object << "', dim " << d.info.dim
             << "): " << a.folds << "-fold cross-validation by trajectory, M = " << m << " (IDW "
-            << a.idwNeighbors << "), mean +- 95 % interval over folds\n";
+            << a.idwNeighbors << "), GP target " << a.target
+            << (a.target == "log" ? " (" + a.backTransform + ")" : std::string())
+            << ", mean +- 95 % interval over folds\n";
   std::cout << std::left << std::setw(10) << "strategy" << std::setw(26) << "MAE" << std::setw(26)
             << "sMSE" << std::setw(26) << "MSLL" << std::setw(12) << "train s"
             << "predict us\n";
@@ -283,6 +291,8 @@ void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
   o.neighbors = m;
   o.maxTrainSamples = a.maxTrain;
   o.train.restarts = a.restarts;
+  o.target = a.target;
+  o.backTransform = a.backTransform;
   std::cerr << "svg: training GPD-" << a.svgKernel << " on all rows\n";
   const auto model = gp::CostModel::fit(d, o);
   const int g = 120;
@@ -351,6 +361,15 @@ void addEvaluateCommand(CLI::App& app) {
   c->add_option("--gpo-max-test", a->gpoMaxTest, "Test rows per fold for GPO (slow)")
       ->capture_default_str();
   c->add_option("--restarts", a->restarts, "Optimiser restarts")->capture_default_str();
+  c->add_option("--target", a->target,
+                "Output warp of the GP strategies: none or log (z = log(1 + y / c), c = median "
+                "non-zero training cost); IDW always uses the costs")
+      ->check(CLI::IsMember({"none", "log"}))
+      ->capture_default_str();
+  c->add_option("--back-transform", a->backTransform,
+                "Cost of a log-target prediction: median c (e^m - 1) or mean c (e^(m + s^2/2) - 1)")
+      ->check(CLI::IsMember({"median", "mean"}))
+      ->capture_default_str();
   c->add_option("--threads", a->threads, "Prediction threads (timings are per query)")
       ->capture_default_str();
   c->add_option("--seed", a->seed, "Seed of folds and subsets")->capture_default_str();

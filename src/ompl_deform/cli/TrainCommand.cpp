@@ -13,7 +13,8 @@ namespace ompl_deform::cli {
 namespace {
 
 struct TrainArgs {
-  std::string data, out, kernel = "nn", strategy = "gpd";
+  std::string data, out, kernel = "nn", strategy = "gpd", target = "none", backTransform = "median";
+  double targetScale = 0;
   int neighbors = 0, maxTrain = 1000, maxFull = 3000, restarts = 3, localIterations = 20;
   std::uint64_t seed = 1;
   bool keepZeros = false, quiet = false;
@@ -36,6 +37,9 @@ void runTrain(const TrainArgs& a) {
   o.maxFullSamples = a.maxFull;
   o.excludeZeroCosts = !a.keepZeros;
   o.localIterations = a.localIterations;
+  o.target = a.target;
+  o.targetScale = a.targetScale;
+  o.backTransform = a.backTransform;
   o.train.restarts = a.restarts;
   o.train.seed = a.seed;
   if (!a.quiet) o.train.progress = [](const std::string& s) { std::cerr << "  " << s << "\n"; };
@@ -54,6 +58,11 @@ void runTrain(const TrainArgs& a) {
             << " KiB, reloads in " << std::setprecision(1) << reloadMs << " ms)\n"
             << "strategy   " << gp::toString(m->strategy()) << ", M = " << m->neighbors()
             << ", kernel " << m->kernelOption() << "\n"
+            << "target     " << m->target().name();
+  if (m->target().kind() == gp::TargetTransform::Kind::Log)
+    std::cout << ": z = log(1 + y / c), c = " << std::setprecision(6) << m->target().scale()
+              << ", back-transform " << m->target().backTransformName();
+  std::cout << "\n"
             << "rows       " << m->size() << " used of " << data.size() << " ("
             << (data.costs.array() == 0.0).count() << " with zero cost"
             << (a.keepZeros ? ", kept" : ", left out") << ")\n";
@@ -88,6 +97,18 @@ void addTrainCommand(CLI::App& app) {
       ->check(CLI::IsMember({"gpd", "gpo", "gpf", "idw"}));
   c->add_option("--neighbors", a->neighbors,
                 "M nearest neighbours (default 25 in 2D, 50 in 3D, 10 for idw)");
+  c->add_option("--target", a->target,
+                "Output warp of the GP strategies: none (GPs on the costs) or log (GPs on "
+                "z = log(1 + y / c); helps with heavy-tailed costs; not for idw)")
+      ->check(CLI::IsMember({"none", "log"}))
+      ->capture_default_str();
+  c->add_option("--target-scale", a->targetScale,
+                "c of --target log (default: median of the non-zero training costs)");
+  c->add_option("--back-transform", a->backTransform,
+                "Cost of a log-target prediction N(m, s^2): median c (e^m - 1) (robust) or mean "
+                "c (e^(m + s^2/2) - 1)")
+      ->check(CLI::IsMember({"median", "mean"}))
+      ->capture_default_str();
   c->add_option("--max-train", a->maxTrain, "Rows used to train hyperparameters")
       ->capture_default_str();
   c->add_option("--max-full", a->maxFull, "Rows a full GP conditions on")->capture_default_str();

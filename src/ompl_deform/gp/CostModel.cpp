@@ -88,13 +88,18 @@ CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& o
     throw GpError("data set '" + data.info.object + "': fewer than 2 rows with non-zero cost");
   const int n = static_cast<int>(keep.size());
   m->inputs_.resize(n, data.inputDim());
-  m->y_.resize(n);
+  m->costs_.resize(n);
   for (int i = 0; i < n; ++i) {
     m->inputs_.row(i) = data.inputs.row(keep[i]);
-    m->y_[i] = data.costs[keep[i]];
+    m->costs_[i] = data.costs[keep[i]];
   }
-  m->mean_ = m->y_.mean();
-  m->var_ = std::max((m->y_.array() - m->mean_).square().mean(), 1e-300);
+  m->target_ = TargetTransform::fit(opt.target, opt.backTransform, m->costs_, opt.targetScale);
+  if (opt.strategy == Strategy::InverseDistance && m->target_.kind() != TargetTransform::Kind::None)
+    throw GpError("option 'target' = '" + opt.target +
+                  "' applies to the GP strategies (gpf, gpd, gpo), not to idw");
+  m->mean_ = m->costs_.mean();
+  m->var_ = std::max((m->costs_.array() - m->mean_).square().mean(), 1e-300);
+  m->setTargets();
   m->features_ = TrajectoryFeatures::embed(m->inputs_, m->dim_);
 
   if (opt.presetKernel) {
@@ -123,6 +128,12 @@ CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& o
     m->full_->fit(m->features_, m->y_);
   }
   return m;
+}
+
+void CostModel::setTargets() {
+  y_.resize(costs_.size());
+  for (Eigen::Index i = 0; i < costs_.size(); ++i) y_[i] = target_.forward(costs_[i]);
+  priorMean_ = y_.mean();
 }
 
 void CostModel::build() {
@@ -167,6 +178,7 @@ Prediction CostModel::predict(const double* input) const {
       p = predictIdw(f);
       break;
   }
+  p = target_.backward(p.mean, p.variance);
   if (!std::isfinite(p.mean) || !std::isfinite(p.variance)) {
     p.mean = mean_;  // never hand NaN to a planner: fall back to the trivial model
     p.variance = var_;
@@ -204,7 +216,7 @@ Prediction CostModel::predictLocal(const double* f, bool optimise) const {
   s.d2.resize(m);
   const int found = index_->knn(np.data(), m, s.idx.data(), s.d2.data());
   s.y.resize(found);
-  for (int i = 0; i < found; ++i) s.y[i] = y_[s.idx[i]] - mean_;
+  for (int i = 0; i < found; ++i) s.y[i] = y_[s.idx[i]] - priorMean_;
   if (optimise) {
     Eigen::MatrixXd xl(found, fd);
     for (int i = 0; i < found; ++i) xl.row(i) = features_.row(s.idx[i]);
@@ -216,7 +228,7 @@ Prediction CostModel::predictLocal(const double* f, bool optimise) const {
     to.restartSubset = found + 1;
     HyperparameterTrainer::train(*k, ln, xl, s.y, to, true);
     ExactGp gp(*k, ln);
-    gp.fit(xl, s.y.array() + mean_, mean_);
+    gp.fit(xl, s.y.array() + priorMean_, priorMean_);
     return gp.predict(frow.transpose());
   }
   const RowMatrix q = kernel_->prepare(fm);
@@ -238,7 +250,7 @@ Prediction CostModel::predictLocal(const double* f, bool optimise) const {
   FastMath::forwardSolve(s.k.data(), found, found, s.ks.data());
   FastMath::forwardSolve(s.k.data(), found, found, s.y.data());
   Prediction p;
-  p.mean = mean_ + s.ks.dot(s.y);
+  p.mean = priorMean_ + s.ks.dot(s.y);
   p.variance = std::max(kernel_->selfPrepared(q.data(), qd) - s.ks.squaredNorm(), 0.0) + sn2;
   return p;
 }

@@ -10,6 +10,7 @@
 #include "ompl_deform/gp/NeighbourIndex.h"
 #include "ompl_deform/gp/Prediction.h"
 #include "ompl_deform/gp/Strategy.h"
+#include "ompl_deform/gp/TargetTransform.h"
 
 namespace ompl_deform::gp {
 
@@ -37,6 +38,14 @@ struct CostModelOptions {
   KernelPtr presetKernel;
   /** \brief log sigma_n used with presetKernel. */
   double presetLogNoise = 0;
+  /** \brief Output warp of the GP strategies: "none" (GPs on the costs) or "log" (GPs on
+      z = log(1 + y / c), see TargetTransform). IDW always interpolates the costs. */
+  std::string target = "none";
+  /** \brief c of the log target; <= 0: the median of the non-zero training costs. */
+  double targetScale = 0;
+  /** \brief Back-transform of the log target: "median" c (e^m - 1) (default, robust) or
+      "mean", the lognormal mean c (e^(m + s^2 / 2) - 1). */
+  std::string backTransform = "median";
 };
 
 class CostModel;
@@ -47,12 +56,15 @@ using CostModelPtr = std::shared_ptr<CostModel>;
     predicts the cost of a trajectory input [theta_s, (phi_s,) theta_e, (phi_e,) l] with a
     predictive variance, by one of the strategies GPF, GPD, GPO or IDW.
 
+    With a log target (CostModelOptions::target) training and the local GPs work on
+    z = log(1 + y / c) and predictions are mapped back to cost units (TargetTransform).
     Means are clamped to be >= 0. predict() and predictBatch() are const and thread safe.
-    Models are saved to a versioned, self-describing file: line 1 `ompl_deform_gp_model 1`,
+    Models are saved to a versioned, self-describing file: line 1 `ompl_deform_gp_model 2`,
     line 2 a one-line JSON header (object, dataset_checksum, dim, radius, strategy, kernel with
-    its log-hyperparameters, log_noise, neighbors, rows, payload_doubles, payload_checksum, ...),
-    then payload_doubles little-endian doubles (raw inputs row by row, costs, and for GPF the
-    column-major Cholesky factor and alpha), then a line `end`. */
+    its log-hyperparameters, log_noise, neighbors, target, rows, payload_doubles,
+    payload_checksum, ...), then payload_doubles little-endian doubles (raw inputs row by row,
+    costs, and for GPF the column-major Cholesky factor and alpha of z), then a line `end`.
+    Version 1 files (no target) load with target "none". */
 class CostModel {
  public:
   /** \brief Train on \p data (zero-cost rows left out unless told otherwise). */
@@ -92,8 +104,11 @@ class CostModel {
   /** \brief Radius in m of the bounding circle (dim 2) or sphere (dim 3) of the data set. */
   double radius() const { return radius_; }
   /** \brief Training rows held by the model. */
-  int size() const { return static_cast<int>(y_.size()); }
-  /** \brief Mean and variance of the training costs (the trivial model of Eq. 5.20). */
+  int size() const { return static_cast<int>(costs_.size()); }
+  /** \brief Output warp (identity for target "none"). */
+  const TargetTransform& target() const { return target_; }
+  /** \brief Mean and variance of the training costs (the trivial model of Eq. 5.20), in cost
+      units whatever the target. */
   double trainingMean() const { return mean_; }
   /** \brief Variance of the training costs. */
   double trainingVariance() const { return var_; }
@@ -102,7 +117,8 @@ class CostModel {
 
  private:
   CostModel() = default;
-  void build();  // derived state from inputs_, y_, kernel_: features, tree, full GP
+  void setTargets();  // y_ and priorMean_ from costs_ and target_
+  void build();       // derived state from inputs_, costs_, kernel_: targets, features, tree
   Prediction predictLocal(const double* feature, bool optimise) const;
   Prediction predictIdw(const double* feature) const;
 
@@ -111,8 +127,11 @@ class CostModel {
   KernelPtr kernel_;
   double logNoise_ = 0, mean_ = 0, var_ = 1, radius_ = 1;
   int dim_ = 2, neighbors_ = 50, localIterations_ = 20;
+  TargetTransform target_;
+  double priorMean_ = 0;    // constant prior mean of the GPs: mean of y_
   Eigen::MatrixXd inputs_;  // raw training inputs
-  Eigen::VectorXd y_;
+  Eigen::VectorXd costs_;   // training costs (cost units)
+  Eigen::VectorXd y_;       // GP targets: target_.forward(costs_)
   Eigen::MatrixXd features_;
   RowMatrix prepared_;
   std::unique_ptr<NeighbourIndex> index_;

@@ -14,7 +14,9 @@ namespace ompl_deform::gp {
 namespace {
 
 const char* const kMagic = "ompl_deform_gp_model";
-constexpr int kVersion = 1;
+// Version 2 added the header field 'target'; version 1 files are read as target "none".
+constexpr int kVersion = 2;
+constexpr int kOldestVersion = 1;
 
 /* FNV-1a over 64-bit words (8x faster than bytewise on multi-megabyte payloads). */
 std::uint64_t payloadHash(const double* v, std::size_t n, std::uint64_t h) {
@@ -45,7 +47,7 @@ void CostModel::save(const std::string& path) const {
   payload.reserve(static_cast<size_t>(n) * (d + 1 + (full_ ? n + 1 : 0)));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < d; ++j) payload.push_back(inputs_(i, j));
-  payload.insert(payload.end(), y_.data(), y_.data() + n);
+  payload.insert(payload.end(), costs_.data(), costs_.data() + n);
   if (full_) {
     const Eigen::MatrixXd& l = full_->choleskyFactor();
     payload.insert(payload.end(), l.data(), l.data() + static_cast<size_t>(n) * n);
@@ -61,6 +63,9 @@ void CostModel::save(const std::string& path) const {
   h["kernel"] = kernel_->toJson();
   h["log_noise"] = logNoise_;
   h["neighbors"] = neighbors_;
+  h["target"] = {{"transform", target_.name()},
+                 {"scale", target_.scale()},
+                 {"back_transform", target_.backTransformName()}};
   h["local_iterations"] = localIterations_;
   h["training_mean"] = mean_;
   h["training_variance"] = var_;
@@ -92,14 +97,15 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
   if (!in) fail(path, "cannot open model file");
   std::string line;
   if (!std::getline(in, line)) fail(path, "empty file, not a GP model");
+  int version = -1;
   {
     char magic[64] = {0};
-    int version = -1;
     if (std::sscanf(line.c_str(), "%63s %d", magic, &version) < 1 || kMagic != std::string(magic))
-      fail(path, "line 1: not an ompl_deform GP model (expected '" + std::string(kMagic) + " 1')");
-    if (version != kVersion)
+      fail(path, "line 1: not an ompl_deform GP model (expected '" + std::string(kMagic) + " " +
+                     std::to_string(kVersion) + "')");
+    if (version < kOldestVersion || version > kVersion)
       fail(path, "line 1: model format version " + std::to_string(version) + ", this build reads " +
-                     std::to_string(kVersion));
+                     std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
   }
   if (!std::getline(in, line)) fail(path, "truncated: missing JSON header (line 2)");
   nlohmann::json h;
@@ -127,6 +133,26 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     m->kernel_ = Kernel::fromJson(need("kernel"));
     m->logNoise_ = need("log_noise").get<double>();
     m->neighbors_ = need("neighbors").get<int>();
+    if (version >= 2) {
+      const nlohmann::json& t = need("target");
+      auto field = [&](const char* f) -> const nlohmann::json& {
+        if (!t.is_object() || !t.contains(f))
+          fail(path, std::string("header field 'target.") + f + "' is missing");
+        return t.at(f);
+      };
+      const std::string kind = field("transform").get<std::string>(),
+                        back = field("back_transform").get<std::string>();
+      const double scale = field("scale").get<double>();
+      try {
+        m->target_ = TargetTransform(TargetTransform::kindFromString(kind), scale,
+                                     TargetTransform::backTransformFromString(back));
+      } catch (const GpError& e) {
+        fail(path, std::string("header field 'target': ") + e.what());
+      }
+      if (m->strategy_ == Strategy::InverseDistance &&
+          m->target_.kind() != TargetTransform::Kind::None)
+        fail(path, "header field 'target.transform' must be 'none' for an idw model");
+    }
     m->localIterations_ = need("local_iterations").get<int>();
     m->mean_ = need("training_mean").get<double>();
     m->var_ = need("training_variance").get<double>();
@@ -142,7 +168,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     if (count != expected) fail(path, "header field 'payload_doubles' does not match 'rows'");
     sum = need("payload_checksum").get<std::string>();
     m->inputs_.resize(n, m->inputDim());
-    m->y_.resize(n);
+    m->costs_.resize(n);
     if (h.contains("training")) {
       m->train_.initialLml = h["training"].value("initial_lml", 0.0);
       m->train_.finalLml = h["training"].value("final_lml", 0.0);
@@ -170,7 +196,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     alpha.resize(n);
   }
   std::vector<std::pair<double*, std::size_t>> segs{{inputs.data(), inputs.size()},
-                                                    {m->y_.data(), m->y_.size()}};
+                                                    {m->costs_.data(), m->costs_.size()}};
   if (hasFactor) {
     segs.emplace_back(lower.data(), lower.size());
     segs.emplace_back(alpha.data(), alpha.size());
@@ -189,12 +215,14 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
   if (tail != "\nend\n") fail(path, "truncated or corrupt: missing 'end' marker after payload");
   if (hexHash(hash) != sum) fail(path, "payload checksum mismatch (file corrupt)");
   m->inputs_ = inputs;
-  if (!m->inputs_.allFinite() || !m->y_.allFinite()) fail(path, "non-finite training data");
+  if (!m->inputs_.allFinite() || !m->costs_.allFinite()) fail(path, "non-finite training data");
+  if ((m->costs_.array() < 0).any()) fail(path, "negative training cost");
+  m->setTargets();
   m->build();
   if (m->strategy_ == Strategy::Full) {
     if (!hasFactor) fail(path, "GPF model without a stored Cholesky factor");
     m->full_ = std::make_unique<ExactGp>(*m->kernel_, m->logNoise_);
-    m->full_->restore(m->features_, m->mean_, std::move(lower), std::move(alpha));
+    m->full_->restore(m->features_, m->priorMean_, std::move(lower), std::move(alpha));
   }
   return m;
 }
