@@ -291,7 +291,7 @@ int main(int argc, char** argv) {
       std::printf(
           "  %d thread(s): median %.3f trajectories/s (wall) over %d reps; %.3f per CPU-second "
           "(load-independent)\n",
-          threads, median(rates), median(cpuRates), reps, median(cpuRates));
+          threads, median(rates), reps, median(cpuRates));
     }
   }
   // "idle" assumes every thread gets a core: full set / (rate per CPU-second * threads).
