@@ -3,6 +3,15 @@
 // or by random non-zero rows; at most 300 test rows per fold, 2 restarts, hyperparameters
 // trained once per fold and target and shared by the values of M (as `ompl-deform evaluate`).
 //   gp_warp_cv FILE traj|row FOLDS M [M ...]
+// Measured (`gp_warp_cv demos/models/<set>.ds traj|row 10 25 50`, 2 cores, about 1 min each),
+// sMSE / MAE, mean over 10 folds:
+//   set, folds       IDW M=10     none M=25    none M=50    log M=25     log M=50   (median)
+//   curtain, traj    0.633/133.8  0.541/132.3  0.561/132.2  0.502/104.8  0.504/104.6
+//   curtain, row     0.523/113.0  0.243/86.6   0.248/87.4   0.321/77.1   0.309/76.6
+//   foam cube, traj  0.337/12.05  0.413/12.07  0.400/11.70  0.295/9.22   0.264/8.49
+//   foam cube, row   0.184/8.23   0.103/4.20   0.102/4.09   0.092/3.87   0.091/3.79
+// The lognormal-mean back-transform is within 0.013 sMSE of the median and has the higher MAE
+// in 7 of 8 cells (TargetTransform explains the default).
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
