@@ -6,6 +6,10 @@ endif()
 add_executable(bench_generate bench_generate.cpp)
 target_link_libraries(bench_generate PRIVATE ompl_deform::cost Threads::Threads)
 
+# Roughness of an object's cost over the trajectory (noise floor of any regression, issue #4).
+add_executable(cost_roughness cost_roughness.cpp)
+target_link_libraries(cost_roughness PRIVATE ompl_deform::cost)
+
 # Contact trajectories against Bullet's deformable solver (issue #3). Not a test: run
 # build/benchmarks/cost/bench_contact_vs_bullet by hand (see its --help). Built only when
 # Bullet is found.
