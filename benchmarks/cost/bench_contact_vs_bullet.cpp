@@ -17,6 +17,8 @@
 //   timeout 600 build/benchmarks/cost/bench_contact_vs_bullet --count 8 --reps 3
 #include <btBulletDynamicsCommon.h>
 
+#include "../common/StdoutSilencer.h"
+
 #include <BulletSoftBody/btDeformableBodySolver.h>
 #include <BulletSoftBody/btDeformableLinearElasticityForce.h>
 #include <BulletSoftBody/btDeformableMultiBodyConstraintSolver.h>
@@ -228,18 +230,14 @@ class BulletScene {
     world_->getWorldInfo().m_sparsesdf.Reset();
 
     const auto [nodes, ele] = tetgenText(obj.mesh);
-    std::fflush(stdout);  // CreateFromTetGenData prints counts on stdout; silence it
-    const int savedFd = dup(STDOUT_FILENO), nullFd = open("/dev/null", O_WRONLY);
-    if (savedFd >= 0 && nullFd >= 0) dup2(nullFd, STDOUT_FILENO);
     // Tetra links are needed: btSoftBody::rebuildNodeTree (called by initializeFaceTree when
     // rigid contact is on) pairs nodes along links, and without links its bottom-up tree build
     // never terminates. The deformable world applies no link forces.
-    body_ = btSoftBodyHelpers::CreateFromTetGenData(world_->getWorldInfo(), ele.c_str(), nullptr,
-                                                    nodes.c_str(), false, true, false);
-    std::fflush(stdout);
-    if (savedFd >= 0 && nullFd >= 0) dup2(savedFd, STDOUT_FILENO);
-    if (nullFd >= 0) close(nullFd);
-    if (savedFd >= 0) close(savedFd);
+    {
+      const bench::StdoutSilencer quiet;  // CreateFromTetGenData prints counts on stdout
+      body_ = btSoftBodyHelpers::CreateFromTetGenData(world_->getWorldInfo(), ele.c_str(), nullptr,
+                                                      nodes.c_str(), false, true, false);
+    }
     if (!body_ || body_->m_nodes.size() != obj.mesh.numNodes() ||
         body_->m_tetras.size() != obj.mesh.numTets())
       throw std::runtime_error("Bullet: CreateFromTetGenData did not reproduce the mesh");

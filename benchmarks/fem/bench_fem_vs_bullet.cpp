@@ -14,6 +14,8 @@
 //   --only phases       split of our step by phase (rotations, assembly, forces, CG).
 #include <btBulletDynamicsCommon.h>
 
+#include "../common/StdoutSilencer.h"
+
 #include <BulletSoftBody/btDeformableBodySolver.h>
 #include <BulletSoftBody/btDeformableGravityForce.h>
 #include <BulletSoftBody/btDeformableLinearElasticityForce.h>
@@ -200,17 +202,12 @@ class BulletBar {
     solver_->m_useProjection = true;
 
     const std::string nodes = tetgenNodes(*s.mesh), ele = tetgenElements(*s.mesh);
-    // CreateFromTetGenData prints counts on stdout; keep our output clean.
-    std::fflush(stdout);
-    const int savedFd = dup(STDOUT_FILENO);
-    const int nullFd = open("/dev/null", O_WRONLY);
-    if (savedFd >= 0 && nullFd >= 0) dup2(nullFd, STDOUT_FILENO);
-    body_ = btSoftBodyHelpers::CreateFromTetGenData(world_->getWorldInfo(), ele.c_str(), nullptr,
-                                                    nodes.c_str(), false, false, false);
-    std::fflush(stdout);
-    if (savedFd >= 0 && nullFd >= 0) dup2(savedFd, STDOUT_FILENO);
-    if (nullFd >= 0) close(nullFd);
-    if (savedFd >= 0) close(savedFd);
+    {
+      const ompl_deform::bench::StdoutSilencer
+          quiet;  // CreateFromTetGenData prints counts on stdout
+      body_ = btSoftBodyHelpers::CreateFromTetGenData(world_->getWorldInfo(), ele.c_str(), nullptr,
+                                                      nodes.c_str(), false, false, false);
+    }
     btSoftBodyHelpers::generateBoundaryFaces(body_);
     // Identical lumped masses (density * V / 4 per node); fixed nodes get mass 0 (pinned).
     const Eigen::VectorXd& m = s.model->lumpedMass();

@@ -24,23 +24,7 @@
 using namespace ompl_deform;
 using namespace ompl_deform::gp;
 
-namespace {
-
-cost::DataSet subset(const cost::DataSet& d, const std::vector<int>& rows) {
-  cost::DataSet s;
-  s.info = d.info;
-  s.inputs.resize(rows.size(), d.inputDim());
-  s.costs.resize(rows.size());
-  s.trajectoryIds.resize(rows.size());
-  for (size_t i = 0; i < rows.size(); ++i) {
-    s.inputs.row(i) = d.inputs.row(rows[i]);
-    s.costs[i] = d.costs[rows[i]];
-    s.trajectoryIds[i] = d.trajectoryIds[rows[i]];
-  }
-  return s;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 5) {
@@ -76,7 +60,7 @@ int main(int argc, char** argv) {
     for (int i : nz) (foldOf[i] == f ? te : tr).push_back(i);
     std::shuffle(te.begin(), te.end(), rng);
     if (te.size() > 300) te.resize(300);
-    const cost::DataSet train = subset(d, tr), test = subset(d, te);
+    const cost::DataSet train = d.subset(tr), test = d.subset(te);
     auto run = [&](const std::string& name, const CostModelOptions& o) {
       const CostModelPtr model = CostModel::fit(train, o);
       Eigen::VectorXd m, v;

@@ -71,7 +71,9 @@ TEST(Contact, HalvingTheStepLengthChangesTheCostByLessThanThreePercent) {
     s.stepLength = step;
     ContactSimulator sim(cube(), RobotShape::sphere(0.04), s);
     const double c = sweepCost(sim, 0.03);
-    if (prev > 0) EXPECT_NEAR(c, prev, 0.03 * prev) << "step " << step;
+    if (prev > 0) {
+      EXPECT_NEAR(c, prev, 0.03 * prev) << "step " << step;
+    }
     prev = c;
   }
 }
@@ -90,7 +92,9 @@ TEST(Contact, CurtainIsPushedByACylinderRobotAndRelaxes) {
     for (int i = 0; i < curtain->mesh.numNodes(); ++i) {
       Eigen::Vector3d local = frames[k].segment<3>(3 * i) - p;
       const Eigen::Vector3d before = local;
-      if (sim.robot().pushOut(local)) EXPECT_LT((local - before).norm(), 0.03) << "step " << k;
+      if (sim.robot().pushOut(local)) {
+        EXPECT_LT((local - before).norm(), 0.03) << "step " << k;
+      }
     }
   }
   // Cumulative costs never decrease and the partial cost is the prefix sum.

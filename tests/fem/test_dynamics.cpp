@@ -116,7 +116,9 @@ TEST(Dynamics, LaggedCholeskyAndJacobiPreconditionersAgree) {
     DynamicSimulator sim(model, s);
     sim.fixNodes(b.root);
     for (int i = 0; i < 300; ++i) sim.step();
-    if (k == 0) EXPECT_GE(sim.factorisations(), 1);
+    if (k == 0) {
+      EXPECT_GE(sim.factorisations(), 1);
+    }
     result[k] = sim.displacement();
   }
   EXPECT_GT(result[1].norm(), 1e-3);

@@ -103,3 +103,18 @@ TEST(DataSet, AppendSumsCounts) {
   auto c = ompl_deform::gp::test::syntheticDataSet(5, 2, 2);
   EXPECT_THROW(a.append(c), std::runtime_error);
 }
+
+TEST(DataSet, SubsetKeepsRowsInOrderAndInfo) {
+  const auto d = ompl_deform::gp::test::syntheticDataSet(10, 3, 1);
+  const std::vector<int> rows = {7, 2, 2, 9};
+  const DataSet s = d.subset(rows);
+  ASSERT_EQ(s.size(), 4);
+  EXPECT_EQ(s.info.toJson(), d.info.toJson());
+  for (int i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(s.inputs.row(i), d.inputs.row(rows[i]));
+    EXPECT_EQ(s.costs[i], d.costs[rows[i]]);
+    EXPECT_EQ(s.trajectoryIds[i], d.trajectoryIds[rows[i]]);
+  }
+  EXPECT_THROW(d.subset({0, 10}), std::out_of_range);
+  EXPECT_THROW(d.subset({-1}), std::out_of_range);
+}

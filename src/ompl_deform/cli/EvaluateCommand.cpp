@@ -38,20 +38,6 @@ double seconds(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-cost::DataSet subset(const cost::DataSet& d, const std::vector<int>& rows) {
-  cost::DataSet s;
-  s.info = d.info;
-  s.inputs.resize(rows.size(), d.inputDim());
-  s.costs.resize(rows.size());
-  s.trajectoryIds.resize(rows.size());
-  for (size_t i = 0; i < rows.size(); ++i) {
-    s.inputs.row(i) = d.inputs.row(rows[i]);
-    s.costs[i] = d.costs[rows[i]];
-    s.trajectoryIds[i] = d.trajectoryIds[rows[i]];
-  }
-  return s;
-}
-
 /* Non-zero rows split into folds by trajectory id (all rows of one trajectory together). */
 std::vector<std::vector<int>> makeFolds(const cost::DataSet& d, int folds, std::uint64_t seed) {
   std::map<std::int64_t, int> foldOf;
@@ -146,8 +132,8 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
     std::vector<int> trainRows, testRows = sample(folds[f], a.maxTest, rng);
     for (int g = 0; g < a.folds; ++g)
       if (g != f) trainRows.insert(trainRows.end(), folds[g].begin(), folds[g].end());
-    const cost::DataSet train = subset(d, trainRows), test = subset(d, testRows);
-    const cost::DataSet testGpo = subset(d, sample(testRows, a.gpoMaxTest, rng));
+    const cost::DataSet train = d.subset(trainRows), test = d.subset(testRows);
+    const cost::DataSet testGpo = d.subset(sample(testRows, a.gpoMaxTest, rng));
     std::cerr << "evaluate: fold " << f + 1 << "/" << a.folds << ": " << train.size()
               << " training rows, " << test.size() << " test rows\n";
     for (const auto& sname : a.strategies) {
@@ -213,8 +199,8 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
   std::vector<int> trainAll;
   for (int g = 1; g < 5; ++g) trainAll.insert(trainAll.end(), folds[g].begin(), folds[g].end());
   std::mt19937_64 rng(a.seed + 4);
-  const cost::DataSet test = subset(d, sample(folds[0], a.maxTest, rng));
-  const cost::DataSet testGpo = subset(d, sample(folds[0], a.gpoMaxTest, rng));
+  const cost::DataSet test = d.subset(sample(folds[0], a.maxTest, rng));
+  const cost::DataSet testGpo = d.subset(sample(folds[0], a.gpoMaxTest, rng));
   auto write = [&](std::ofstream& out, const std::string& x, const std::string& l, const Run& r) {
     out << x << "," << l << "," << r.scores.mae << "," << r.scores.smse << "," << r.scores.msll
         << "," << r.trainS << "," << r.predictUs << "\n";
@@ -230,7 +216,7 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
     sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
     for (int n : sizes) {
       std::cerr << "curve (Figure 5.7): " << n << " training rows\n";
-      const cost::DataSet train = subset(d, sample(trainAll, n, rng));
+      const cost::DataSet train = d.subset(sample(trainAll, n, rng));
       write(out, std::to_string(n), "IDW",
             runOne(train, test, "se", Strategy::InverseDistance, a.idwNeighbors, nullptr, a));
       for (const auto& k : a.kernels) {
@@ -250,7 +236,7 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
     if (!out) throw std::runtime_error(a.curveNeighbors + ": cannot open for writing");
     out << "neighbors,strategy,mae,smse,msll,train_seconds,predict_us\n";
     const int n = d.info.dim == 2 ? 1000 : 2000;  // thesis 5.5.3
-    const cost::DataSet train = subset(d, sample(trainAll, n, rng));
+    const cost::DataSet train = d.subset(sample(trainAll, n, rng));
     for (const auto& k : a.kernels) {
       const Trained h = trainKernel(train, k, a);
       write(out, std::to_string(train.size()), label(Strategy::Full, k),

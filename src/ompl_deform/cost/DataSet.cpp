@@ -117,6 +117,23 @@ void DataSet::validate(const std::string& source) const {
 
 std::string DataSet::checksum() const { return fnv1a(rowsText(*this)); }
 
+DataSet DataSet::subset(const std::vector<int>& rows) const {
+  DataSet s;
+  s.info = info;
+  s.inputs.resize(static_cast<Eigen::Index>(rows.size()), inputs.cols());
+  s.costs.resize(static_cast<Eigen::Index>(rows.size()));
+  s.trajectoryIds.resize(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i] < 0 || rows[i] >= size())
+      throw std::out_of_range("DataSet::subset: row " + std::to_string(rows[i]) + " outside [0, " +
+                              std::to_string(size()) + ")");
+    s.inputs.row(static_cast<Eigen::Index>(i)) = inputs.row(rows[i]);
+    s.costs[static_cast<Eigen::Index>(i)] = costs[rows[i]];
+    s.trajectoryIds[i] = trajectoryIds[rows[i]];
+  }
+  return s;
+}
+
 nlohmann::json DataSetInfo::toJson() const {
   nlohmann::json j;
   j["object"] = object;

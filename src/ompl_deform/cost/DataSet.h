@@ -70,6 +70,9 @@ class DataSet {
   /** \brief FNV-1a 64-bit checksum of the canonical row text, as hex; stored in the file and
       recorded by GP models that were trained on it. */
   std::string checksum() const;
+  /** \brief The rows \p rows (indices into this set, in that order) with this set's info;
+      throws std::out_of_range for an index outside [0, size()). */
+  DataSet subset(const std::vector<int>& rows) const;
   /** \brief Append the rows of \p other (same info apart from counts); counts are summed. */
   void append(const DataSet& other);
 };
