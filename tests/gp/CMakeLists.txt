@@ -23,4 +23,13 @@ if(TARGET ompl-deform)
       --back-transform mean)
   set_tests_properties(gp_cli_evaluate_target_log PROPERTIES LABELS "gp;cli" TIMEOUT 120
     PASS_REGULAR_EXPRESSION "GP target log \\(mean\\).*GPD-NN")
+  add_test(NAME gp_cli_evaluate_split_row
+    COMMAND $<TARGET_FILE:ompl-deform> evaluate --data ${gp_cli_data} --folds 2 --kernels nn
+      --strategies idw --max-test 50 --split row)
+  set_tests_properties(gp_cli_evaluate_split_row PROPERTIES LABELS "gp;cli" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "2-fold cross-validation by row.*IDW")
+  add_test(NAME gp_cli_evaluate_split_unknown
+    COMMAND $<TARGET_FILE:ompl-deform> evaluate --data ${gp_cli_data} --split rows)
+  set_tests_properties(gp_cli_evaluate_split_unknown PROPERTIES LABELS "gp;cli" TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "--split: rows not in \\{trajectory,row\\}")
 endif()

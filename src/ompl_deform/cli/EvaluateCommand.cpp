@@ -27,7 +27,7 @@ using gp::Strategy;
 
 struct EvalArgs {
   std::string data, curveSize, curveNeighbors, svg, svgKernel = "nn", target = "none",
-                                                    backTransform = "median";
+                                                    backTransform = "median", split = "trajectory";
   std::vector<std::string> kernels{"se", "nn"}, strategies{"gpd", "gpo", "gpf", "idw"};
   int folds = 10, neighbors = 0, idwNeighbors = 10, maxTrain = 1000, maxFull = 1000;
   int maxTest = 300, gpoMaxTest = 50, restarts = 2, threads = 1;
@@ -38,16 +38,28 @@ double seconds(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-/* Non-zero rows split into folds by trajectory id (all rows of one trajectory together). */
-std::vector<std::vector<int>> makeFolds(const cost::DataSet& d, int folds, std::uint64_t seed) {
+/* Non-zero rows split into folds by trajectory id (all rows of one trajectory together, the
+   thesis's protocol) or, with byRow, row by row (rows of one trajectory may fall into training
+   and test folds alike, which flatters every strategy). */
+std::vector<std::vector<int>> makeFolds(const cost::DataSet& d, int folds, std::uint64_t seed,
+                                        bool byRow = false) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<int>> out(folds);
+  if (byRow) {
+    std::vector<int> rows;
+    for (int i = 0; i < d.size(); ++i)
+      if (d.costs[i] > 0) rows.push_back(i);
+    std::shuffle(rows.begin(), rows.end(), rng);
+    for (size_t i = 0; i < rows.size(); ++i) out[i % folds].push_back(rows[i]);
+    for (auto& f : out) std::sort(f.begin(), f.end());
+    return out;
+  }
   std::map<std::int64_t, int> foldOf;
   std::vector<std::int64_t> ids(d.trajectoryIds.begin(), d.trajectoryIds.end());
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  std::mt19937_64 rng(seed);
   std::shuffle(ids.begin(), ids.end(), rng);
   for (size_t i = 0; i < ids.size(); ++i) foldOf[ids[i]] = static_cast<int>(i % folds);
-  std::vector<std::vector<int>> out(folds);
   for (int i = 0; i < d.size(); ++i)
     if (d.costs[i] > 0) out[foldOf[d.trajectoryIds[i]]].push_back(i);
   return out;
@@ -124,7 +136,7 @@ std::string label(Strategy s, const std::string& kernel) {
 }
 
 void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
-  const auto folds = makeFolds(d, a.folds, a.seed);
+  const auto folds = makeFolds(d, a.folds, a.seed, a.split == "row");
   std::map<std::string, std::vector<Run>> runs;
   std::vector<std::string> order;
   std::mt19937_64 rng(a.seed + 1);
@@ -162,8 +174,8 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
     }
   }
   std::cout << "data set " << a.data << " (object '" << d.info.object << "', dim " << d.info.dim
-            << "): " << a.folds << "-fold cross-validation by trajectory, M = " << m << " (IDW "
-            << a.idwNeighbors << "), GP target " << a.target
+            << "): " << a.folds << "-fold cross-validation by " << a.split << ", M = " << m
+            << " (IDW " << a.idwNeighbors << "), GP target " << a.target
             << (a.target == "log" ? " (" + a.backTransform + ")" : std::string())
             << ", mean +- 95 % interval over folds\n";
   std::cout << std::left << std::setw(10) << "strategy" << std::setw(26) << "MAE" << std::setw(26)
@@ -332,6 +344,13 @@ void addEvaluateCommand(CLI::App& app) {
                                    "Cross-validate GP cost models on a data set (MAE, sMSE, MSLL)");
   c->add_option("--data", a->data, "Data set file")->required()->check(CLI::ExistingFile);
   c->add_option("--folds", a->folds, "Cross-validation folds (0: skip)")->capture_default_str();
+  c->add_option(
+       "--split", a->split,
+       "Fold rows by trajectory (all rows of a trajectory in one fold, thesis 5.5.5) or by "
+       "row (random non-zero rows; neighbouring rows of a test trajectory stay in "
+       "training)")
+      ->check(CLI::IsMember({"trajectory", "row"}))
+      ->capture_default_str();
   c->add_option("--kernels", a->kernels, "Kernels to compare")
       ->delimiter(',')
       ->capture_default_str();
