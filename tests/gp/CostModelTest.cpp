@@ -14,6 +14,9 @@ using namespace ompl_deform::gp;
 
 namespace {
 
+using ompl_deform::gp::test::readAll;
+using ompl_deform::gp::test::writeAll;
+
 CostModelOptions options(const std::string& kernel, Strategy s, int m) {
   CostModelOptions o;
   o.kernel = kernel;
@@ -27,15 +30,6 @@ Scores evaluate(const CostModel& model, const cost::DataSet& test) {
   Eigen::VectorXd mean, var;
   model.predictBatch(test.inputs, mean, var);
   return Metrics::score(test.costs, mean, var, model.trainingMean(), model.trainingVariance());
-}
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-void writeAll(const std::string& path, const std::string& s) {
-  std::ofstream(path, std::ios::binary) << s;
 }
 
 void expectLoadError(const std::string& path, const std::string& fragment,

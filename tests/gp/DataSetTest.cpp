@@ -11,14 +11,8 @@ using ompl_deform::cost::DataSet;
 
 namespace {
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-void writeAll(const std::string& path, const std::string& s) {
-  std::ofstream(path, std::ios::binary) << s;
-}
+using ompl_deform::gp::test::readAll;
+using ompl_deform::gp::test::writeAll;
 
 void expectError(const std::string& path, const std::string& fragment) {
   try {

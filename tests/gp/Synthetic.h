@@ -2,11 +2,25 @@
 // Synthetic data sets for the GP tests: a smooth, non-negative cost over trajectory inputs.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
 
 #include "ompl_deform/cost/DataSet.h"
 
 namespace ompl_deform::gp::test {
+
+/** \brief Whole file \p path as bytes (empty if it cannot be read). */
+inline std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/** \brief Overwrite \p path with the bytes \p s (for corrupting files in load tests). */
+inline void writeAll(const std::string& path, const std::string& s) {
+  std::ofstream(path, std::ios::binary) << s;
+}
 
 /** \brief Smooth cost of a raw input row (dim 2: [ts, te, l]; dim 3: [ts, ps, te, pe, l]). */
 inline double syntheticCost(const double* x, int dim) {

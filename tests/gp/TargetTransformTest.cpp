@@ -22,14 +22,8 @@ using namespace ompl_deform::gp;
 
 namespace {
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-void writeAll(const std::string& path, const std::string& s) {
-  std::ofstream(path, std::ios::binary) << s;
-}
+using ompl_deform::gp::test::readAll;
+using ompl_deform::gp::test::writeAll;
 
 void expectLoadError(const std::string& path, const std::string& fragment) {
   try {
