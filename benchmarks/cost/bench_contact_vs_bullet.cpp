@@ -17,6 +17,8 @@
 //   timeout 600 build/benchmarks/cost/bench_contact_vs_bullet --count 8 --reps 3
 #include <btBulletDynamicsCommon.h>
 
+#include <CLI/CLI.hpp>
+
 #include "../common/StdoutSilencer.h"
 
 #include <BulletSoftBody/btDeformableBodySolver.h>
@@ -481,89 +483,59 @@ BulletRun runBulletGuarded(const cost::ContactSimulator& sim, const Eigen::Vecto
   return r;
 }
 
-std::vector<std::string> splitCommas(const std::string& s) {
-  std::vector<std::string> out;
-  for (size_t p = 0, q; p <= s.size(); p = q + 1) {
-    q = s.find(',', p);
-    if (q == std::string::npos) q = s.size();
-    if (q > p) out.push_back(s.substr(p, q - p));
+/* Command line (CLI11); returns the exit code to stop with, or -1 to run. */
+int parse(int argc, char** argv, Options& o) {
+  CLI::App app{"bench_contact_vs_bullet: contact trajectories per second, ours vs Bullet " +
+               std::to_string(BT_BULLET_VERSION) + " deformable"};
+  app.add_option("--count", o.count, "trajectories per object (the generator's first N kept)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--reps", o.reps, "timing repetitions (medians reported)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--threads", o.threads, "threads of our parallel run")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--objects", o.objects, "built-in objects")->delimiter(',')->capture_default_str();
+  app.add_option("--bullet-timeout", o.bulletTimeout,
+                 "wall seconds per Bullet trajectory before it is killed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--margin", o.margin, "Bullet soft-body collision margin, m")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--sdf-voxel", o.sdfVoxel, "Bullet sparse-SDF voxel, m (0: robot radius / 10)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--newton", o.newton, "Bullet Newton iterations per step")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--bullet-max-iter", o.krylov, "Bullet CG iteration cap")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--bullet-tol", o.krylovTol,
+                 "Bullet CG squared relative tolerance (0: our CG tolerance squared)")
+      ->capture_default_str();
+  app.add_flag("--faces", o.faces, "also Bullet face contacts (SDF_RDF)");
+  app.add_option("--erp", o.erp, "Bullet deformable contact error reduction (Bullet: 0.06)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--contact-iterations", o.contactIterations,
+                 "Bullet contact solver iterations (< 0: Bullet's 10)")
+      ->capture_default_str();
+  app.add_option("--split-impulse", o.splitImpulse, "Bullet split impulse 0|1 (Bullet: 1)")
+      ->check(CLI::Range(0, 1))
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
   }
-  return out;
-}
-
-bool parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value (see --help)\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    try {
-      if (a == "--count")
-        o.count = std::stoi(next());
-      else if (a == "--reps")
-        o.reps = std::stoi(next());
-      else if (a == "--threads")
-        o.threads = std::stoi(next());
-      else if (a == "--objects")
-        o.objects = splitCommas(next());
-      else if (a == "--bullet-timeout")
-        o.bulletTimeout = std::stod(next());
-      else if (a == "--margin")
-        o.margin = std::stod(next());
-      else if (a == "--sdf-voxel")
-        o.sdfVoxel = std::stod(next());
-      else if (a == "--newton")
-        o.newton = std::stoi(next());
-      else if (a == "--bullet-max-iter")
-        o.krylov = std::stoi(next());
-      else if (a == "--bullet-tol")
-        o.krylovTol = std::stod(next());
-      else if (a == "--faces")
-        o.faces = true;
-      else if (a == "--erp")
-        o.erp = std::stod(next());
-      else if (a == "--contact-iterations")
-        o.contactIterations = std::stoi(next());
-      else if (a == "--split-impulse")
-        o.splitImpulse = std::stoi(next());
-      else if (a == "-h" || a == "--help") {
-        std::printf(
-            "bench_contact_vs_bullet: contact trajectories per second, ours vs Bullet %d "
-            "deformable\n"
-            "  --count N (8)           trajectories per object (the generator's first N kept, "
-            "seed 1)\n"
-            "  --reps R (1)            timing repetitions (medians reported)\n"
-            "  --threads T (2)         threads of our parallel run\n"
-            "  --objects LIST (curtain,foam_mat)\n"
-            "  --bullet-timeout S (60) wall seconds per Bullet trajectory before it is killed\n"
-            "  --margin M (0.001)      Bullet soft-body collision margin, m\n"
-            "  --sdf-voxel M (0)       Bullet sparse-SDF voxel, m (0: robot radius / 10)\n"
-            "  --newton K (1)          Bullet Newton iterations per step\n"
-            "  --bullet-max-iter K (300)  --bullet-tol T (our CG tolerance squared)\n"
-            "  --faces                 also Bullet face contacts (SDF_RDF)\n"
-            "  --erp E (1)  --contact-iterations K (10)  --split-impulse 0|1 (0)  Bullet's "
-            "deformable contact solver (Bullet's defaults: 0.06, 10, 1)\n",
-            BT_BULLET_VERSION);
-        std::exit(0);
-      } else {
-        std::fprintf(stderr, "unknown option %s (see --help)\n", a.c_str());
-        return false;
-      }
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "invalid value for %s (see --help)\n", a.c_str());
-      return false;
-    }
+  if (o.objects.empty()) {
+    std::fprintf(stderr, "--objects: give at least one object\n");
+    return 2;
   }
-  if (o.count < 1 || o.reps < 1 || o.threads < 1 || !(o.bulletTimeout > 0) || !(o.margin >= 0) ||
-      !(o.erp >= 0) || o.newton < 1 || o.krylov < 1 || o.objects.empty()) {
-    std::fprintf(stderr, "invalid option value (see --help)\n");
-    return false;
-  }
-  return true;
+  return -1;
 }
 
 struct Row {
@@ -580,7 +552,7 @@ struct Row {
 
 int main(int argc, char** argv) {
   Options o;
-  if (!parse(argc, argv, o)) return 2;
+  if (const int rc = parse(argc, argv, o); rc >= 0) return rc;
   Eigen::setNbThreads(1);
   std::string command = "bench_contact_vs_bullet";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];

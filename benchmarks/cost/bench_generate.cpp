@@ -2,7 +2,7 @@
 // the foam mat (3D), serial and on 2 threads, with the same trajectories (same seed), and a
 // phase profile of one contact simulation (where the time goes).
 //
-//   bench_generate [--count N] [--reps R] [--step-length M] [--objects curtain,foam_mat]
+//   bench_generate [--count N] [--reps R] [--step-length M] [--objects curtain,foam_mat] (--help)
 //
 // Thesis anchor (Table 5.1): curtain 4,693 trajectories in 10 h (0.13/s), foam 22,950 in 24 h
 // (0.27/s). Target on a 2-core machine: full curtain set < 5 min, full foam set < 30 min.
@@ -14,6 +14,8 @@
 #include <ctime>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "ompl_deform/cost/DataSetGenerator.h"
 #include "ompl_deform/cost/SpatialHash.h"
@@ -183,42 +185,26 @@ int main(int argc, char** argv) {
   double stepLength = 0.01, maxTimeStep = 0.005;
   bool sweep = false;
   std::vector<std::string> objects{"curtain", "foam_mat"};
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--count")
-      count = std::stoi(next());
-    else if (a == "--reps")
-      reps = std::stoi(next());
-    else if (a == "--step-length")
-      stepLength = std::stod(next());
-    else if (a == "--max-time-step")
-      maxTimeStep = std::stod(next());
-    else if (a == "--sweep")
-      sweep = true;
-    else if (a == "--objects") {
-      objects.clear();
-      std::string s = next();
-      for (size_t p = 0, q; p <= s.size(); p = q + 1) {
-        q = s.find(',', p);
-        if (q == std::string::npos) q = s.size();
-        objects.push_back(s.substr(p, q - p));
-      }
-    } else {
-      std::printf(
-          "usage: bench_generate [--count N (6)] [--reps R (3)] [--step-length M (0.01)] "
-          "[--max-time-step S (0.005)] [--objects curtain,foam_mat] [--sweep]\n"
-          "  --sweep: cost error and speed of coarser step lengths / FEM time steps against "
-          "the defaults, on the same trajectories\n");
-      return a == "--help" ? 0 : 2;
-    }
-  }
+  CLI::App app{
+      "bench_generate: data-set generation throughput (trajectories per second) and a "
+      "phase profile of one contact simulation"};
+  app.add_option("--count", count, "trajectories per object")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--reps", reps, "timing repetitions (medians reported)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--step-length", stepLength, "robot advance per step, m")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-time-step", maxTimeStep, "largest FEM time step, s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--objects", objects, "built-in objects")->delimiter(',')->capture_default_str();
+  app.add_flag("--sweep", sweep,
+               "cost error and speed of coarser step lengths / FEM time steps against the "
+               "defaults, on the same trajectories");
+  CLI11_PARSE(app, argc, argv);
   if (sweep) return runSweep(objects, count);
   std::vector<Row> rows;
   for (const auto& name : objects) {

@@ -14,6 +14,8 @@
 //   --only phases       split of our step by phase (rotations, assembly, forces, CG).
 #include <btBulletDynamicsCommon.h>
 
+#include <CLI/CLI.hpp>
+
 #include "../common/StdoutSilencer.h"
 
 #include <BulletSoftBody/btDeformableBodySolver.h>
@@ -319,60 +321,43 @@ double settle(StepFn stepFn, SagFn sagFn, const Options& o, int* stepsOut, bool*
   return sagFn();
 }
 
-bool parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "missing value after %s\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--dt")
-      o.dt = std::atof(next());
-    else if (a == "--rounds")
-      o.rounds = std::atoi(next());
-    else if (a == "--steps")
-      o.steps = std::atoi(next());
-    else if (a == "--tol")
-      o.tol = std::atof(next());
-    else if (a == "--max-cg")
-      o.maxCg = std::atoi(next());
-    else if (a == "--bullet-tol")
-      o.bulletTol = std::atof(next());
-    else if (a == "--bullet-max-iter")
-      o.bulletMaxIter = std::atoi(next());
-    else if (a == "--newton")
-      o.newton = std::atoi(next());
-    else if (a == "--line-search")
-      o.lineSearch = std::atoi(next()) != 0;
-    else if (a == "--only")
-      o.only = next();
-    else if (a == "--profile-steps")
-      o.profileSteps = std::atoi(next());
-    else if (a == "--settle-time")
-      o.settleTime = std::atof(next());
-    else if (a == "-h" || a == "--help") {
-      std::printf(
-          "bench_fem_vs_bullet: implicit step throughput, ompl_deform FEM vs Bullet %d\n"
-          "  --dt S (1e-3)  --rounds R (5)  --steps N (200)  --tol T (1e-6, our CG)\n"
-          "  --max-cg K (200)  --bullet-tol T (tol^2; Bullet default SIMD_EPSILON)  "
-          "--bullet-max-iter K (300)\n"
-          "  --newton K (1)  --line-search 0|1 (0)  --settle-time S (4)\n"
-          "  --only ours|bullet|phases  --profile-steps N (300)  one solver only (profiling)\n",
-          BT_BULLET_VERSION);
-      std::exit(0);
-    } else {
-      std::fprintf(stderr, "unknown option %s (see --help)\n", a.c_str());
-      return false;
-    }
+/* Command line (CLI11); returns the exit code to stop with, or -1 to run. */
+int parse(int argc, char** argv, Options& o) {
+  CLI::App app{"bench_fem_vs_bullet: implicit step throughput, ompl_deform FEM vs Bullet " +
+               std::to_string(BT_BULLET_VERSION)};
+  const auto atLeastOne = CLI::Range(1, 100000000);
+  app.add_option("--dt", o.dt, "time step, s")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--rounds", o.rounds, "timing rounds")->check(atLeastOne)->capture_default_str();
+  app.add_option("--steps", o.steps, "steps per round")->check(atLeastOne)->capture_default_str();
+  app.add_option("--tol", o.tol, "our CG relative residual")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-cg", o.maxCg, "our CG iteration cap")
+      ->check(atLeastOne)
+      ->capture_default_str();
+  app.add_option("--bullet-tol", o.bulletTol, "Bullet CG squared tolerance (0: tol^2)")
+      ->capture_default_str();
+  app.add_option("--bullet-max-iter", o.bulletMaxIter, "Bullet CG iteration cap")
+      ->check(atLeastOne)
+      ->capture_default_str();
+  app.add_option("--newton", o.newton, "Bullet Newton iterations per step")
+      ->check(atLeastOne)
+      ->capture_default_str();
+  app.add_option("--line-search", o.lineSearch, "Bullet line search 0|1")->capture_default_str();
+  app.add_option("--settle-time", o.settleTime, "max simulated seconds to settle in validation")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--only", o.only, "one solver only (profiling)")
+      ->check(CLI::IsMember({"ours", "bullet", "phases"}));
+  app.add_option("--profile-steps", o.profileSteps, "steps of the phase profile")
+      ->check(atLeastOne)
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
   }
-  if (!(o.dt > 0) || o.rounds < 1 || o.steps < 1) {
-    std::fprintf(stderr, "invalid --dt, --rounds or --steps\n");
-    return false;
-  }
-  return true;
+  return -1;
 }
 
 }  // namespace
@@ -457,7 +442,7 @@ void profilePhases(const Scene& scene, const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  if (!parse(argc, argv, o)) return 2;
+  if (const int rc = parse(argc, argv, o); rc >= 0) return rc;
   Eigen::setNbThreads(1);
   std::string command = "bench_fem_vs_bullet";
   if (sizeof(btScalar) == 8) command += "_f64";
