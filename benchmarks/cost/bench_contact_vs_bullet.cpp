@@ -49,10 +49,14 @@
 #include <string>
 #include <vector>
 
+#include "GeneratorTiming.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
 
 using namespace ompl_deform;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::cpuSeconds;
+using bench::median;
+using bench::seconds;
 
 namespace {
 
@@ -76,23 +80,6 @@ struct Options {
   int contactIterations = -1;  // btContactSolverInfo::m_numIterations; < 0 keeps Bullet's 10
   int splitImpulse = 0;        // btContactSolverInfo::m_splitImpulse (Bullet's default 1)
 };
-
-double seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
-
-double cpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double pearson(const std::vector<double>& x, const std::vector<double>& y) {
   const size_t n = x.size();
@@ -607,19 +594,9 @@ int main(int argc, char** argv) {
 
     // Ours, timed as bench_generate: DataSetGenerator::run on 1 and T threads.
     for (int threads : {1, o.threads}) {
-      std::vector<double> rates, cpuRates;
-      for (int rep = 0; rep < o.reps; ++rep) {
-        auto st = gs;
-        st.threads = threads;
-        cost::DataSetGenerator g(obj, st);
-        const auto t0 = Clock::now();
-        const double cpu0 = cpuSeconds();
-        const auto res = g.run();
-        rates.push_back(res.simulated / seconds(t0, Clock::now()));
-        cpuRates.push_back(res.simulated / (cpuSeconds() - cpu0));
-      }
-      (threads == 1 ? row.ours1 : row.ours2) = median(rates);
-      if (threads == 1) row.oursCpu1 = median(cpuRates);
+      const bench::GeneratorRates rate = bench::timeGenerator(obj, gs, threads, o.reps);
+      (threads == 1 ? row.ours1 : row.ours2) = rate.wall;
+      if (threads == 1) row.oursCpu1 = rate.cpu;
     }
 
     // Bullet, serial, every trajectory in its own guarded child process.

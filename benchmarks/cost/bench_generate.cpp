@@ -17,30 +17,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include "GeneratorTiming.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
 #include "ompl_deform/cost/SpatialHash.h"
 
 using namespace ompl_deform;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::cpuSeconds;
+using bench::median;
+using bench::seconds;
 
 namespace {
-
-double seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
-
-/** CPU seconds of the whole process (all threads). */
-double cpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 struct Phases {
   double hash = 0, contact = 0, fem = 0, energy = 0, settle = 0, skipped = 0, total = 0;
@@ -260,24 +247,14 @@ int main(int argc, char** argv) {
         100 * sum.hash / sum.total, 100 * sum.contact / sum.total, 100 * sum.energy / sum.total,
         100 * sum.settle / sum.total, 100 * other / sum.total, sum.total / count);
     for (int threads : {1, 2}) {
-      std::vector<double> rates, cpuRates;
-      for (int r = 0; r < reps; ++r) {
-        auto st = s;
-        st.threads = threads;
-        cost::DataSetGenerator g(obj, st);
-        const auto t0 = Clock::now();
-        const double cpu0 = cpuSeconds();
-        const auto res = g.run();
-        rates.push_back(res.simulated / seconds(t0, Clock::now()));
-        cpuRates.push_back(res.simulated / (cpuSeconds() - cpu0));
-      }
-      rows.push_back({name, dim, obj->mesh.numTets(), threads, median(rates), median(cpuRates),
+      const bench::GeneratorRates rate = bench::timeGenerator(obj, s, threads, reps);
+      rows.push_back({name, dim, obj->mesh.numTets(), threads, rate.wall, rate.cpu,
                       curtain ? 4693.0 / 36000 : 22950.0 / 86400, sFull.count,
                       curtain ? 5.0 : 30.0});
       std::printf(
           "  %d thread(s): median %.3f trajectories/s (wall) over %d reps; %.3f per CPU-second "
           "(load-independent)\n",
-          threads, median(rates), reps, median(cpuRates));
+          threads, rate.wall, reps, rate.cpu);
     }
   }
   // "idle" assumes every thread gets a core: full set / (rate per CPU-second * threads).

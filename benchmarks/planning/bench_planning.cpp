@@ -24,13 +24,15 @@
 #include <string>
 #include <vector>
 
+#include "../common/Timing.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/SceneSetup.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace ompl_deform::planning;
-using Clock = std::chrono::steady_clock;
+using ompl_deform::bench::Clock;
+using ompl_deform::bench::median;
 
 namespace {
 
@@ -47,13 +49,6 @@ struct Args {
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 double rel(double a, double b) { return b != 0 ? 100.0 * (a - b) / std::fabs(b) : NAN; }
