@@ -19,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../common/BulletDeformableWorld.h"
 #include "../common/StdoutSilencer.h"
 
 #include <BulletSoftBody/btDeformableBodySolver.h>
@@ -129,34 +130,6 @@ bool robotNearObject(const cost::ContactSimulator& sim, const Eigen::Vector3d& p
 }
 
 // ------------------------------------------------------------------------------ Bullet
-/** btDeformableBodySolver keeps its Newton and Krylov settings protected; expose them (as in
-    benchmarks/fem/bench_fem_vs_bullet.cpp). */
-class TunedDeformableSolver : public btDeformableBodySolver {
- public:
-  void configure(int newtonIterations, int krylovIterations, double krylovTolerance) {
-    m_maxNewtonIterations = newtonIterations;
-    m_newtonTolerance = 0;
-    m_cg.m_maxIterations = m_cr.m_maxIterations = krylovIterations;
-    m_cg.m_tolerance = krylovTolerance;  // squared relative residual with projection on
-  }
-};
-
-/** TetGen .node / .ele text of \p mesh for btSoftBodyHelpers::CreateFromTetGenData. */
-std::pair<std::string, std::string> tetgenText(const fem::TetMesh& mesh) {
-  std::ostringstream n, e;
-  n.precision(17);
-  n << mesh.numNodes() << " 3 0 0\n";
-  for (int i = 0; i < mesh.numNodes(); ++i)
-    n << i << ' ' << mesh.nodes()[i].x() << ' ' << mesh.nodes()[i].y() << ' ' << mesh.nodes()[i].z()
-      << '\n';
-  e << mesh.numTets() << " 4 0\n";
-  for (int t = 0; t < mesh.numTets(); ++t) {
-    const auto& q = mesh.tets()[t];
-    e << t << ' ' << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
-  }
-  return {n.str(), e.str()};
-}
-
 /** Outcome of one Bullet trajectory; plain data, sent from the child process through a pipe. */
 struct BulletRun {
   enum Status : int { Ok = 0, NonFinite, Escaped, SubstepMismatch, Hung, Crashed };
@@ -183,21 +156,13 @@ const char* statusName(int s) {
 /** Bullet world with the object's soft body and the robot as a kinematic rigid body. */
 class BulletScene {
  public:
-  BulletScene(const cost::ContactSimulator& sim, const Options& o, double dt) {
+  BulletScene(const cost::ContactSimulator& sim, const Options& o, double dt)
+      : bw_(o.newton, o.krylov,
+            o.krylovTol > 0 ? o.krylovTol
+                            : sim.settings().solverTolerance * sim.settings().solverTolerance) {
     const cost::DeformableObject& obj = sim.object();
     const fem::FemModel& model = *sim.model();
     const fem::Material& mat = model.material();  // with ContactSettings' damping applied
-    collisionConfig_ = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
-    dispatcher_ = std::make_unique<btCollisionDispatcher>(collisionConfig_.get());
-    broadphase_ = std::make_unique<btDbvtBroadphase>();
-    solver_ = std::make_unique<TunedDeformableSolver>();
-    const double tol = sim.settings().solverTolerance;
-    solver_->configure(o.newton, o.krylov, o.krylovTol > 0 ? o.krylovTol : tol * tol);
-    constraintSolver_ = std::make_unique<btDeformableMultiBodyConstraintSolver>();
-    constraintSolver_->setDeformableSolver(solver_.get());
-    world_ = std::make_unique<btDeformableMultiBodyDynamicsWorld>(
-        dispatcher_.get(), broadphase_.get(), constraintSolver_.get(), collisionConfig_.get(),
-        solver_.get());
     // No gravity: ContactSimulator's DynamicSettings keep the default zero gravity.
     world_->setGravity(btVector3(0, 0, 0));
     world_->getWorldInfo().m_gravity = btVector3(0, 0, 0);
@@ -218,7 +183,7 @@ class BulletScene {
     world_->getWorldInfo().m_sparsesdf.setDefaultVoxelsz(btScalar(voxel));
     world_->getWorldInfo().m_sparsesdf.Reset();
 
-    const auto [nodes, ele] = tetgenText(obj.mesh);
+    const auto [nodes, ele] = bench::tetgenText(obj.mesh);
     // Tetra links are needed: btSoftBody::rebuildNodeTree (called by initializeFaceTree when
     // rigid contact is on) pairs nodes along links, and without links its bottom-up tree build
     // never terminates. The deformable world applies no link forces.
@@ -326,12 +291,9 @@ class BulletScene {
     return btTransform(btQuaternion::getIdentity(),
                        btVector3(btScalar(c.x()), btScalar(c.y()), btScalar(c.z())));
   }
-  std::unique_ptr<btSoftBodyRigidBodyCollisionConfiguration> collisionConfig_;
-  std::unique_ptr<btCollisionDispatcher> dispatcher_;
-  std::unique_ptr<btDbvtBroadphase> broadphase_;
-  std::unique_ptr<TunedDeformableSolver> solver_;
-  std::unique_ptr<btDeformableMultiBodyConstraintSolver> constraintSolver_;
-  std::unique_ptr<btDeformableMultiBodyDynamicsWorld> world_;
+  bench::BulletDeformableWorld bw_;  // first: destroyed after the bodies below
+  btDeformableMultiBodyDynamicsWorld* world_ = bw_.world.get();
+  bench::TunedDeformableSolver* solver_ = bw_.solver.get();
   std::unique_ptr<btDeformableLinearElasticityForce> elastic_;
   std::unique_ptr<btConvexShape> shape_;
   std::unique_ptr<btRigidBody> robot_;

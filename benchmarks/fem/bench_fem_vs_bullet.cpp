@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../common/BulletDeformableWorld.h"
 #include "../common/StdoutSilencer.h"
 
 #include <BulletSoftBody/btDeformableBodySolver.h>
@@ -130,40 +131,6 @@ std::unique_ptr<fem::DynamicSimulator> makeOurs(const Scene& s, const Options& o
 }
 
 // -------------------------------------------------------------------------------- Bullet
-/** btDeformableBodySolver keeps its Newton and Krylov settings protected; expose them. */
-class TunedDeformableSolver : public btDeformableBodySolver {
- public:
-  void configure(int newtonIterations, int krylovIterations, double krylovTolerance) {
-    m_maxNewtonIterations = newtonIterations;
-    m_newtonTolerance = 0;  // run all Newton iterations asked for
-    m_cg.m_maxIterations = m_cr.m_maxIterations = krylovIterations;
-    // With projection Bullet uses preconditioned CG that stops when r.M^-1 r < tol * b.M^-1 b
-    // (for b.M^-1 b < 1, always the case here): tol is a squared relative residual.
-    m_cg.m_tolerance = krylovTolerance;
-  }
-};
-
-std::string tetgenNodes(const fem::TetMesh& mesh) {
-  std::ostringstream s;
-  s.precision(17);
-  s << mesh.numNodes() << " 3 0 0\n";
-  for (int i = 0; i < mesh.numNodes(); ++i) {
-    const auto& p = mesh.nodes()[i];
-    s << i << ' ' << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  }
-  return s.str();
-}
-
-std::string tetgenElements(const fem::TetMesh& mesh) {
-  std::ostringstream s;
-  s << mesh.numTets() << " 4 0\n";
-  for (int t = 0; t < mesh.numTets(); ++t) {
-    const auto& e = mesh.tets()[t];
-    s << t << ' ' << e[0] << ' ' << e[1] << ' ' << e[2] << ' ' << e[3] << '\n';
-  }
-  return s.str();
-}
-
 /** Bullet's linear elasticity force, counting its force-differential evaluations: one per
     Krylov iteration plus one for the initial residual of each solve. */
 class CountingElasticityForce : public btDeformableLinearElasticityForce {
@@ -179,17 +146,10 @@ class CountingElasticityForce : public btDeformableLinearElasticityForce {
 /** One Bullet deformable world holding the benchmark bar. */
 class BulletBar {
  public:
-  BulletBar(const Scene& s, const Options& o) : dt_(o.dt), newton_(o.newton) {
-    collisionConfig_ = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
-    dispatcher_ = std::make_unique<btCollisionDispatcher>(collisionConfig_.get());
-    broadphase_ = std::make_unique<btDbvtBroadphase>();
-    solver_ = std::make_unique<TunedDeformableSolver>();
-    solver_->configure(o.newton, o.bulletMaxIter, o.bulletTol > 0 ? o.bulletTol : o.tol * o.tol);
-    constraintSolver_ = std::make_unique<btDeformableMultiBodyConstraintSolver>();
-    constraintSolver_->setDeformableSolver(solver_.get());
-    world_ = std::make_unique<btDeformableMultiBodyDynamicsWorld>(
-        dispatcher_.get(), broadphase_.get(), constraintSolver_.get(), collisionConfig_.get(),
-        solver_.get());
+  BulletBar(const Scene& s, const Options& o)
+      : dt_(o.dt),
+        newton_(o.newton),
+        bw_(o.newton, o.bulletMaxIter, o.bulletTol > 0 ? o.bulletTol : o.tol * o.tol) {
     const btVector3 g(kGravity.x(), kGravity.y(), kGravity.z());
     world_->setGravity(g);
     world_->getWorldInfo().m_gravity = g;
@@ -203,7 +163,7 @@ class BulletBar {
     world_->setUseProjection(true);
     solver_->m_useProjection = true;
 
-    const std::string nodes = tetgenNodes(*s.mesh), ele = tetgenElements(*s.mesh);
+    const auto [nodes, ele] = ompl_deform::bench::tetgenText(*s.mesh);
     {
       const ompl_deform::bench::StdoutSilencer
           quiet;  // CreateFromTetGenData prints counts on stdout
@@ -269,12 +229,9 @@ class BulletBar {
   double dt_;
   int newton_;
   long steps_ = 0;
-  std::unique_ptr<btSoftBodyRigidBodyCollisionConfiguration> collisionConfig_;
-  std::unique_ptr<btCollisionDispatcher> dispatcher_;
-  std::unique_ptr<btDbvtBroadphase> broadphase_;
-  std::unique_ptr<TunedDeformableSolver> solver_;
-  std::unique_ptr<btDeformableMultiBodyConstraintSolver> constraintSolver_;
-  std::unique_ptr<btDeformableMultiBodyDynamicsWorld> world_;
+  ompl_deform::bench::BulletDeformableWorld bw_;  // before the bodies: destroyed after them
+  btDeformableMultiBodyDynamicsWorld* world_ = bw_.world.get();
+  ompl_deform::bench::TunedDeformableSolver* solver_ = bw_.solver.get();
   std::unique_ptr<btDeformableGravityForce> gravity_;
   std::unique_ptr<CountingElasticityForce> elastic_;
   btSoftBody* body_ = nullptr;
