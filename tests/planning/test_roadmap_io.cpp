@@ -73,6 +73,18 @@ std::shared_ptr<DeformationPRMstar> planner(const World& w) {
   return p;
 }
 
+// \p body with its checksum line, computed here independently of RoadmapFile (FNV-1a).
+std::string withChecksum(const std::string& body) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : body) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "checksum %016llx\n", static_cast<unsigned long long>(h));
+  return body + buf;
+}
+
 }  // namespace
 
 // (d) Save, load into a fresh planner: identical roadmap, solutions and costs.
@@ -155,16 +167,6 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
   expectRejected(*b, tempFile("missing.roadmap"), "cannot open");
 
   // A well-formed file (valid checksum) of another format version or with a bad edge.
-  auto withChecksum = [](std::string body) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : body) {
-      h ^= c;
-      h *= 1099511628211ull;
-    }
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "checksum %016llx\n", static_cast<unsigned long long>(h));
-    return body + buf;
-  };
   const std::string version = tempFile("version.roadmap");
   spit(version, withChecksum("ompl_deform_roadmap 3\n"));
   expectRejected(*b, version, "version 3");
@@ -263,15 +265,8 @@ TEST(RoadmapFile, Version1FilesAreRejected) {
     }
     body += line + "\n";
   }
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : body) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char sum[40];
-  std::snprintf(sum, sizeof sum, "checksum %016llx\n", static_cast<unsigned long long>(h));
   const std::string old = tempFile("v1.roadmap");
-  spit(old, body + sum);
+  spit(old, withChecksum(body));
   auto b = planner(w);
   expectRejected(*b, old, "unsupported roadmap format version 1");
   expectRejected(*b, old, "both directions");

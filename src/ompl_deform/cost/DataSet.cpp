@@ -1,6 +1,7 @@
 #include "ompl_deform/cost/DataSet.h"
 
 #include "ompl_deform/cost/AtomicFile.h"
+#include "ompl_deform/cost/Checksum.h"
 
 #include <cerrno>
 #include <cmath>
@@ -45,11 +46,7 @@ std::string rowsText(const DataSet& ds) {
 }
 
 std::string fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
+  const std::uint64_t h = fnv1a64(text.data(), text.size());
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -8,20 +8,12 @@
 #include <sstream>
 
 #include "ompl_deform/cost/AtomicFile.h"
+#include "ompl_deform/cost/Checksum.h"
 #include "ompl_deform/planning/PlanningError.h"
 
 namespace ompl_deform::planning {
 
 namespace {
-
-std::uint64_t fnv1a(const char* data, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 void putReal(std::string& out, double x) {
   char buf[64];
@@ -122,7 +114,8 @@ void RoadmapFile::write(const std::string& path) const {
     body += "\n";
   }
   char sum[64];
-  std::snprintf(sum, sizeof sum, "checksum %016" PRIx64 "\n", fnv1a(body.data(), body.size()));
+  std::snprintf(sum, sizeof sum, "checksum %016" PRIx64 "\n",
+                cost::fnv1a64(body.data(), body.size()));
   body += sum;
   cost::writeFileAtomically(path, [&](std::ostream& out) { out.write(body.data(), body.size()); });
 }
@@ -144,7 +137,7 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
   if (last.rfind("checksum ", 0) != 0)
     throw PlanningError(path + ": truncated roadmap file (no checksum line at the end)");
   char expected[32];
-  std::snprintf(expected, sizeof expected, "%016" PRIx64, fnv1a(text.data(), bodyEnd));
+  std::snprintf(expected, sizeof expected, "%016" PRIx64, cost::fnv1a64(text.data(), bodyEnd));
   if (last.substr(9) != expected)
     throw PlanningError(path + ": corrupt roadmap file (checksum " + last.substr(9) +
                         ", contents give " + expected + ")");
