@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "Synthetic.h"
 #include "ompl_deform/gp/NeighbourIndex.h"
@@ -55,5 +57,52 @@ TEST(NeighbourIndex, ChordalNeighboursAreTheKernelsHighestRanked) {
     double d2[25];
     index.knn(qp.data(), 25, idx, d2);
     for (int i = 0; i < 25; ++i) EXPECT_EQ(idx[i], order[i]);
+  }
+}
+
+namespace {
+/* Reference k nearest by a full sort on (squared distance, index), computed here. */
+std::vector<std::pair<double, int>> sortedNeighbours(const RowMatrix& pts, const double* q, int k) {
+  std::vector<std::pair<double, int>> all;
+  for (int i = 0; i < pts.rows(); ++i) {
+    double s = 0;
+    for (int j = 0; j < pts.cols(); ++j) s += (pts(i, j) - q[j]) * (pts(i, j) - q[j]);
+    all.emplace_back(s, i);
+  }
+  std::sort(all.begin(), all.end());
+  all.resize(std::min<size_t>(k, all.size()));
+  return all;
+}
+}  // namespace
+
+TEST(NeighbourIndex, AnyDimensionSizeAndTiesEqualAFullSort) {
+  // Dimensions with and without a specialised search, fewer points than a leaf holds, k
+  // above n, and exact ties (points repeated on a coarse grid, queries on the grid).
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> grid(0, 3);
+  std::normal_distribution<double> nd;
+  for (int d : {1, 3, 5, 7, 12}) {
+    for (int n : {1, 20, 700}) {
+      for (bool ties : {false, true}) {
+        RowMatrix pts(n, d);
+        for (int i = 0; i < pts.size(); ++i) pts.data()[i] = ties ? grid(rng) : nd(rng);
+        NeighbourIndex index(pts);
+        for (int t = 0; t < 30; ++t) {
+          std::vector<double> q(d);
+          for (double& v : q) v = ties ? grid(rng) : nd(rng);
+          for (int k : {1, 7, 50, n + 3}) {
+            const auto truth = sortedNeighbours(pts, q.data(), k);
+            std::vector<int> idx(k);
+            std::vector<double> d2(k);
+            ASSERT_EQ(index.knn(q.data(), k, idx.data(), d2.data()),
+                      static_cast<int>(truth.size()));
+            for (size_t i = 0; i < truth.size(); ++i) {
+              EXPECT_EQ(idx[i], truth[i].second) << "d " << d << " n " << n << " k " << k;
+              EXPECT_EQ(d2[i], truth[i].first);
+            }
+          }
+        }
+      }
+    }
   }
 }
