@@ -30,7 +30,7 @@ TEST(FastMath, AsinMatchesStdAsin) {
 TEST(FastMath, CholeskyAndSolveMatchEigen) {
   std::mt19937 rng(3);
   std::normal_distribution<double> nd;
-  for (int n : {1, 2, 7, 50, 64}) {
+  for (int n : {1, 2, 7, 19, 33, 50, 64}) {
     Eigen::MatrixXd b(n, n + 3);
     for (int i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
     const Eigen::MatrixXd a = b * b.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);

@@ -42,21 +42,40 @@ void FastMath::asinArray(const double* in, double* out, int n, double scale) {
   }
 }
 
+namespace {
+
+/* Rows [i, i + B) of column j of the left-looking update, a(r, j) -= sum_k<j a(r, k) a(j, k),
+   summed in registers over k (ascending, as a column-by-column axpy would). Updating the
+   column in memory once per k instead made each step wait for the previous store. */
+template <int B>
+inline void updateRows(double* a, int lda, int j, int i) {
+  double* cj = a + static_cast<long>(j) * lda;
+  double acc[B];
+  for (int r = 0; r < B; ++r) acc[r] = cj[i + r];
+  for (int k = 0; k < j; ++k) {
+    const double* ck = a + static_cast<long>(k) * lda;
+    const double f = ck[j];
+    for (int r = 0; r < B; ++r) acc[r] -= f * ck[i + r];
+  }
+  for (int r = 0; r < B; ++r) cj[i + r] = acc[r];
+}
+
+}  // namespace
+
 OMPL_DEFORM_CLONES
 bool FastMath::choleskyInPlace(double* a, int n, int lda) {
-  // Left-looking, column by column: the updates are axpys down contiguous columns.
+  // Left-looking, column by column; each column's rows in blocks of 16, 4 and 1.
   for (int j = 0; j < n; ++j) {
+    int i = j;
+    for (; i + 16 <= n; i += 16) updateRows<16>(a, lda, j, i);
+    for (; i + 4 <= n; i += 4) updateRows<4>(a, lda, j, i);
+    for (; i < n; ++i) updateRows<1>(a, lda, j, i);
     double* cj = a + static_cast<long>(j) * lda;
-    for (int k = 0; k < j; ++k) {
-      const double* ck = a + static_cast<long>(k) * lda;
-      const double f = ck[j];
-      for (int i = j; i < n; ++i) cj[i] -= f * ck[i];
-    }
     const double d = cj[j];
     if (!(d > 0.0) || !std::isfinite(d)) return false;
     const double s = std::sqrt(d), inv = 1.0 / s;
     cj[j] = s;
-    for (int i = j + 1; i < n; ++i) cj[i] *= inv;
+    for (int r = j + 1; r < n; ++r) cj[r] *= inv;
   }
   return true;
 }
