@@ -49,3 +49,27 @@ TEST(FastMath, CholeskyAndSolveMatchEigen) {
   indefinite << 1, 2, 2, 1;
   EXPECT_FALSE(FastMath::choleskyInPlace(indefinite.data(), 2, 2));
 }
+
+TEST(FastMath, GramLowerMatchesEigenProduct) {
+  // The specialised widths (5 to 8), a generic one, and more rows than the stack buffer.
+  std::mt19937 rng(4);
+  std::normal_distribution<double> nd;
+  for (int q : {1, 5, 6, 7, 8, 11}) {
+    for (int n : {1, 3, 50, 300}) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> p(n, q);
+      for (int i = 0; i < p.size(); ++i) p.data()[i] = nd(rng);
+      const Eigen::MatrixXd truth = p * p.transpose();
+      const int ldk = n + 2;
+      Eigen::MatrixXd k = Eigen::MatrixXd::Constant(ldk, n, 7.0);
+      FastMath::gramLower(p.data(), n, q, k.data(), ldk);
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < ldk; ++i) {
+          if (i >= j && i < n)
+            EXPECT_NEAR(k(i, j), truth(i, j), 1e-14 * q) << q << " " << n;
+          else
+            EXPECT_EQ(k(i, j), 7.0) << "wrote outside the lower triangle";
+        }
+      }
+    }
+  }
+}

@@ -1,15 +1,29 @@
 #pragma once
 
+// Functions marked OMPL_DEFORM_CLONES are compiled twice on x86-64 GCC, for AVX2 and for the
+// baseline, and the build for the CPU at hand is chosen at load time (function
+// multi-versioning); elsewhere they are compiled once. For the gp library's own sources.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define OMPL_DEFORM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define OMPL_DEFORM_CLONES
+#endif
+
 namespace ompl_deform::gp {
 
-/** \brief Vectorisable kernels for small local GPs: arcsine over arrays and an in-place
-    Cholesky factorisation with triangular solves. Each runs an AVX2 build where the CPU has
+/** \brief Vectorisable kernels for small local GPs: arcsine over arrays, the lower triangle
+    of a Gram matrix of dot products, and an in-place Cholesky factorisation with triangular
+    solves. Each runs an AVX2 build where the CPU has
     it (GCC function multi-versioning) and a portable one otherwise; results agree with
     std::asin and Eigen::LLT to rounding (a few ulp). */
 class FastMath {
  public:
   /** \brief out[i] = scale * asin(clamp(in[i], -1, 1)) for i < n; \p in may equal \p out. */
   static void asinArray(const double* in, double* out, int n, double scale);
+  /** \brief k[i + j * ldk] = p_i . p_j for n >= i >= j, the lower triangle of P P^T for the
+      row-major n x q matrix \p p (rows p_i); the upper triangle is not written. Each dot
+      product sums over the q coordinates in order. */
+  static void gramLower(const double* p, int n, int q, double* k, int ldk);
   /** \brief Overwrite the lower triangle of the column-major n x n matrix \p a (leading
       dimension \p lda) with its Cholesky factor L (A = L L^T); reads only the lower triangle.
       Returns false, leaving \p a partly overwritten, if A is not numerically positive

@@ -4,14 +4,8 @@
 #include <limits>
 #include <numeric>
 
+#include "ompl_deform/gp/FastMath.h"
 #include "ompl_deform/gp/GpError.h"
-
-// AVX2 clones of the search chosen at load time on x86-64 GCC (as in FastMath.cpp).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define OMPL_DEFORM_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define OMPL_DEFORM_CLONES
-#endif
 
 namespace ompl_deform::gp {
 namespace {

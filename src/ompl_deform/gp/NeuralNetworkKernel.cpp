@@ -53,9 +53,10 @@ double NeuralNetworkKernel::evalPrepared(const double* a, const double* b, int q
 }
 
 void NeuralNetworkKernel::gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
-  // One small product for all dot products, then a vectorised asin down the lower triangle.
+  // Dot products of the lower triangle, then a vectorised asin down each of its columns.
   const int n = static_cast<int>(p.rows());
-  k.noalias() = p * p.transpose();
+  k.resize(n, n);
+  FastMath::gramLower(p.data(), n, static_cast<int>(p.cols()), k.data(), n);
   for (int j = 0; j < n; ++j) {
     double* col = k.col(j).data() + j;
     FastMath::asinArray(col, col, n - j, sf2_);
