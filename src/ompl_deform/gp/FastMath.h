@@ -1,20 +1,27 @@
 #pragma once
 
-// Functions marked OMPL_DEFORM_CLONES are compiled twice on x86-64 GCC, for AVX2 and for the
-// baseline, and the build for the CPU at hand is chosen at load time (function
-// multi-versioning); elsewhere they are compiled once. For the gp library's own sources.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define OMPL_DEFORM_CLONES __attribute__((target_clones("avx2", "default")))
+// Functions marked OMPL_DEFORM_CLONES are compiled three times on x86-64 GCC 11 or later, for
+// x86-64-v4 (AVX-512), x86-64-v3 (AVX2, FMA) and the baseline, and the build for the CPU at
+// hand is chosen at load time (function multi-versioning); elsewhere they are compiled once.
+// For the gp library's own sources.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11 && defined(__x86_64__) && \
+    defined(__linux__)
+#define OMPL_DEFORM_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+// AVX2 without FMA: for code that must round exactly as the baseline build does (a fused
+// multiply-add rounds once where a multiply and an add round twice).
+#define OMPL_DEFORM_CLONES_NO_FMA __attribute__((target_clones("avx2", "default")))
 #else
 #define OMPL_DEFORM_CLONES
+#define OMPL_DEFORM_CLONES_NO_FMA
 #endif
 
 namespace ompl_deform::gp {
 
 /** \brief Vectorisable kernels for small local GPs: arcsine over arrays, the lower triangle
     of a Gram matrix of dot products, and an in-place Cholesky factorisation with triangular
-    solves. Each runs an AVX2 build where the CPU has
-    it (GCC function multi-versioning) and a portable one otherwise; results agree with
+    solves. Each runs an AVX-512 or AVX2 build where the
+    CPU has it (OMPL_DEFORM_CLONES) and a portable one otherwise; results agree with
     std::asin and Eigen::LLT to rounding (a few ulp). */
 class FastMath {
  public:

@@ -195,11 +195,12 @@ struct NeighbourIndex::Tree {
     }
   }
 
-  /* Depth-first search, nearer child first, with an explicit stack (so that the whole search
-     is one function, compiled once per clone): each pending cell keeps a lower bound of its
-     squared distance and the per-dimension terms of that bound. */
+  /* Depth-first search, nearer child first, with an explicit stack, so that the whole search
+     is one function, compiled once per clone (without FMA, so that distances round as in
+     bruteForce()). Each pending cell keeps a lower bound of its squared distance and the
+     per-dimension terms of that bound. */
   template <int Dim>
-  OMPL_DEFORM_CLONES void run(const double* q, Heap& heap) const {
+  OMPL_DEFORM_CLONES_NO_FMA void run(const double* q, Heap& heap) const {
     const int dd = Dim > 0 ? Dim : d;
     constexpr int kStack = 64;  // pending cells: at most one per level, depth < 32
     constexpr int kFixed = Dim > 0 ? Dim : 8;
