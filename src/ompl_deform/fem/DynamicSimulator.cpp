@@ -31,6 +31,20 @@ DynamicSimulator::DynamicSimulator(FemModelPtr model, const DynamicSettings& set
   rot_ = model_->identityRotations();
   A_ = model_->stiffnessPattern();
   dvGuess_ = Eigen::VectorXd::Zero(x_.size());
+  // Value index of each diagonal entry and of the mirror (c, r) of each entry (r, c).
+  const int* outer = A_.outerIndexPtr();
+  const int* inner = A_.innerIndexPtr();
+  diagonal_.resize(A_.rows());
+  transpose_.resize(A_.nonZeros());
+  for (int r = 0; r < A_.rows(); ++r) {
+    diagonal_[r] =
+        static_cast<int>(std::lower_bound(inner + outer[r], inner + outer[r + 1], r) - inner);
+    for (int k = outer[r]; k < outer[r + 1]; ++k) {
+      const int c = inner[k];
+      transpose_[k] =
+          static_cast<int>(std::lower_bound(inner + outer[c], inner + outer[c + 1], r) - inner);
+    }
+  }
 }
 
 void DynamicSimulator::checkNode(int node, const char* what) const {
@@ -142,13 +156,11 @@ void DynamicSimulator::stepBackwardEuler() {
   double* val = A_.valuePtr();
   const int* outer = A_.outerIndexPtr();
   const int* inner = A_.innerIndexPtr();
-  for (int k = 0; k < A_.nonZeros(); ++k) val[k] *= kScale;
-  for (int r = 0; r < n; ++r) {
-    const int* pos = std::lower_bound(inner + outer[r], inner + outer[r + 1], r);
-    val[pos - inner] += mScale * m[r];
-  }
+  Eigen::Map<Eigen::VectorXd>(val, A_.nonZeros()) *= kScale;
+  for (int r = 0; r < n; ++r) val[diagonal_[r]] += mScale * m[r];
   // Constrained DOFs: known dv; move their columns to the right-hand side, then make their
-  // rows and columns identity so CG solves only for the free DOFs.
+  // rows and columns identity so CG solves only for the free DOFs. A is symmetric, so row c
+  // also holds column c: only the constrained rows are visited.
   std::vector<char> constrained(n, 0);
   Eigen::VectorXd dvc = Eigen::VectorXd::Zero(n);
   for (int i = 0; i < model_->mesh().numNodes(); ++i)
@@ -160,16 +172,17 @@ void DynamicSimulator::stepBackwardEuler() {
     for (int k = 0; k < 3; ++k) constrained[3 * node + k] = 1;
     dvc.segment<3>(3 * node) = (target - x_.segment<3>(3 * node)) / h - v_.segment<3>(3 * node);
   }
-  if (std::find(constrained.begin(), constrained.end(), 1) != constrained.end()) {
-    b -= A_ * dvc;
-    for (int r = 0; r < n; ++r)
-      for (int k = outer[r]; k < outer[r + 1]; ++k)
-        if (constrained[r] || constrained[inner[k]]) val[k] = (inner[k] == r) ? 1.0 : 0.0;
-    for (int r = 0; r < n; ++r)
-      if (constrained[r]) {
-        b[r] = dvc[r];
-        dvGuess_[r] = dvc[r];
-      }
+  std::vector<int> rows;
+  for (int r = 0; r < n; ++r)
+    if (constrained[r]) rows.push_back(r);
+  for (int c : rows)
+    for (int k = outer[c]; k < outer[c + 1]; ++k) b[inner[k]] -= val[k] * dvc[c];
+  for (int c : rows)
+    for (int k = outer[c]; k < outer[c + 1]; ++k)
+      val[k] = val[transpose_[k]] = (inner[k] == c) ? 1.0 : 0.0;
+  for (int c : rows) {
+    b[c] = dvc[c];
+    dvGuess_[c] = dvc[c];
   }
   Eigen::VectorXd dv;
   if (settings_.laggedCholesky) {
@@ -177,13 +190,15 @@ void DynamicSimulator::stepBackwardEuler() {
     // factor with other identity rows is a poor preconditioner.
     if (refactor_ || !factor_ || constrained != factorConstrained_) {
       factorConstrained_ = constrained;
-      const Eigen::SparseMatrix<double> A(A_);
       if (!factor_) {  // the pattern never changes: order and analyse once
         factor_ = std::make_unique<LaggedCholeskyPreconditioner::Factor>();
-        factor_->analyzePattern(A);
+        factor_->analyzePattern(A_);
       }
-      factor_->factorize(A);
-      factorOk_ = factor_->info() == Eigen::Success;
+      // Nodes with all three DOFs constrained have identity rows: the factor skips them.
+      std::vector<char> identityNode(n / 3);
+      for (int i = 0; i < n / 3; ++i)
+        identityNode[i] = constrained[3 * i] && constrained[3 * i + 1] && constrained[3 * i + 2];
+      factorOk_ = factor_->factorize(A_, identityNode);
       ++factorisations_;
       refactor_ = false;
     }

@@ -101,6 +101,7 @@ class DynamicSimulator {
   std::vector<std::pair<int, Eigen::Vector3d>> forces_;
   RotationState rot_;
   FemModel::SparseMatrix A_;
+  std::vector<int> diagonal_, transpose_;  // value indices in A_ (symmetric pattern)
   Eigen::VectorXd dvGuess_;
   std::unique_ptr<LaggedCholeskyPreconditioner::Factor> factor_;
   bool refactor_ = true, factorOk_ = false;

@@ -47,6 +47,8 @@ FemModel::FemModel(TetMeshPtr mesh, const Material& material, Formulation formul
   for (int i = 0; i < n; ++i) rest_.segment<3>(3 * i) = mesh_->nodes()[i];
   mass_ = Eigen::VectorXd::Zero(3 * n);
   const Eigen::Matrix<double, 6, 6> C = elasticityMatrix();
+  lambda_ = C(0, 1);  // C = [lambda + 2 mu, lambda, ...; shear mu] in Voigt form
+  mu_ = C(5, 5);
   elements_.resize(mesh_->numTets());
   for (int e = 0; e < mesh_->numTets(); ++e) {
     Element& el = elements_[e];
@@ -76,6 +78,8 @@ FemModel::FemModel(TetMeshPtr mesh, const Material& material, Formulation formul
       el.B(5, c + 1) = bx;
     }
     el.K = el.volume * el.B.transpose() * C * el.B;
+    el.grad = grad.transpose();
+    el.gradDot = (el.volume * mu_) * (grad * grad.transpose());
     const double nodeMass = material_.density * el.volume / 4.0;
     for (int a = 0; a < 4; ++a) mass_.segment<3>(3 * el.nodes[a]).array() += nodeMass;
   }
@@ -211,12 +215,17 @@ void FemModel::assembleStiffness(const RotationState& state, SparseMatrix& K) co
   const bool rotate = formulation_ == Formulation::Corotational;
   for (size_t e = 0; e < elements_.size(); ++e) {
     const Element& el = elements_[e];
-    const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
-    // K_e is symmetric: rotate the 10 blocks with a <= b and mirror the others.
+    // Isotropic linear tet: K_ab = V (lambda g_a g_b^T + mu g_b g_a^T + mu (g_a . g_b) I), so
+    // R K_ab R^T needs only the rotated gradients R g_a (a third of the flops of R K_ab R^T).
+    const Eigen::Matrix<double, 3, 4> g =
+        rotate ? Eigen::Matrix<double, 3, 4>(state.rotations[e].toRotationMatrix() * el.grad)
+               : el.grad;
+    const double lv = lambda_ * el.volume, mv = mu_ * el.volume;
     for (int a = 0; a < 4; ++a)
       for (int b = a; b < 4; ++b) {
-        Eigen::Matrix3d block = el.K.block<3, 3>(3 * a, 3 * b);
-        if (rotate) block = R * block * R.transpose();
+        const Eigen::Matrix3d outer = g.col(a) * g.col(b).transpose();
+        Eigen::Matrix3d block = lv * outer + mv * outer.transpose();
+        block.diagonal().array() += el.gradDot(a, b);
         addBlock(values + el.blockOffset[4 * a + b], rowStride_[el.nodes[a]], block);
         if (b != a)
           addBlock(values + el.blockOffset[4 * b + a], rowStride_[el.nodes[b]], block.transpose());

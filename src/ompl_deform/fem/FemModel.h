@@ -94,7 +94,9 @@ class FemModel {
     Eigen::Matrix<double, 12, 1> rest;
     Matrix6x12d B;
     Matrix12d K;
-    std::array<int, 16> blockOffset;  // value index of (row 3a, col 3b) for local nodes a, b
+    Eigen::Matrix<double, 3, 4> grad;  // shape-function gradients, one column per node
+    Eigen::Matrix4d gradDot;           // V mu grad_a . grad_b (rotation invariant)
+    std::array<int, 16> blockOffset;   // value index of (row 3a, col 3b) for local nodes a, b
   };
   void buildPattern();
   Eigen::Matrix<double, 12, 1> gather(const Eigen::VectorXd& x, const Element& el) const;
@@ -109,6 +111,7 @@ class FemModel {
   std::vector<Element> elements_;
   SparseMatrix pattern_;
   std::vector<int> rowStride_;  // per node-row block: value distance between rows 3i and 3i+1
+  double lambda_ = 0, mu_ = 0;  // Lame parameters of the material
 };
 
 /** \brief Shared pointer to an FEM model. */

@@ -1,12 +1,13 @@
 #pragma once
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 #include <memory>
+
+#include "ompl_deform/fem/BlockLdltFactor.h"
 
 namespace ompl_deform::fem {
 
 /** \brief CG preconditioner that applies a sparse Cholesky factorisation of an earlier
-    system matrix (Eigen::SimplicialLDLT).
+    system matrix (BlockLdltFactor).
 
     The implicit step's matrix M + h D + h^2 R K R^T changes slowly with the rotations, so a
     factorisation from a few steps ago is a near-exact inverse: CG then needs a handful of
@@ -15,7 +16,7 @@ namespace ompl_deform::fem {
 class LaggedCholeskyPreconditioner {
  public:
   /** \brief Factorisation type. */
-  using Factor = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+  using Factor = BlockLdltFactor;
   /** \brief Called by Eigen's CG; the factor is set with setFactor() instead. */
   template <class MatType>
   LaggedCholeskyPreconditioner& compute(const MatType&) {
@@ -37,7 +38,7 @@ class LaggedCholeskyPreconditioner {
   template <class Rhs>
   Eigen::VectorXd solve(const Eigen::MatrixBase<Rhs>& b) const {
     if (!factor_) return b;
-    return factor_->solve(b);
+    return factor_->solve(Eigen::VectorXd(b));
   }
   /** \brief Always Success: a failed factorisation is never installed. */
   Eigen::ComputationInfo info() const { return Eigen::Success; }
