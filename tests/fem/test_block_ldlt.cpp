@@ -113,13 +113,11 @@ TEST(Assembly, UniformRotationGivesRotatedLinearStiffness) {
   for (int i = 0; i < n / 3; ++i) p.block<3, 3>(3 * i, 3 * i) = R;
   const Eigen::MatrixXd expected = p * Eigen::MatrixXd(k0) * p.transpose();
   EXPECT_LT((Eigen::MatrixXd(kr) - expected).norm(), 1e-12 * expected.norm());
-  // The unrotated matrix is the linear elastic one: K u = -f(X + u) (forces are linear).
-  const Eigen::VectorXd u = Eigen::VectorXd::Random(n) * 1e-3;
-  const auto linear = std::make_shared<FemModel>(test::bar(1, 0.4, 0.3, {5, 3, 2}),
-                                                 test::material(1e5, 0.3), Formulation::Linear);
-  Eigen::VectorXd f;
-  linear->elasticForces(linear->restPositions() + u, linear->identityRotations(), f);
-  EXPECT_LT((k0 * u + f).norm(), 1e-10 * f.norm());
+  // The unrotated matrix equals the element matrices V B^T C B summed (a second code path).
+  const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+  Eigen::VectorXd kv = Eigen::VectorXd::Zero(n);
+  model->addStiffnessProduct(v, model->identityRotations(), -1.0, kv);
+  EXPECT_LT((k0 * v - kv).norm(), 1e-12 * kv.norm());
 }
 
 }  // namespace

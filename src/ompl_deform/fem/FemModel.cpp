@@ -133,23 +133,17 @@ RotationState FemModel::identityRotations() const {
   return s;
 }
 
-Vector12d FemModel::gather(const Eigen::VectorXd& x, const Element& el) const {
-  Vector12d xe;
-  for (int a = 0; a < 4; ++a) xe.segment<3>(3 * a) = x.segment<3>(3 * el.nodes[a]);
-  return xe;
-}
-
-Vector12d FemModel::corotatedDisplacement(const Eigen::VectorXd& x, const Element& el,
+Eigen::Matrix3d FemModel::corotatedStrain(const Eigen::VectorXd& x, const Element& el,
                                           const Eigen::Matrix3d& R) const {
-  // Relative to node 0: K_e annihilates translations, and subtracting them first avoids
-  // cancellation when the element sits far from the origin.
-  Vector12d u;
+  // Gradient of the corotated displacement U Dm^-1, U = R^T [x_a - x_0] - [X_a - X_0]: edge
+  // vectors relative to node 0 (no cancellation far from the origin), and exactly zero at rest.
+  Eigen::Matrix3d u;
   const Eigen::Vector3d x0 = x.segment<3>(3 * el.nodes[0]);
-  u.segment<3>(0).setZero();
-  for (int a = 1; a < 4; ++a)
-    u.segment<3>(3 * a) = R.transpose() * (x.segment<3>(3 * el.nodes[a]) - x0) -
-                          (el.rest.segment<3>(3 * a) - el.rest.segment<3>(0));
-  return u;
+  for (int k = 0; k < 3; ++k)
+    u.col(k) = R.transpose() * (x.segment<3>(3 * el.nodes[k + 1]) - x0) -
+               (el.rest.segment<3>(3 * k + 3) - el.rest.segment<3>(0));
+  const Eigen::Matrix3d h = u * el.restInverse;
+  return 0.5 * (h + h.transpose());
 }
 
 void FemModel::updateRotations(const Eigen::VectorXd& x, RotationState& state, int maxIterations,
@@ -171,8 +165,12 @@ void FemModel::elasticForces(const Eigen::VectorXd& x, const RotationState& stat
   for (size_t e = 0; e < elements_.size(); ++e) {
     const Element& el = elements_[e];
     const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
-    const Vector12d g = el.K * corotatedDisplacement(x, el, R);
-    for (int a = 0; a < 4; ++a) f.segment<3>(3 * el.nodes[a]) -= R * g.segment<3>(3 * a);
+    // K_e u = V sigma g_a per node (B^T C B u without the 12x12 product).
+    const Eigen::Matrix3d eps = corotatedStrain(x, el, R);
+    Eigen::Matrix3d sigma = (2 * mu_ * el.volume) * eps;
+    sigma.diagonal().array() += lambda_ * el.volume * eps.trace();
+    const Eigen::Matrix<double, 3, 4> g = R * (sigma * el.grad);
+    for (int a = 0; a < 4; ++a) f.segment<3>(3 * el.nodes[a]) -= g.col(a);
   }
 }
 
@@ -191,8 +189,9 @@ void FemModel::addStiffnessProduct(const Eigen::VectorXd& v, const RotationState
 
 double FemModel::elementEnergy(int e, const Eigen::VectorXd& x, const RotationState& state) const {
   const Element& el = elements_.at(e);
-  const Vector12d u = corotatedDisplacement(x, el, state.rotations[e].toRotationMatrix());
-  return 0.5 * u.dot(el.K * u);
+  // 0.5 u^T K_e u = V (mu eps : eps + lambda / 2 tr(eps)^2).
+  const Eigen::Matrix3d eps = corotatedStrain(x, el, state.rotations[e].toRotationMatrix());
+  return el.volume * (mu_ * eps.squaredNorm() + 0.5 * lambda_ * eps.trace() * eps.trace());
 }
 
 double FemModel::energy(const Eigen::VectorXd& x, const RotationState& state,

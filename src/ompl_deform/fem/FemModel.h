@@ -99,9 +99,8 @@ class FemModel {
     std::array<int, 16> blockOffset;   // value index of (row 3a, col 3b) for local nodes a, b
   };
   void buildPattern();
-  Eigen::Matrix<double, 12, 1> gather(const Eigen::VectorXd& x, const Element& el) const;
-  Eigen::Matrix<double, 12, 1> corotatedDisplacement(const Eigen::VectorXd& x, const Element& el,
-                                                     const Eigen::Matrix3d& R) const;
+  Eigen::Matrix3d corotatedStrain(const Eigen::VectorXd& x, const Element& el,
+                                  const Eigen::Matrix3d& R) const;
 
   TetMeshPtr mesh_;
   Material material_;
