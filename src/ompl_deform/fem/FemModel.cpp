@@ -47,6 +47,8 @@ FemModel::FemModel(TetMeshPtr mesh, const Material& material, Formulation formul
   for (int i = 0; i < n; ++i) rest_.segment<3>(3 * i) = mesh_->nodes()[i];
   mass_ = Eigen::VectorXd::Zero(3 * n);
   const Eigen::Matrix<double, 6, 6> C = elasticityMatrix();
+  lambda_ = C(0, 1);  // C = [lambda + 2 mu, lambda, ...; shear mu] in Voigt form
+  mu_ = C(5, 5);
   elements_.resize(mesh_->numTets());
   for (int e = 0; e < mesh_->numTets(); ++e) {
     Element& el = elements_[e];
@@ -76,6 +78,8 @@ FemModel::FemModel(TetMeshPtr mesh, const Material& material, Formulation formul
       el.B(5, c + 1) = bx;
     }
     el.K = el.volume * el.B.transpose() * C * el.B;
+    el.grad = grad.transpose();
+    el.gradDot = (el.volume * mu_) * (grad * grad.transpose());
     const double nodeMass = material_.density * el.volume / 4.0;
     for (int a = 0; a < 4; ++a) mass_.segment<3>(3 * el.nodes[a]).array() += nodeMass;
   }
@@ -129,23 +133,17 @@ RotationState FemModel::identityRotations() const {
   return s;
 }
 
-Vector12d FemModel::gather(const Eigen::VectorXd& x, const Element& el) const {
-  Vector12d xe;
-  for (int a = 0; a < 4; ++a) xe.segment<3>(3 * a) = x.segment<3>(3 * el.nodes[a]);
-  return xe;
-}
-
-Vector12d FemModel::corotatedDisplacement(const Eigen::VectorXd& x, const Element& el,
+Eigen::Matrix3d FemModel::corotatedStrain(const Eigen::VectorXd& x, const Element& el,
                                           const Eigen::Matrix3d& R) const {
-  // Relative to node 0: K_e annihilates translations, and subtracting them first avoids
-  // cancellation when the element sits far from the origin.
-  Vector12d u;
+  // Gradient of the corotated displacement U Dm^-1, U = R^T [x_a - x_0] - [X_a - X_0]: edge
+  // vectors relative to node 0 (no cancellation far from the origin), and exactly zero at rest.
+  Eigen::Matrix3d u;
   const Eigen::Vector3d x0 = x.segment<3>(3 * el.nodes[0]);
-  u.segment<3>(0).setZero();
-  for (int a = 1; a < 4; ++a)
-    u.segment<3>(3 * a) = R.transpose() * (x.segment<3>(3 * el.nodes[a]) - x0) -
-                          (el.rest.segment<3>(3 * a) - el.rest.segment<3>(0));
-  return u;
+  for (int k = 0; k < 3; ++k)
+    u.col(k) = R.transpose() * (x.segment<3>(3 * el.nodes[k + 1]) - x0) -
+               (el.rest.segment<3>(3 * k + 3) - el.rest.segment<3>(0));
+  const Eigen::Matrix3d h = u * el.restInverse;
+  return 0.5 * (h + h.transpose());
 }
 
 void FemModel::updateRotations(const Eigen::VectorXd& x, RotationState& state, int maxIterations,
@@ -167,8 +165,12 @@ void FemModel::elasticForces(const Eigen::VectorXd& x, const RotationState& stat
   for (size_t e = 0; e < elements_.size(); ++e) {
     const Element& el = elements_[e];
     const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
-    const Vector12d g = el.K * corotatedDisplacement(x, el, R);
-    for (int a = 0; a < 4; ++a) f.segment<3>(3 * el.nodes[a]) -= R * g.segment<3>(3 * a);
+    // K_e u = V sigma g_a per node (B^T C B u without the 12x12 product).
+    const Eigen::Matrix3d eps = corotatedStrain(x, el, R);
+    Eigen::Matrix3d sigma = (2 * mu_ * el.volume) * eps;
+    sigma.diagonal().array() += lambda_ * el.volume * eps.trace();
+    const Eigen::Matrix<double, 3, 4> g = R * (sigma * el.grad);
+    for (int a = 0; a < 4; ++a) f.segment<3>(3 * el.nodes[a]) -= g.col(a);
   }
 }
 
@@ -187,8 +189,9 @@ void FemModel::addStiffnessProduct(const Eigen::VectorXd& v, const RotationState
 
 double FemModel::elementEnergy(int e, const Eigen::VectorXd& x, const RotationState& state) const {
   const Element& el = elements_.at(e);
-  const Vector12d u = corotatedDisplacement(x, el, state.rotations[e].toRotationMatrix());
-  return 0.5 * u.dot(el.K * u);
+  // 0.5 u^T K_e u = V (mu eps : eps + lambda / 2 tr(eps)^2).
+  const Eigen::Matrix3d eps = corotatedStrain(x, el, state.rotations[e].toRotationMatrix());
+  return el.volume * (mu_ * eps.squaredNorm() + 0.5 * lambda_ * eps.trace() * eps.trace());
 }
 
 double FemModel::energy(const Eigen::VectorXd& x, const RotationState& state,
@@ -211,12 +214,17 @@ void FemModel::assembleStiffness(const RotationState& state, SparseMatrix& K) co
   const bool rotate = formulation_ == Formulation::Corotational;
   for (size_t e = 0; e < elements_.size(); ++e) {
     const Element& el = elements_[e];
-    const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
-    // K_e is symmetric: rotate the 10 blocks with a <= b and mirror the others.
+    // Isotropic linear tet: K_ab = V (lambda g_a g_b^T + mu g_b g_a^T + mu (g_a . g_b) I), so
+    // R K_ab R^T needs only the rotated gradients R g_a (a third of the flops of R K_ab R^T).
+    const Eigen::Matrix<double, 3, 4> g =
+        rotate ? Eigen::Matrix<double, 3, 4>(state.rotations[e].toRotationMatrix() * el.grad)
+               : el.grad;
+    const double lv = lambda_ * el.volume, mv = mu_ * el.volume;
     for (int a = 0; a < 4; ++a)
       for (int b = a; b < 4; ++b) {
-        Eigen::Matrix3d block = el.K.block<3, 3>(3 * a, 3 * b);
-        if (rotate) block = R * block * R.transpose();
+        const Eigen::Matrix3d outer = g.col(a) * g.col(b).transpose();
+        Eigen::Matrix3d block = lv * outer + mv * outer.transpose();
+        block.diagonal().array() += el.gradDot(a, b);
         addBlock(values + el.blockOffset[4 * a + b], rowStride_[el.nodes[a]], block);
         if (b != a)
           addBlock(values + el.blockOffset[4 * b + a], rowStride_[el.nodes[b]], block.transpose());
