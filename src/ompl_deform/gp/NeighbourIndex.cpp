@@ -11,8 +11,9 @@ namespace ompl_deform::gp {
 namespace {
 
 /* Points per leaf at most. Leaves are scanned with a loop over their points that vectorises,
-   so larger leaves than nanoflann's (10) pay: fewer nodes, same exact result. */
-constexpr int kLeafSize = 32;
+   so large leaves pay: 64 measured 3 % faster than 32 and 6 % faster than 16 on the foam cube
+   and curtain sets (GPD-NN, M = 50). */
+constexpr int kLeafSize = 64;
 
 /* The k nearest so far as a bounded max-heap on (squared distance, index), so that ties rank
    by index as in bruteForce(). Comparisons are branch-free (& and |, and the larger child is
@@ -98,73 +99,79 @@ class Heap {
 
 }  // namespace
 
-/* A k-d tree with buckets of up to kLeafSize points (median splits on the widest dimension,
-   bounds as in nanoflann: the search adds the squared gap to a cell only in the dimension
-   that was cut). Hand-written rather than nanoflann because nanoflann reads each point
-   through an index and evaluates one distance at a time; here each leaf's points lie
-   contiguously per coordinate (SoA), so a leaf's distances are one vector loop. The sum over
-   coordinates runs in the same order as bruteForce(), so distances agree to the bit. */
+/* A k-d tree with buckets of up to kLeafSize points (median splits on the widest dimension)
+   that bounds each node by its points' own bounding box: the trajectory features lie on a
+   lower-dimensional manifold, so these boxes are much tighter than the cells of the splits.
+   Hand-written rather than nanoflann because nanoflann reads each point through an index and
+   evaluates one distance at a time; here each leaf's points lie contiguously per coordinate (SoA),
+   so a leaf's distances are one vector loop. The sum over coordinates runs in the same order as
+   bruteForce(), so distances agree to the bit. */
 struct NeighbourIndex::Tree {
   struct Node {
     int begin, end;                // positions of the node's points
-    int child1 = -1, child2 = -1;  // child1: coordinate <= divLow, child2: >= divHigh
-    int dim = 0;
-    double divLow = 0, divHigh = 0;
+    int child1 = -1, child2 = -1;  // children (-1: a leaf)
   };
   int d = 0, n = 0;
   std::vector<Node> nodes;
-  std::vector<int> original;   // position -> row of the point matrix
-  std::vector<double> soa;     // coordinate j of position p at soa[j * n + p]
-  std::vector<double> lo, hi;  // bounding box of all points
+  std::vector<double> boxes;  // node i's bounding box: lo at 2 d i, hi at 2 d i + d
+  std::vector<int> original;  // position -> row of the point matrix
+  std::vector<double> soa;    // coordinate j of position p at soa[j * n + p]
 
   explicit Tree(const RowMatrix& pts)
       : d(static_cast<int>(pts.cols())), n(static_cast<int>(pts.rows())) {
     original.resize(n);
     std::iota(original.begin(), original.end(), 0);
-    lo.assign(d, std::numeric_limits<double>::infinity());
-    hi.assign(d, -std::numeric_limits<double>::infinity());
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < d; ++j) {
-        lo[j] = std::min(lo[j], pts(i, j));
-        hi[j] = std::max(hi[j], pts(i, j));
-      }
     nodes.reserve(2 * (n / kLeafSize + 1));
+    boxes.reserve(nodes.capacity() * 2 * d);
     build(pts, 0, n);
     soa.resize(static_cast<size_t>(d) * n);
     for (int p = 0; p < n; ++p)
       for (int j = 0; j < d; ++j) soa[static_cast<size_t>(j) * n + p] = pts(original[p], j);
   }
 
+  /* Node over positions [begin, end): its points' bounding box, split at the median of its
+     widest dimension until at most kLeafSize points remain. */
   int build(const RowMatrix& pts, int begin, int end) {
     const int id = static_cast<int>(nodes.size());
     nodes.push_back(Node{begin, end});
-    if (end - begin <= kLeafSize) return id;
+    boxes.resize(boxes.size() + 2 * d);
+    double* box = boxes.data() + static_cast<size_t>(id) * 2 * d;
     int dim = 0;
-    double widest = -1;
     for (int j = 0; j < d; ++j) {
       double a = std::numeric_limits<double>::infinity(), b = -a;
       for (int p = begin; p < end; ++p) {
         a = std::min(a, pts(original[p], j));
         b = std::max(b, pts(original[p], j));
       }
-      if (b - a > widest) widest = b - a, dim = j;
+      box[j] = a;
+      box[d + j] = b;
+      if (b - a > box[d + dim] - box[dim]) dim = j;
     }
+    if (end - begin <= kLeafSize) return id;
     const int mid = begin + (end - begin) / 2;
     std::nth_element(original.begin() + begin, original.begin() + mid, original.begin() + end,
                      [&](int a, int b) { return pts(a, dim) < pts(b, dim); });
-    double divLow = -std::numeric_limits<double>::infinity();
-    for (int p = begin; p < mid; ++p) divLow = std::max(divLow, pts(original[p], dim));
-    double divHigh = std::numeric_limits<double>::infinity();
-    for (int p = mid; p < end; ++p) divHigh = std::min(divHigh, pts(original[p], dim));
     const int c1 = build(pts, begin, mid);
     const int c2 = build(pts, mid, end);
-    Node& node = nodes[id];
-    node.child1 = c1;
-    node.child2 = c2;
-    node.dim = dim;
-    node.divLow = divLow;
-    node.divHigh = divHigh;
+    nodes[id].child1 = c1;
+    nodes[id].child2 = c2;
     return id;
+  }
+
+  /* Squared distance from \p q to the bounding box of node \p id: per coordinate the same
+     subtraction and square as a point's distance, summed in the same order, so by monotone
+     rounding never above the computed distance of a point in the box. */
+  template <int Dim>
+  double boxD2(int id, const double* q) const {
+    const int dd = Dim > 0 ? Dim : d;
+    const double* box = boxes.data() + static_cast<size_t>(id) * 2 * dd;
+    double s = 0;
+    for (int j = 0; j < dd; ++j) {
+      // At most one of the two gaps is positive; adding 0 is exact. Branch-free.
+      const double t = std::max(box[j] - q[j], 0.0) + std::max(q[j] - box[dd + j], 0.0);
+      s += t * t;
+    }
+    return s;
   }
 
   /* Offer the points of leaf \p node to \p heap. */
@@ -195,40 +202,21 @@ struct NeighbourIndex::Tree {
     }
   }
 
-  /* Depth-first search, nearer child first, with an explicit stack, so that the whole search
-     is one function, compiled once per clone (without FMA, so that distances round as in
-     bruteForce()). Each pending cell keeps a lower bound of its squared distance and the
-     per-dimension terms of that bound. */
+  /* Depth-first search, nearer child (by box distance) first, with an explicit stack, so that
+     the whole search is one function, compiled once per clone (without FMA, so that
+     distances round as in bruteForce()). Cells whose box is farther than the k-th nearest
+     so far are skipped. */
   template <int Dim>
   OMPL_DEFORM_CLONES_NO_FMA void run(const double* q, Heap& heap) const {
-    const int dd = Dim > 0 ? Dim : d;
     constexpr int kStack = 64;  // pending cells: at most one per level, depth < 32
-    constexpr int kFixed = Dim > 0 ? Dim : 8;
-    double fixedStore[kFixed * (kStack + 1)];
-    std::vector<double> dynamicStore;
-    double* store = fixedStore;  // slot s (< kStack): gaps of pending cell s; kStack: current
-    if (dd > kFixed) {
-      dynamicStore.resize(static_cast<size_t>(dd) * (kStack + 1));
-      store = dynamicStore.data();
-    }
-    double* cur = store + static_cast<size_t>(kStack) * dd;
     int pendingNode[kStack];
     double pendingD2[kStack];
-    double rootD2 = 0;
-    for (int j = 0; j < dd; ++j) {
-      const double t = q[j] < lo[j] ? lo[j] - q[j] : q[j] > hi[j] ? q[j] - hi[j] : 0.0;
-      store[j] = t * t;
-      rootD2 += store[j];
-    }
     pendingNode[0] = 0;
-    pendingD2[0] = rootD2;
+    pendingD2[0] = boxD2<Dim>(0, q);
     int top = 1;
     while (top > 0) {
       --top;
-      const double minD2 = pendingD2[top];
-      if (minD2 > heap.bound()) continue;
-      std::copy(store + static_cast<size_t>(top) * dd, store + static_cast<size_t>(top + 1) * dd,
-                cur);
+      if (pendingD2[top] > heap.bound()) continue;
       int id = pendingNode[top];
       for (;;) {
         const Node& node = nodes[id];
@@ -236,20 +224,17 @@ struct NeighbourIndex::Tree {
           scanLeaf<Dim>(node, q, heap);
           break;
         }
-        const double v = q[node.dim];
-        const double diff1 = v - node.divLow, diff2 = v - node.divHigh;
-        const bool lowFirst = diff1 + diff2 < 0;
-        const double cut = lowFirst ? diff2 * diff2 : diff1 * diff1;
-        const double otherD2 = minD2 + cut - cur[node.dim];
-        if (otherD2 <= heap.bound()) {  // the bound only shrinks: else never needed
-          double* g = store + static_cast<size_t>(top) * dd;
-          std::copy(cur, cur + dd, g);
-          g[node.dim] = cut;
-          pendingNode[top] = lowFirst ? node.child2 : node.child1;
-          pendingD2[top] = otherD2;
+        const double d1 = boxD2<Dim>(node.child1, q), d2 = boxD2<Dim>(node.child2, q);
+        const bool firstNearer = d1 <= d2;
+        const double nearD2 = firstNearer ? d1 : d2, farD2 = firstNearer ? d2 : d1;
+        const double bound = heap.bound();
+        if (farD2 <= bound) {  // the bound only shrinks: else never needed
+          pendingNode[top] = firstNearer ? node.child2 : node.child1;
+          pendingD2[top] = farD2;
           ++top;
         }
-        id = lowFirst ? node.child1 : node.child2;
+        if (nearD2 > bound) break;
+        id = firstNearer ? node.child1 : node.child2;
       }
     }
   }

@@ -8,10 +8,10 @@
 namespace ompl_deform::gp {
 
 /** \brief Exact Euclidean k-nearest-neighbour search over fixed points (Eq. 5.16): a k-d tree
-    with buckets of up to 32 points stored coordinate by coordinate, searched without heap
-    allocation. Results equal bruteForce(): nearest first, ties by lower index. Points are
-    given in the kernel's neighbour geometry (Kernel::neighbourPoints). Searches are const
-    and thread safe. */
+    with buckets of up to 64 points stored coordinate by coordinate and pruned by their
+    bounding boxes, searched without heap allocation. Results equal bruteForce(): nearest
+    first, ties by lower index. Points are given in the kernel's neighbour geometry
+    (Kernel::neighbourPoints). Searches are const and thread safe. */
 class NeighbourIndex {
  public:
   /** \brief Build the tree over the rows of \p points. */
