@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ompl_deform/gp/FastMath.h"
 #include "ompl_deform/gp/GpError.h"
 
 namespace ompl_deform::gp {
@@ -96,15 +97,19 @@ void SquaredExponentialKernel::gramLowerPrepared(const RowMatrix& p, Eigen::Matr
     Kernel::gramPrepared(p, k);
     return;
   }
-  // |a - b|^2 = |a|^2 + |b|^2 - 2 a.b from one product; exp on the lower triangle only.
+  // |a - b|^2 = |a|^2 + |b|^2 - 2 a.b from the lower triangle of one product (its diagonal
+  // holds the |a|^2, read before column j overwrites its own); exp on the lower triangle only.
   const int n = static_cast<int>(p.rows());
-  const Eigen::VectorXd sq = p.rowwise().squaredNorm();
-  k.noalias() = p * p.transpose();
+  k.resize(n, n);
+  FastMath::gramLower(p.data(), n, static_cast<int>(p.cols()), k.data(), n);
   for (int j = 0; j < n; ++j) {
     double* col = k.col(j).data();
+    const double sqj = col[j];
     col[j] = sf2_;
-    for (int i = j + 1; i < n; ++i)
-      col[i] = sf2_ * std::exp(-0.5 * std::max(sq[i] + sq[j] - 2.0 * col[i], 0.0));
+    for (int i = j + 1; i < n; ++i) {
+      const double sqi = k(i, i);
+      col[i] = sf2_ * std::exp(-0.5 * std::max(sqi + sqj - 2.0 * col[i], 0.0));
+    }
   }
 }
 
