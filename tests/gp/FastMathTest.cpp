@@ -73,3 +73,28 @@ TEST(FastMath, GramLowerMatchesEigenProduct) {
     }
   }
 }
+
+TEST(FastMath, CholeskyExtraRowsAreForwardSolves) {
+  // Rows appended below the matrix come out as (L^-1 b)^T, b from Eigen's triangular solve.
+  std::mt19937 rng(5);
+  std::normal_distribution<double> nd;
+  for (int n : {1, 5, 50}) {
+    for (int m : {1, 2, 3}) {
+      Eigen::MatrixXd g(n, n + 2);
+      for (int i = 0; i < g.size(); ++i) g.data()[i] = nd(rng);
+      const Eigen::MatrixXd a = g * g.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+      Eigen::MatrixXd b(m, n);
+      for (int i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
+      Eigen::MatrixXd buf(n + m, n);
+      buf.topRows(n) = a;
+      buf.bottomRows(m) = b;
+      ASSERT_TRUE(FastMath::choleskyInPlace(buf.data(), n, n + m, m));
+      const Eigen::LLT<Eigen::MatrixXd> llt(a);
+      const Eigen::MatrixXd truth = llt.matrixL().solve(b.transpose()).transpose();
+      EXPECT_LT((buf.bottomRows(m) - truth).norm(), 1e-12 * (1 + truth.norm())) << n << " " << m;
+      const Eigen::MatrixXd lower = buf.topRows(n).triangularView<Eigen::Lower>();
+      const Eigen::MatrixXd eigenL = llt.matrixL();
+      EXPECT_LT((lower - eigenL).norm(), 1e-12 * eigenL.norm());
+    }
+  }
+}

@@ -235,23 +235,33 @@ Prediction CostModel::predictLocal(const double* f, bool optimise) const {
   const int qd = static_cast<int>(prepared_.cols());
   s.local.resize(found, qd);
   for (int i = 0; i < found; ++i) s.local.row(i) = prepared_.row(s.idx[i]);
-  kernel_->gramLowerPrepared(s.local, s.k);
+  // One buffer: rows 0 .. found - 1 the lower triangle of K + sn^2 I, row found the cross
+  // covariances k*, row found + 1 the targets y - m. Factorising K turns the two extra rows
+  // into v = L^-1 k* and w = L^-1 (y - m): mean = m + v.w, variance = k** - v.v + sn^2.
+  const int ld = found + 2;
   const double sn2 = std::exp(2.0 * logNoise_);
+  s.k.resize(ld, found);
+  kernel_->gramLowerInto(s.local, s.k.data(), ld);
   s.k.diagonal().array() += sn2;
-  if (!FastMath::choleskyInPlace(s.k.data(), found, found)) {
-    // Rare: retry with growing jitter on a freshly built matrix.
-    kernel_->gramPrepared(s.local, s.k);
-    s.k.diagonal().array() += sn2;
-    ExactGp::factorise(s.k, s.llt);
-    s.k = s.llt.matrixL();
-  }
-  // With v = L^-1 k*, w = L^-1 (y - m): mean = m + v.w, variance = k** - v.v + sn^2.
   kernel_->crossPrepared(s.local, q.data(), s.ks);
-  FastMath::forwardSolve(s.k.data(), found, found, s.ks.data());
-  FastMath::forwardSolve(s.k.data(), found, found, s.y.data());
+  s.k.row(found) = s.ks.transpose();
+  s.k.row(found + 1) = s.y.transpose();
   Prediction p;
+  const double kss = kernel_->selfPrepared(q.data(), qd);
+  if (FastMath::choleskyInPlace(s.k.data(), found, ld, 2)) {
+    p.mean = priorMean_ + s.k.row(found).dot(s.k.row(found + 1));
+    p.variance = std::max(kss - s.k.row(found).squaredNorm(), 0.0) + sn2;
+    return p;
+  }
+  // Rare: retry with growing jitter on a freshly built matrix.
+  Eigen::MatrixXd kf;
+  kernel_->gramPrepared(s.local, kf);
+  kf.diagonal().array() += sn2;
+  ExactGp::factorise(kf, s.llt);
+  s.llt.matrixL().solveInPlace(s.ks);
+  s.llt.matrixL().solveInPlace(s.y);
   p.mean = priorMean_ + s.ks.dot(s.y);
-  p.variance = std::max(kernel_->selfPrepared(q.data(), qd) - s.ks.squaredNorm(), 0.0) + sn2;
+  p.variance = std::max(kss - s.ks.squaredNorm(), 0.0) + sn2;
   return p;
 }
 

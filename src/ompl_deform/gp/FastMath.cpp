@@ -109,19 +109,21 @@ void FastMath::gramLower(const double* p, int n, int q, double* k, int ldk) {
 }
 
 OMPL_DEFORM_CLONES
-bool FastMath::choleskyInPlace(double* a, int n, int lda) {
-  // Left-looking, column by column; each column's rows in blocks of 16, 4 and 1.
+bool FastMath::choleskyInPlace(double* a, int n, int lda, int extraRows) {
+  // Left-looking, column by column; each column's rows in blocks of 16, 4 and 1. Rows below
+  // the n x n block take the same updates, which is the forward solve of those rows.
+  const int rows = n + extraRows;
   for (int j = 0; j < n; ++j) {
     int i = j;
-    for (; i + 16 <= n; i += 16) updateRows<16>(a, lda, j, i);
-    for (; i + 4 <= n; i += 4) updateRows<4>(a, lda, j, i);
-    for (; i < n; ++i) updateRows<1>(a, lda, j, i);
+    for (; i + 16 <= rows; i += 16) updateRows<16>(a, lda, j, i);
+    for (; i + 4 <= rows; i += 4) updateRows<4>(a, lda, j, i);
+    for (; i < rows; ++i) updateRows<1>(a, lda, j, i);
     double* cj = a + static_cast<long>(j) * lda;
     const double d = cj[j];
     if (!(d > 0.0) || !std::isfinite(d)) return false;
     const double s = std::sqrt(d), inv = 1.0 / s;
     cj[j] = s;
-    for (int r = j + 1; r < n; ++r) cj[r] *= inv;
+    for (int r = j + 1; r < rows; ++r) cj[r] *= inv;
   }
   return true;
 }

@@ -33,9 +33,11 @@ class FastMath {
   static void gramLower(const double* p, int n, int q, double* k, int ldk);
   /** \brief Overwrite the lower triangle of the column-major n x n matrix \p a (leading
       dimension \p lda) with its Cholesky factor L (A = L L^T); reads only the lower triangle.
-      Returns false, leaving \p a partly overwritten, if A is not numerically positive
-      definite. */
-  static bool choleskyInPlace(double* a, int n, int lda);
+      With \p extraRows = m > 0 the m x n block B stored below it (rows n .. n + m - 1,
+      lda >= n + m) is overwritten with B L^-T: each of its rows b^T by (L^-1 b)^T, the
+      forward solves done with the factorisation. Returns false, leaving \p a partly
+      overwritten, if A is not numerically positive definite. */
+  static bool choleskyInPlace(double* a, int n, int lda, int extraRows = 0);
   /** \brief Solve L x = b in place for the lower factor \p l of choleskyInPlace. */
   static void forwardSolve(const double* l, int n, int lda, double* b);
 };

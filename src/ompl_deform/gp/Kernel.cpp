@@ -35,6 +35,13 @@ void Kernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
   k.triangularView<Eigen::StrictlyUpper>() = k.transpose();
 }
 
+void Kernel::gramLowerInto(const RowMatrix& p, double* k, int ldk) const {
+  Eigen::MatrixXd full;
+  gramLowerPrepared(p, full);
+  for (Eigen::Index j = 0; j < full.cols(); ++j)
+    for (Eigen::Index i = j; i < full.rows(); ++i) k[i + j * ldk] = full(i, j);
+}
+
 void Kernel::crossPrepared(const RowMatrix& p, const double* q, Eigen::VectorXd& k) const {
   const int n = static_cast<int>(p.rows()), d = static_cast<int>(p.cols());
   k.resize(n);

@@ -50,6 +50,10 @@ class Kernel {
   virtual void gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
     gramPrepared(p, k);
   }
+  /** \brief Lower triangle (diagonal included) of the Gram matrix of prepared rows into the
+      column-major buffer \p k with leading dimension \p ldk >= n; nothing else is written.
+      Defaults to gramLowerPrepared() and a copy. */
+  virtual void gramLowerInto(const RowMatrix& p, double* k, int ldk) const;
   /** \brief Cross covariances between prepared rows \p p and one prepared row \p q. */
   virtual void crossPrepared(const RowMatrix& p, const double* q, Eigen::VectorXd& k) const;
   /** \brief k(x, x) for a prepared row. */

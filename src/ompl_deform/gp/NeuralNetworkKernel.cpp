@@ -52,15 +52,19 @@ double NeuralNetworkKernel::evalPrepared(const double* a, const double* b, int q
   return sf2_ * std::asin(std::clamp(s, -1.0, 1.0));
 }
 
-void NeuralNetworkKernel::gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
+void NeuralNetworkKernel::gramLowerInto(const RowMatrix& p, double* k, int ldk) const {
   // Dot products of the lower triangle, then a vectorised asin down each of its columns.
   const int n = static_cast<int>(p.rows());
-  k.resize(n, n);
-  FastMath::gramLower(p.data(), n, static_cast<int>(p.cols()), k.data(), n);
+  FastMath::gramLower(p.data(), n, static_cast<int>(p.cols()), k, ldk);
   for (int j = 0; j < n; ++j) {
-    double* col = k.col(j).data() + j;
+    double* col = k + static_cast<long>(j) * ldk + j;
     FastMath::asinArray(col, col, n - j, sf2_);
   }
+}
+
+void NeuralNetworkKernel::gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {
+  k.resize(p.rows(), p.rows());
+  gramLowerInto(p, k.data(), static_cast<int>(p.rows()));
 }
 
 void NeuralNetworkKernel::gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const {

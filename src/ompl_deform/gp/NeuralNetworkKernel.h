@@ -20,6 +20,7 @@ class NeuralNetworkKernel : public Kernel {
   double evalPrepared(const double* a, const double* b, int q) const override;
   void gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const override;
   void gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const override;
+  void gramLowerInto(const RowMatrix& p, double* k, int ldk) const override;
   void crossPrepared(const RowMatrix& p, const double* q, Eigen::VectorXd& k) const override;
   Eigen::VectorXd gradientTrace(const Eigen::MatrixXd& x, const Eigen::MatrixXd& w) const override;
   Eigen::MatrixXd neighbourPoints(const Eigen::MatrixXd& x) const override;

@@ -97,17 +97,25 @@ void SquaredExponentialKernel::gramLowerPrepared(const RowMatrix& p, Eigen::Matr
     Kernel::gramPrepared(p, k);
     return;
   }
+  k.resize(p.rows(), p.rows());
+  gramLowerInto(p, k.data(), static_cast<int>(p.rows()));
+}
+
+void SquaredExponentialKernel::gramLowerInto(const RowMatrix& p, double* k, int ldk) const {
+  if (geodesic_) {
+    Kernel::gramLowerInto(p, k, ldk);
+    return;
+  }
   // |a - b|^2 = |a|^2 + |b|^2 - 2 a.b from the lower triangle of one product (its diagonal
   // holds the |a|^2, read before column j overwrites its own); exp on the lower triangle only.
   const int n = static_cast<int>(p.rows());
-  k.resize(n, n);
-  FastMath::gramLower(p.data(), n, static_cast<int>(p.cols()), k.data(), n);
+  FastMath::gramLower(p.data(), n, static_cast<int>(p.cols()), k, ldk);
   for (int j = 0; j < n; ++j) {
-    double* col = k.col(j).data();
+    double* col = k + static_cast<long>(j) * ldk;
     const double sqj = col[j];
     col[j] = sf2_;
     for (int i = j + 1; i < n; ++i) {
-      const double sqi = k(i, i);
+      const double sqi = k[i + static_cast<long>(i) * ldk];
       col[i] = sf2_ * std::exp(-0.5 * std::max(sqi + sqj - 2.0 * col[i], 0.0));
     }
   }

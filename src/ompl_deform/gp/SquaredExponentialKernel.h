@@ -29,6 +29,7 @@ class SquaredExponentialKernel : public Kernel {
   double selfPrepared(const double* a, int q) const override { return sf2_; }
   void gramPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const override;
   void gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const override;
+  void gramLowerInto(const RowMatrix& p, double* k, int ldk) const override;
   Eigen::VectorXd gradientTrace(const Eigen::MatrixXd& x, const Eigen::MatrixXd& w) const override;
   Eigen::MatrixXd neighbourPoints(const Eigen::MatrixXd& x) const override;
   Eigen::VectorXd initialLogParams(const Eigen::MatrixXd& x,
