@@ -98,3 +98,18 @@ TEST(FastMath, CholeskyExtraRowsAreForwardSolves) {
     }
   }
 }
+
+TEST(FastMath, ExpMatchesStdExp) {
+  // The whole range where exp is finite, with subnormal results, the clamps and +-0.
+  std::vector<double> x;
+  for (int i = 0; i <= 200000; ++i) x.push_back(-745.0 + 1454.7 * i / 200000.0);
+  for (double v : {0.0, -0.0, 1e-300, -1e-300, 1e-10, -1e-10, -708.5, -744.9, -746.0, -800.0})
+    x.push_back(v);
+  std::vector<double> y(x.size());
+  FastMath::expArray(x.data(), y.data(), static_cast<int>(x.size()), 0.25);
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double t = 0.25 * std::exp(x[i]);
+    // A few ulp where the result is normal; a few of the smallest subnormal below.
+    EXPECT_NEAR(y[i], t, std::max(1e-15 * t, 2e-323)) << x[i];
+  }
+}

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace ompl_deform::gp {
@@ -55,6 +57,48 @@ inline void updateRows(double* a, int lda, int j, int i) {
 }
 
 }  // namespace
+
+namespace {
+
+// exp(x) = 2^k e^r with k the integer nearest x / ln 2 and |r| <= ln 2 / 2; ln 2 in two parts
+// (fdlibm's) so that r is exact; e^r by its Taylor series to r^13 / 13! (truncation below
+// 5e-18 relative).
+constexpr double kLog2e = 1.44269504088896338700e+00, kLn2Hi = 6.93147180369123816490e-01,
+                 kLn2Lo = 1.90821492927058770002e-10;
+constexpr double kRound = 6755399441055744.0, kTwo52 = 4503599627370496.0;  // 1.5 2^52, 2^52
+constexpr double kInvFactorial[] = {
+    1.0 / 2,     1.0 / 6,      1.0 / 24,      1.0 / 120,      1.0 / 720,       1.0 / 5040,
+    1.0 / 40320, 1.0 / 362880, 1.0 / 3628800, 1.0 / 39916800, 1.0 / 479001600, 1.0 / 6227020800.0};
+
+/* 2^e for an integer-valued e in [-1022, 1023], from the bits of e + 1023 + 2^52. */
+inline double pow2(double e) {
+  const double biased = e + (1023.0 + kTwo52), two52 = kTwo52;
+  std::uint64_t b, z;
+  std::memcpy(&b, &biased, sizeof b);
+  std::memcpy(&z, &two52, sizeof z);
+  const std::uint64_t bits = (b - z) << 52;
+  double r;
+  std::memcpy(&r, &bits, sizeof r);
+  return r;
+}
+
+}  // namespace
+
+OMPL_DEFORM_CLONES
+void FastMath::expArray(const double* in, double* out, int n, double scale) {
+  // Branch-free; rounding to an integer by adding and subtracting 1.5 2^52. 2^k is applied
+  // as 2^h 2^(k - h), h = k / 2 rounded, so that results down to the subnormals are right.
+  for (int i = 0; i < n; ++i) {
+    const double x = std::min(std::max(in[i], -746.0), 709.75);
+    const double k = (x * kLog2e + kRound) - kRound;
+    const double r = (x - k * kLn2Hi) - k * kLn2Lo;
+    double p = kInvFactorial[11];
+    for (int m = 10; m >= 0; --m) p = kInvFactorial[m] + r * p;
+    p = 1.0 + r * (1.0 + r * p);
+    const double h = (k * 0.5 + kRound) - kRound;
+    out[i] = scale * (p * pow2(h)) * pow2(k - h);
+  }
+}
 
 namespace {
 

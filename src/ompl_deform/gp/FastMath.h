@@ -18,15 +18,19 @@
 
 namespace ompl_deform::gp {
 
-/** \brief Vectorisable kernels for small local GPs: arcsine over arrays, the lower triangle
+/** \brief Vectorisable kernels for small local GPs: arcsine and exponential over arrays, the
+    lower triangle
     of a Gram matrix of dot products, and an in-place Cholesky factorisation with triangular
     solves. Each runs an AVX-512 or AVX2 build where the
     CPU has it (OMPL_DEFORM_CLONES) and a portable one otherwise; results agree with
-    std::asin and Eigen::LLT to rounding (a few ulp). */
+    std::asin, std::exp and Eigen::LLT to rounding (a few ulp). */
 class FastMath {
  public:
   /** \brief out[i] = scale * asin(clamp(in[i], -1, 1)) for i < n; \p in may equal \p out. */
   static void asinArray(const double* in, double* out, int n, double scale);
+  /** \brief out[i] = scale * exp(in[i]) for i < n, within an ulp of std::exp (arguments
+      clamped to [-746, 709.75]: below, exp underflows to 0); \p in may equal \p out. */
+  static void expArray(const double* in, double* out, int n, double scale);
   /** \brief k[i + j * ldk] = p_i . p_j for n >= i >= j, the lower triangle of P P^T for the
       row-major n x q matrix \p p (rows p_i); the upper triangle is not written. Each dot
       product sums over the q coordinates in order. */

@@ -107,7 +107,8 @@ void SquaredExponentialKernel::gramLowerInto(const RowMatrix& p, double* k, int 
     return;
   }
   // |a - b|^2 = |a|^2 + |b|^2 - 2 a.b from the lower triangle of one product (its diagonal
-  // holds the |a|^2, read before column j overwrites its own); exp on the lower triangle only.
+  // holds the |a|^2, read before column j overwrites its own); a vectorised exp down each
+  // column of the lower triangle.
   const int n = static_cast<int>(p.rows());
   FastMath::gramLower(p.data(), n, static_cast<int>(p.cols()), k, ldk);
   for (int j = 0; j < n; ++j) {
@@ -116,8 +117,9 @@ void SquaredExponentialKernel::gramLowerInto(const RowMatrix& p, double* k, int 
     col[j] = sf2_;
     for (int i = j + 1; i < n; ++i) {
       const double sqi = k[i + static_cast<long>(i) * ldk];
-      col[i] = sf2_ * std::exp(-0.5 * std::max(sqi + sqj - 2.0 * col[i], 0.0));
+      col[i] = -0.5 * std::max(sqi + sqj - 2.0 * col[i], 0.0);
     }
+    FastMath::expArray(col + j + 1, col + j + 1, n - j - 1, sf2_);
   }
 }
 
