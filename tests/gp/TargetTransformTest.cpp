@@ -184,6 +184,9 @@ TEST(TargetTransform, LogTargetBeatsRawCostsOnHeavyTailedCost) {
   auto smse = [&](const std::string& target, const std::string& back) {
     CostModelOptions o = options(target);
     o.backTransform = back;
+    // The synthetic cost is noiseless: let sigma_n go below the default floor, which is set
+    // for simulated costs (TrainOptions::minNoiseRatio) and caps both models near sMSE 0.002.
+    o.train.minNoiseRatio = 1e-3;
     const auto m = CostModel::fit(train, o);
     Eigen::VectorXd mean, var;
     m->predictBatch(test.inputs, mean, var, 2);

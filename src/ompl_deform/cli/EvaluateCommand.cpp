@@ -31,6 +31,7 @@ struct EvalArgs {
   std::vector<std::string> kernels{"se", "nn"}, strategies{"gpd", "gpo", "gpf", "idw"};
   int folds = 10, neighbors = 0, idwNeighbors = 10, maxTrain = 1000, maxFull = 1000;
   int maxTest = 300, gpoMaxTest = 50, restarts = 2, threads = 1;
+  double minNoise = 0.1;
   std::uint64_t seed = 1;
 };
 
@@ -90,6 +91,7 @@ Trained trainKernel(const cost::DataSet& train, const std::string& kernel, const
   o.target = a.target;
   o.maxTrainSamples = a.maxTrain;
   o.train.restarts = a.restarts;
+  o.train.minNoiseRatio = a.minNoise;
   o.train.seed = a.seed;
   const auto t = Clock::now();
   const auto m = gp::CostModel::fit(train, o);
@@ -289,6 +291,7 @@ void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
   o.neighbors = m;
   o.maxTrainSamples = a.maxTrain;
   o.train.restarts = a.restarts;
+  o.train.minNoiseRatio = a.minNoise;
   o.target = a.target;
   o.backTransform = a.backTransform;
   std::cerr << "svg: training GPD-" << a.svgKernel << " on all rows\n";
@@ -366,6 +369,10 @@ void addEvaluateCommand(CLI::App& app) {
   c->add_option("--gpo-max-test", a->gpoMaxTest, "Test rows per fold for GPO (slow)")
       ->capture_default_str();
   c->add_option("--restarts", a->restarts, "Optimiser restarts")->capture_default_str();
+  c->add_option("--min-noise", a->minNoise,
+                "Lower bound of the noise sd sigma_n relative to the RMS of the training targets")
+      ->check(CLI::Range(1e-6, 0.99))
+      ->capture_default_str();
   c->add_option("--target", a->target,
                 "Output warp of the GP strategies: none or log (z = log(1 + y / c), c = median "
                 "non-zero training cost); IDW always uses the costs")

@@ -14,7 +14,7 @@ namespace {
 
 struct TrainArgs {
   std::string data, out, kernel = "nn", strategy = "gpd", target = "none", backTransform = "median";
-  double targetScale = 0;
+  double targetScale = 0, minNoise = 0.1;
   int neighbors = 0, maxTrain = 1000, maxFull = 3000, restarts = 3, localIterations = 20;
   std::uint64_t seed = 1;
   bool keepZeros = false, quiet = false;
@@ -41,6 +41,7 @@ void runTrain(const TrainArgs& a) {
   o.targetScale = a.targetScale;
   o.backTransform = a.backTransform;
   o.train.restarts = a.restarts;
+  o.train.minNoiseRatio = a.minNoise;
   o.train.seed = a.seed;
   if (!a.quiet) o.train.progress = [](const std::string& s) { std::cerr << "  " << s << "\n"; };
   std::cerr << "train: " << a.data << ": object '" << data.info.object << "', dim " << data.info.dim
@@ -113,6 +114,10 @@ void addTrainCommand(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--max-full", a->maxFull, "Rows a full GP conditions on")->capture_default_str();
   c->add_option("--restarts", a->restarts, "Optimiser restarts")->capture_default_str();
+  c->add_option("--min-noise", a->minNoise,
+                "Lower bound of the noise sd sigma_n relative to the RMS of the training targets")
+      ->check(CLI::Range(1e-6, 0.99))
+      ->capture_default_str();
   c->add_option("--local-iterations", a->localIterations, "GPO iterations per query")
       ->capture_default_str();
   c->add_option("--seed", a->seed, "Seed of subsets and restarts")->capture_default_str();

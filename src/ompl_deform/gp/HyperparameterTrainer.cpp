@@ -86,12 +86,12 @@ TrainResult HyperparameterTrainer::train(Kernel& kernel, double& logNoise, const
   Eigen::VectorXd theta0(p + 1), lb(p + 1), ub(p + 1);
   Eigen::VectorXd klb, kub;
   kernel.logParamBounds(x, y, klb, kub);
-  lb << klb, std::log(1e-3 * sy);  // a small nugget keeps K well conditioned
-  ub << kub, std::log(sy);
+  lb << klb, std::log(opt.minNoiseRatio * sy);
+  ub << kub, std::log(std::max(1.0, 1.0001 * opt.minNoiseRatio) * sy);
   if (fixedStart)
     theta0 << kernel.logParams(), logNoise;
   else
-    theta0 << kernel.initialLogParams(x, y), std::log(0.1 * sy);
+    theta0 << kernel.initialLogParams(x, y), std::log(std::max(0.1, opt.minNoiseRatio) * sy);
   if (fixedStart) {
     // Local re-optimisation: widen the box around the given start if needed.
     lb = lb.cwiseMin((theta0.array() - 3.0).matrix());
