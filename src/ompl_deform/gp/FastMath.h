@@ -19,11 +19,10 @@
 namespace ompl_deform::gp {
 
 /** \brief Vectorisable kernels for small local GPs: arcsine and exponential over arrays, the
-    lower triangle
-    of a Gram matrix of dot products, and an in-place Cholesky factorisation with triangular
-    solves. Each runs an AVX-512 or AVX2 build where the
-    CPU has it (OMPL_DEFORM_CLONES) and a portable one otherwise; results agree with
-    std::asin, std::exp and Eigen::LLT to rounding (a few ulp). */
+    lower triangle of a Gram matrix of dot products, and an in-place Cholesky factorisation
+    with triangular solves. Each runs an AVX-512 or AVX2 build where the CPU has it
+    (OMPL_DEFORM_CLONES) and a portable one otherwise; results agree with std::asin, std::exp
+    and Eigen::LLT to rounding (a few ulp). */
 class FastMath {
  public:
   /** \brief out[i] = scale * asin(clamp(in[i], -1, 1)) for i < n; \p in may equal \p out. */

@@ -103,9 +103,9 @@ class Heap {
    that bounds each node by its points' own bounding box: the trajectory features lie on a
    lower-dimensional manifold, so these boxes are much tighter than the cells of the splits.
    Hand-written rather than nanoflann because nanoflann reads each point through an index and
-   evaluates one distance at a time; here each leaf's points lie contiguously per coordinate (SoA),
-   so a leaf's distances are one vector loop. The sum over coordinates runs in the same order as
-   bruteForce(), so distances agree to the bit. */
+   evaluates one distance at a time; here each leaf's points lie contiguously per coordinate
+   (SoA), so a leaf's distances are one vector loop. The sum over coordinates runs in the same
+   order as bruteForce(), so distances agree to the bit. */
 struct NeighbourIndex::Tree {
   struct Node {
     int begin, end;                // positions of the node's points
