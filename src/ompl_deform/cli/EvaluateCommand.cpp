@@ -26,7 +26,7 @@ using Clock = std::chrono::steady_clock;
 using gp::Strategy;
 
 struct EvalArgs {
-  std::string data, curveSize, curveNeighbors, svg, svgKernel = "nn", target = "none",
+  std::string data, curveSize, curveNeighbors, svg, svgKernel = "nn", target = "log",
                                                     backTransform = "median", split = "trajectory";
   std::vector<std::string> kernels{"se", "nn"}, strategies{"gpd", "gpo", "gpf", "idw"};
   int folds = 10, neighbors = 0, idwNeighbors = 10, maxTrain = 1000, maxFull = 1000;

@@ -13,7 +13,7 @@ namespace ompl_deform::cli {
 namespace {
 
 struct TrainArgs {
-  std::string data, out, kernel = "nn", strategy = "gpd", target = "none", backTransform = "median";
+  std::string data, out, kernel = "nn", strategy = "gpd", target = "auto", backTransform = "median";
   double targetScale = 0, minNoise = 0.1;
   int neighbors = 0, maxTrain = 1000, maxFull = 3000, restarts = 3, localIterations = 20;
   std::uint64_t seed = 1;
@@ -99,9 +99,10 @@ void addTrainCommand(CLI::App& app) {
   c->add_option("--neighbors", a->neighbors,
                 "M nearest neighbours (default 25 in 2D, 50 in 3D, 10 for idw)");
   c->add_option("--target", a->target,
-                "Output warp of the GP strategies: none (GPs on the costs) or log (GPs on "
-                "z = log(1 + y / c); helps with heavy-tailed costs; not for idw)")
-      ->check(CLI::IsMember({"none", "log"}))
+                "Output warp of the GP strategies: none (GPs on the costs), log (GPs on "
+                "z = log(1 + y / c); helps with heavy-tailed costs; not for idw) or auto (log "
+                "for gpd, gpo, gpf; none for idw)")
+      ->check(CLI::IsMember({"auto", "none", "log"}))
       ->capture_default_str();
   c->add_option("--target-scale", a->targetScale,
                 "c of --target log (default: median of the non-zero training costs)");

@@ -93,7 +93,10 @@ CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& o
     m->inputs_.row(i) = data.inputs.row(keep[i]);
     m->costs_[i] = data.costs[keep[i]];
   }
-  m->target_ = TargetTransform::fit(opt.target, opt.backTransform, m->costs_, opt.targetScale);
+  const std::string target = opt.target != "auto"                        ? opt.target
+                             : opt.strategy == Strategy::InverseDistance ? "none"
+                                                                         : "log";
+  m->target_ = TargetTransform::fit(target, opt.backTransform, m->costs_, opt.targetScale);
   if (opt.strategy == Strategy::InverseDistance && m->target_.kind() != TargetTransform::Kind::None)
     throw GpError("option 'target' = '" + opt.target +
                   "' applies to the GP strategies (gpf, gpd, gpo), not to idw");

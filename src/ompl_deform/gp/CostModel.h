@@ -38,9 +38,13 @@ struct CostModelOptions {
   KernelPtr presetKernel;
   /** \brief log sigma_n used with presetKernel. */
   double presetLogNoise = 0;
-  /** \brief Output warp of the GP strategies: "none" (GPs on the costs) or "log" (GPs on
-      z = log(1 + y / c), see TargetTransform). IDW always interpolates the costs. */
-  std::string target = "none";
+  /** \brief Output warp of the GP strategies: "none" (GPs on the costs), "log" (GPs on
+      z = log(1 + y / c), see TargetTransform) or "auto" (default): "log" for the GP
+      strategies, "none" for IDW, which always interpolates the costs. The log target is the
+      default because it is the more accurate on every simulated data set measured (10-fold
+      by trajectory, GPD-NN M 50, sMSE none -> log: foam cube 6,000 0.24 -> 0.19, three fold
+      splits; foam cube 1,500 0.36 -> 0.31; curtain 4,693 0.34 -> 0.34 with MAE 112 -> 97). */
+  std::string target = "auto";
   /** \brief c of the log target; <= 0: the median of the non-zero training costs. */
   double targetScale = 0;
   /** \brief Back-transform of the log target: "median" c (e^m - 1) (default, robust) or
