@@ -11,7 +11,9 @@
 //   foam cube, traj  0.337/12.05  0.413/12.07  0.400/11.70  0.295/9.22   0.264/8.49
 //   foam cube, row   0.184/8.23   0.103/4.20   0.102/4.09   0.092/3.87   0.091/3.79
 // The lognormal-mean back-transform is within 0.013 sMSE of the median and has the higher MAE
-// in 7 of 8 cells (TargetTransform explains the default).
+// in 7 of 8 cells (TargetTransform explains the default). These figures predate the noise
+// floor of hyperparameter training (TrainOptions::minNoiseRatio 0.1, before 1e-3), which
+// lowers the curtain's sMSE by trajectory most (curtain 4,693, target none: 0.55 -> 0.34).
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
