@@ -96,6 +96,48 @@ TEST(Dynamics, KinematicTargetIsReachedExactly) {
   }
 }
 
+TEST(Dynamics, StepsFromRestWithoutLoadsLeaveTheStateExactlyAtRest) {
+  // step() skips these; the integrators themselves would give the same state (zero forces).
+  Beam b;
+  auto model = std::make_shared<FemModel>(b.mesh, dampedFoam());
+  DynamicSimulator sim(model);
+  sim.fixNodes(b.root);
+  for (int k = 0; k < 5; ++k) sim.step();
+  EXPECT_EQ(sim.positions(), model->restPositions());
+  EXPECT_EQ(sim.velocities(), Eigen::VectorXd::Zero(sim.velocities().size()));
+  EXPECT_DOUBLE_EQ(sim.time(), 5 * sim.settings().timeStep);
+  EXPECT_EQ(sim.elasticEnergy(), 0.0);
+  const int v = test::nodesOnPlane(*b.mesh, 0, 1.0).front();
+  sim.setExternalForce(v, Eigen::Vector3d(0, 0, -1));
+  sim.step();
+  EXPECT_GT(sim.elasticEnergy(), 0.0);
+  // Back at rest through setState: skipped again, no factorisation needed.
+  DynamicSimulator rest(model);
+  rest.setState(model->restPositions());
+  rest.step();
+  EXPECT_EQ(rest.factorisations(), 0);
+}
+
+TEST(Dynamics, UpdateElasticEnergyKeepsTheSameTrajectory) {
+  Beam b;
+  auto model = std::make_shared<FemModel>(b.mesh, dampedFoam());
+  DynamicSimulator plain(model), reusing(model);
+  const int v = test::nodesOnPlane(*b.mesh, 0, 1.0).front();
+  for (DynamicSimulator* s : {&plain, &reusing}) s->fixNodes(b.root);
+  for (int k = 1; k <= 20; ++k) {
+    const Eigen::Vector3d target = b.mesh->nodes()[v] + Eigen::Vector3d(0, 0, -0.002 * k);
+    for (DynamicSimulator* s : {&plain, &reusing}) {
+      s->setKinematicTarget(v, target);
+      s->step();
+    }
+    if (k % 3 == 0) {
+      EXPECT_EQ(reusing.updateElasticEnergy(), plain.elasticEnergy());
+    }
+  }
+  EXPECT_EQ(reusing.positions(), plain.positions());
+  EXPECT_GT(plain.elasticEnergy(), 0.0);
+}
+
 }  // namespace
 }  // namespace ompl_deform::fem
 

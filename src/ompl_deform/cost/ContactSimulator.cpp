@@ -206,7 +206,7 @@ TrajectoryResult ContactSimulator::run(const std::vector<Eigen::Vector3d>& point
       sim.step();
       ++r.simulatedSteps;
     }
-    const double energy = sim.elasticEnergy();
+    const double energy = sim.updateElasticEnergy();
     r.peakEnergy = std::max(r.peakEnergy, energy);
     cumulative += scale * energy;
     r.cumulativeCost[k] = cumulative;

@@ -64,6 +64,7 @@ void DynamicSimulator::fixNodes(const std::vector<int>& nodes) {
     xPrev_.segment<3>(3 * i) = x_.segment<3>(3 * i);
     v_.segment<3>(3 * i).setZero();
   }
+  rotationsCurrent_ = false;
 }
 
 void DynamicSimulator::setKinematicTarget(int node, const Eigen::Vector3d& position) {
@@ -91,6 +92,8 @@ void DynamicSimulator::setState(const Eigen::VectorXd& positions,
   xPrev_ = x_ - settings_.timeStep * v_;
   rot_ = model_->identityRotations();
   model_->updateRotations(x_, rot_, 50);
+  atRest_ = x_ == model_->restPositions() && v_.isZero(0.0);
+  rotationsCurrent_ = false;
 }
 
 Eigen::VectorXd DynamicSimulator::externalForces() const {
@@ -103,10 +106,17 @@ Eigen::VectorXd DynamicSimulator::externalForces() const {
 }
 
 void DynamicSimulator::step() {
-  if (settings_.integrator == Integrator::Verlet)
-    stepVerlet();
-  else
-    stepBackwardEuler();
+  // At exact rest with no load the elastic forces are exactly zero (the corotated strain is
+  // computed from rest-relative edges), so both integrators would return the same state.
+  const bool unloaded = targets_.empty() && forces_.empty() && settings_.gravity.isZero();
+  if (!(atRest_ && unloaded)) {
+    if (settings_.integrator == Integrator::Verlet)
+      stepVerlet();
+    else
+      stepBackwardEuler();
+    atRest_ = false;
+    rotationsCurrent_ = false;
+  }
   targets_.clear();
   time_ += settings_.timeStep;
   if (!x_.allFinite() || !v_.allFinite()) {
@@ -121,7 +131,8 @@ void DynamicSimulator::step() {
 void DynamicSimulator::stepVerlet() {
   const double h = settings_.timeStep;
   const Material& mat = model_->material();
-  model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
+  if (!rotationsCurrent_)
+    model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
   Eigen::VectorXd f;
   model_->elasticForces(x_, rot_, f);
   f += externalForces();
@@ -143,7 +154,8 @@ void DynamicSimulator::stepBackwardEuler() {
   const double h = settings_.timeStep;
   const Material& mat = model_->material();
   const int n = static_cast<int>(x_.size());
-  model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
+  if (!rotationsCurrent_)
+    model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
   model_->assembleStiffness(rot_, A_);
   Eigen::VectorXd f;
   model_->elasticForces(x_, rot_, f);
@@ -232,6 +244,13 @@ double DynamicSimulator::elasticEnergy(std::vector<double>* perElement) const {
   RotationState rot = rot_;
   model_->updateRotations(x_, rot, settings_.rotationIterations, settings_.rotationTolerance);
   return model_->energy(x_, rot, perElement);
+}
+
+double DynamicSimulator::updateElasticEnergy() {
+  if (!rotationsCurrent_)
+    model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
+  rotationsCurrent_ = true;
+  return model_->energy(x_, rot_);
 }
 
 double DynamicSimulator::kineticEnergy() const {

@@ -60,7 +60,9 @@ class DynamicSimulator {
   void setExternalForce(int node, const Eigen::Vector3d& force);
   /** \brief Remove all external point forces. */
   void clearExternalForces();
-  /** \brief Advance one time step. Throws FemError if the state becomes non-finite. */
+  /** \brief Advance one time step. Throws FemError if the state becomes non-finite. A step
+      from exact rest with no kinematic targets, point forces or gravity is skipped (it would
+      leave the state exactly unchanged). */
   void step();
   /** \brief Current positions (3n). */
   const Eigen::VectorXd& positions() const { return x_; }
@@ -72,6 +74,9 @@ class DynamicSimulator {
   Eigen::VectorXd displacement() const { return x_ - model_->restPositions(); }
   /** \brief Elastic energy of the current state (the deformation cost, thesis 5.1). */
   double elasticEnergy(std::vector<double>* perElement = nullptr) const;
+  /** \brief The same value as elasticEnergy(), keeping the refined rotations for the next
+      step(), which then does not extract them again (identical results, less work). */
+  double updateElasticEnergy();
   /** \brief Kinetic energy 0.5 v^T M v. */
   double kineticEnergy() const;
   /** \brief Simulated time in s. */
@@ -105,6 +110,8 @@ class DynamicSimulator {
   Eigen::VectorXd dvGuess_;
   std::unique_ptr<LaggedCholeskyPreconditioner::Factor> factor_;
   bool refactor_ = true, factorOk_ = false;
+  bool atRest_ = true;             // x == rest and v == 0 exactly
+  bool rotationsCurrent_ = false;  // rot_ already refined for x_ (updateElasticEnergy)
   std::vector<char> factorConstrained_;
   double time_ = 0;
   int lastIterations_ = 0;

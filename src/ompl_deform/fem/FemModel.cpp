@@ -25,13 +25,14 @@ void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIte
         (R.col(0).cross(A.col(0)) + R.col(1).cross(A.col(1)) + R.col(2).cross(A.col(2))) /
         (std::abs(R.col(0).dot(A.col(0)) + R.col(1).dot(A.col(1)) + R.col(2).dot(A.col(2))) +
          1e-12);
-    const double w = omega.norm();
-    if (w < tolerance) break;
-    if (w < 1e-3) {
+    const double w2 = omega.squaredNorm();  // squared: no sqrt on the common small-step path
+    if (w2 < tolerance * tolerance) break;
+    if (w2 < 1e-6) {
       // Small update: first-order quaternion step, then normalise (avoids sin/cos).
       const Eigen::Quaterniond dq(1.0, 0.5 * omega.x(), 0.5 * omega.y(), 0.5 * omega.z());
       q = dq * q;
     } else {
+      const double w = std::sqrt(w2);
       q = Eigen::Quaterniond(Eigen::AngleAxisd(w, omega / w)) * q;
     }
     q.normalize();
