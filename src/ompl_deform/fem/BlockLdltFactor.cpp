@@ -129,15 +129,15 @@ bool BlockLdltFactor::factorize(const RowMatrix& a, const std::vector<char>& ide
   if (!identityNode.empty() && identityNode.size() != static_cast<size_t>(nodes_))
     throw FemError("BlockLdltFactor::factorize: identityNode needs one flag per node");
   const double* val = a.valuePtr();
-  auto skip = [&](int k) { return !identityNode.empty() && identityNode[newToOld_[k]] != 0; };
   auto block = [&](int offset, int stride) {
     Eigen::Matrix3d m;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) m(r, c) = val[offset + r * stride + c];
     return m;
   };
-  std::vector<char> skipped(nodes_);
-  for (int k = 0; k < nodes_; ++k) skipped[k] = skip(k);
+  std::vector<char> skipped(nodes_, 0);  // in elimination order
+  if (!identityNode.empty())
+    for (int k = 0; k < nodes_; ++k) skipped[k] = identityNode[newToOld_[k]] != 0;
   for (int k = 0; k < nodes_; ++k) {
     if (skipped[k]) {
       for (int t = rowPtr_[k]; t < rowPtr_[k + 1]; ++t) L_[rowPos_[t]].setZero();

@@ -131,8 +131,7 @@ void DynamicSimulator::step() {
 void DynamicSimulator::stepVerlet() {
   const double h = settings_.timeStep;
   const Material& mat = model_->material();
-  if (!rotationsCurrent_)
-    model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
+  refreshRotations();
   Eigen::VectorXd f;
   model_->elasticForces(x_, rot_, f);
   f += externalForces();
@@ -154,8 +153,7 @@ void DynamicSimulator::stepBackwardEuler() {
   const double h = settings_.timeStep;
   const Material& mat = model_->material();
   const int n = static_cast<int>(x_.size());
-  if (!rotationsCurrent_)
-    model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
+  refreshRotations();
   model_->assembleStiffness(rot_, A_);
   Eigen::VectorXd f;
   model_->elasticForces(x_, rot_, f);
@@ -241,16 +239,22 @@ void DynamicSimulator::stepBackwardEuler() {
 double DynamicSimulator::elasticEnergy(std::vector<double>* perElement) const {
   // Warm-started from the last step's rotations. The energy is stationary in the rotation,
   // so the few iterations of a step (error ~1e-4 rad) change it only at second order.
+  // Rotations already refined for this state (updateElasticEnergy) are used as they are.
+  if (rotationsCurrent_) return model_->energy(x_, rot_, perElement);
   RotationState rot = rot_;
   model_->updateRotations(x_, rot, settings_.rotationIterations, settings_.rotationTolerance);
   return model_->energy(x_, rot, perElement);
 }
 
 double DynamicSimulator::updateElasticEnergy() {
+  refreshRotations();
+  return model_->energy(x_, rot_);
+}
+
+void DynamicSimulator::refreshRotations() {
   if (!rotationsCurrent_)
     model_->updateRotations(x_, rot_, settings_.rotationIterations, settings_.rotationTolerance);
   rotationsCurrent_ = true;
-  return model_->energy(x_, rot_);
 }
 
 double DynamicSimulator::kineticEnergy() const {

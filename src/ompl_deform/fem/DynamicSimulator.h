@@ -96,6 +96,7 @@ class DynamicSimulator {
   void stepVerlet();
   void stepBackwardEuler();
   void checkNode(int node, const char* what) const;
+  void refreshRotations();  // rot_ for x_, extracted at most once per state
   Eigen::VectorXd externalForces() const;
 
   FemModelPtr model_;
