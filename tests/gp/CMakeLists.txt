@@ -16,7 +16,19 @@ if(TARGET ompl-deform)
     PASS_REGULAR_EXPRESSION "option 'target' = 'log' applies to the GP strategies")
   add_test(NAME gp_cli_train_help COMMAND $<TARGET_FILE:ompl-deform> train --help)
   set_tests_properties(gp_cli_train_help PROPERTIES LABELS "gp;cli"
-    PASS_REGULAR_EXPRESSION "--target.*--target-scale.*--back-transform")
+    PASS_REGULAR_EXPRESSION "--target.*--target-scale.*--back-transform.*--features")
+  # Kernel features: auto gives chord on 3D data; idw refuses chord.
+  set(gp_cli_data3 ${PROJECT_SOURCE_DIR}/demos/models/foam_cube_3d.ds)
+  add_test(NAME gp_cli_train_features_auto_3d
+    COMMAND $<TARGET_FILE:ompl-deform> train --data ${gp_cli_data3}
+      --out ${CMAKE_CURRENT_BINARY_DIR}/foam_chord.gpm --max-train 200 --restarts 1 --quiet)
+  set_tests_properties(gp_cli_train_features_auto_3d PROPERTIES LABELS "gp;cli" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "features   chord")
+  add_test(NAME gp_cli_train_features_idw_error
+    COMMAND $<TARGET_FILE:ompl-deform> train --data ${gp_cli_data3}
+      --out ${CMAKE_CURRENT_BINARY_DIR}/foam_idw.gpm --strategy idw --features chord)
+  set_tests_properties(gp_cli_train_features_idw_error PROPERTIES LABELS "gp;cli" TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "option 'features' = 'chord' does not apply to idw")
   add_test(NAME gp_cli_evaluate_target_log
     COMMAND $<TARGET_FILE:ompl-deform> evaluate --data ${gp_cli_data} --folds 2 --kernels nn
       --strategies gpd,idw --max-train 200 --max-test 50 --restarts 1 --target log

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "ModelFileTestUtil.h"
 #include "Synthetic.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/GpError.h"
@@ -32,17 +33,7 @@ Scores evaluate(const CostModel& model, const cost::DataSet& test) {
   return Metrics::score(test.costs, mean, var, model.trainingMean(), model.trainingVariance());
 }
 
-void expectLoadError(const std::string& path, const std::string& fragment,
-                     const std::string& object = "") {
-  try {
-    CostModel::load(path, object);
-    FAIL() << "expected an error containing '" << fragment << "'";
-  } catch (const std::exception& e) {
-    const std::string w = e.what();
-    EXPECT_NE(w.find(fragment), std::string::npos) << w;
-    EXPECT_NE(w.find(path), std::string::npos) << w;
-  }
-}
+using ompl_deform::gp::test::expectLoadError;
 
 }  // namespace
 
@@ -128,7 +119,7 @@ TEST(CostModel, ModelFileRejections) {
   std::string v7 = good;
   v7.replace(v7.find("\n") - 2, 3, " 7\n");
   writeAll(path, v7);
-  expectLoadError(path, "version 7, this build reads 1 to 2");
+  expectLoadError(path, "version 7, this build reads 1 to 3");
   writeAll(path, "ompl_deform_dataset 1\n{}\n");
   expectLoadError(path, "not an ompl_deform GP model");
   std::string flipped = good;

@@ -11,6 +11,7 @@
 #include <numeric>
 #include <random>
 
+#include "ModelFileTestUtil.h"
 #include "Synthetic.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/GpError.h"
@@ -25,24 +26,8 @@ namespace {
 using ompl_deform::gp::test::readAll;
 using ompl_deform::gp::test::writeAll;
 
-void expectLoadError(const std::string& path, const std::string& fragment) {
-  try {
-    CostModel::load(path);
-    FAIL() << "expected an error containing '" << fragment << "'";
-  } catch (const GpError& e) {
-    const std::string w = e.what();
-    EXPECT_NE(w.find(fragment), std::string::npos) << w;
-    EXPECT_NE(w.find(path), std::string::npos) << w;
-  }
-}
-
-/* Replace the first occurrence of \p from in \p s by \p to (which must exist). */
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
+using ompl_deform::gp::test::expectLoadError;
+using ompl_deform::gp::test::replaced;
 
 /* E[f(z)] for z ~ N(m, s2) by composite Simpson on m +- 14 s (2,000 intervals). */
 template <class F>
@@ -211,7 +196,7 @@ TEST(TargetTransform, ModelFileRoundTripIsBitwise) {
     const auto m = CostModel::fit(train, o);
     m->save(path);
     const std::string text = readAll(path);
-    EXPECT_EQ(text.rfind("ompl_deform_gp_model 2\n", 0), 0u);
+    EXPECT_EQ(text.rfind("ompl_deform_gp_model 3\n", 0), 0u);
     EXPECT_NE(text.find("\"target\":{\"back_transform\":\"" + o.backTransform + "\",\"scale\":"),
               std::string::npos);
     const auto r = CostModel::load(path, "synthetic");
@@ -242,7 +227,12 @@ TEST(TargetTransform, VersionOneFilesLoadAsTargetNone) {
   for (Strategy s : {Strategy::Full, Strategy::Decomposition}) {
     const auto m = CostModel::fit(train, options("none", s));
     m->save(path);
-    const std::string v2 = readAll(path);
+    const std::string v3 = readAll(path);
+    // 2D models use the endpoint features, which versions 1 and 2 implied.
+    const std::string v2 =
+        replaced(replaced(v3, "ompl_deform_gp_model 3\n", "ompl_deform_gp_model 2\n"),
+                 "\"features\":\"endpoints\",", "");
+    ASSERT_EQ(v2.find("\"features\""), std::string::npos);
     const std::string v1 = replaced(
         replaced(v2, "ompl_deform_gp_model 2\n", "ompl_deform_gp_model 1\n"),
         "\"target\":{\"back_transform\":\"median\",\"scale\":1.0,\"transform\":\"none\"},", "");
@@ -259,8 +249,8 @@ TEST(TargetTransform, VersionOneFilesLoadAsTargetNone) {
     // Version 2 without the field, future versions and bad target fields are rejected.
     writeAll(path, replaced(v1, "ompl_deform_gp_model 1\n", "ompl_deform_gp_model 2\n"));
     expectLoadError(path, "header field 'target' is missing");
-    writeAll(path, replaced(v2, "ompl_deform_gp_model 2\n", "ompl_deform_gp_model 3\n"));
-    expectLoadError(path, "model format version 3, this build reads 1 to 2");
+    writeAll(path, replaced(v3, "ompl_deform_gp_model 3\n", "ompl_deform_gp_model 4\n"));
+    expectLoadError(path, "model format version 4, this build reads 1 to 3");
     writeAll(path, replaced(v2, "\"transform\":\"none\"", "\"transform\":\"sqrt\""));
     expectLoadError(path, "header field 'target': option 'target' must be 'none' or 'log'");
     writeAll(path, replaced(v2, "\"scale\":1.0,", ""));

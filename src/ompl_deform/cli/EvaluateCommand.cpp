@@ -27,7 +27,8 @@ using gp::Strategy;
 
 struct EvalArgs {
   std::string data, curveSize, curveNeighbors, svg, svgKernel = "nn", target = "log",
-                                                    backTransform = "median", split = "trajectory";
+                                                    backTransform = "median", split = "trajectory",
+                                                    features = "auto";
   std::vector<std::string> kernels{"se", "nn"}, strategies{"gpd", "gpo", "gpf", "idw"};
   int folds = 10, neighbors = 0, idwNeighbors = 10, maxTrain = 1000, maxFull = 1000;
   int maxTest = 300, gpoMaxTest = 50, restarts = 2, threads = 1;
@@ -89,6 +90,7 @@ Trained trainKernel(const cost::DataSet& train, const std::string& kernel, const
   o.strategy = Strategy::Decomposition;
   o.neighbors = 1;
   o.target = a.target;
+  o.features = a.features;
   o.maxTrainSamples = a.maxTrain;
   o.train.restarts = a.restarts;
   o.train.minNoiseRatio = a.minNoise;
@@ -109,6 +111,7 @@ Run runOne(const cost::DataSet& train, const cost::DataSet& test, const std::str
   if (s != Strategy::InverseDistance) {  // IDW interpolates the costs
     o.target = a.target;
     o.backTransform = a.backTransform;
+    o.features = a.features;
   }
   if (hyper) {
     o.presetKernel = hyper->kernel;
@@ -178,8 +181,8 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
   std::cout << "data set " << a.data << " (object '" << d.info.object << "', dim " << d.info.dim
             << "): " << a.folds << "-fold cross-validation by " << a.split << ", M = " << m
             << " (IDW " << a.idwNeighbors << "), GP target " << a.target
-            << (a.target == "log" ? " (" + a.backTransform + ")" : std::string())
-            << ", mean +- 95 % interval over folds\n";
+            << (a.target == "log" ? " (" + a.backTransform + ")" : std::string()) << ", features "
+            << a.features << ", mean +- 95 % interval over folds\n";
   std::cout << std::left << std::setw(10) << "strategy" << std::setw(26) << "MAE" << std::setw(26)
             << "sMSE" << std::setw(26) << "MSLL" << std::setw(12) << "train s"
             << "predict us\n";
@@ -294,6 +297,7 @@ void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
   o.train.minNoiseRatio = a.minNoise;
   o.target = a.target;
   o.backTransform = a.backTransform;
+  o.features = a.features;
   std::cerr << "svg: training GPD-" << a.svgKernel << " on all rows\n";
   const auto model = gp::CostModel::fit(d, o);
   const int g = 120;
@@ -381,6 +385,11 @@ void addEvaluateCommand(CLI::App& app) {
   c->add_option("--back-transform", a->backTransform,
                 "Cost of a log-target prediction: median c (e^m - 1) or mean c (e^(m + s^2/2) - 1)")
       ->check(CLI::IsMember({"median", "mean"}))
+      ->capture_default_str();
+  c->add_option("--features", a->features,
+                "Kernel features of the GP strategies: endpoints, chord or auto (chord in 3D, "
+                "endpoints in 2D and for se_geodesic); IDW always uses the end points")
+      ->check(CLI::IsMember({"auto", "endpoints", "chord"}))
       ->capture_default_str();
   c->add_option("--threads", a->threads, "Prediction threads (timings are per query)")
       ->capture_default_str();

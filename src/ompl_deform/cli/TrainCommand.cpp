@@ -8,12 +8,14 @@
 #include "ompl_deform/cli/Commands.h"
 #include "ompl_deform/cost/DataSet.h"
 #include "ompl_deform/gp/CostModel.h"
+#include "ompl_deform/gp/TrajectoryFeatures.h"
 
 namespace ompl_deform::cli {
 namespace {
 
 struct TrainArgs {
-  std::string data, out, kernel = "nn", strategy = "gpd", target = "auto", backTransform = "median";
+  std::string data, out, kernel = "nn", strategy = "gpd", target = "auto", backTransform = "median",
+                         features = "auto";
   double targetScale = 0, minNoise = 0.1;
   int neighbors = 0, maxTrain = 1000, maxFull = 3000, restarts = 3, localIterations = 20;
   std::uint64_t seed = 1;
@@ -40,6 +42,7 @@ void runTrain(const TrainArgs& a) {
   o.target = a.target;
   o.targetScale = a.targetScale;
   o.backTransform = a.backTransform;
+  o.features = a.features;
   o.train.restarts = a.restarts;
   o.train.minNoiseRatio = a.minNoise;
   o.train.seed = a.seed;
@@ -64,6 +67,7 @@ void runTrain(const TrainArgs& a) {
     std::cout << ": z = log(1 + y / c), c = " << std::setprecision(6) << m->target().scale()
               << ", back-transform " << m->target().backTransformName();
   std::cout << "\n"
+            << "features   " << gp::TrajectoryFeatures::toString(m->features()) << "\n"
             << "rows       " << m->size() << " used of " << data.size() << " ("
             << (data.costs.array() == 0.0).count() << " with zero cost"
             << (a.keepZeros ? ", kept" : ", left out") << ")\n";
@@ -110,6 +114,13 @@ void addTrainCommand(CLI::App& app) {
                 "Cost of a log-target prediction N(m, s^2): median c (e^m - 1) (robust) or mean "
                 "c (e^(m + s^2/2) - 1)")
       ->check(CLI::IsMember({"median", "mean"}))
+      ->capture_default_str();
+  c->add_option("--features", a->features,
+                "Kernel features of a trajectory: endpoints (u_s, u_e, l; thesis 5.3.2), chord "
+                "(midpoint, half chord, signed distance past the midpoint; separates where a "
+                "line passes from where it points) or auto (chord for 3D data, endpoints for 2D, "
+                "idw and se_geodesic)")
+      ->check(CLI::IsMember({"auto", "endpoints", "chord"}))
       ->capture_default_str();
   c->add_option("--max-train", a->maxTrain, "Rows used to train hyperparameters")
       ->capture_default_str();

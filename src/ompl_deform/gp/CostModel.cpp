@@ -97,13 +97,23 @@ CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& o
                              : opt.strategy == Strategy::InverseDistance ? "none"
                                                                          : "log";
   m->target_ = TargetTransform::fit(target, opt.backTransform, m->costs_, opt.targetScale);
+  const bool endpointsOnly =
+      opt.strategy == Strategy::InverseDistance || opt.kernel == "se_geodesic";
+  m->featureKind_ =
+      opt.features == "auto"
+          ? (m->dim_ == 3 && !endpointsOnly ? FeatureKind::Chord : FeatureKind::Endpoints)
+          : TrajectoryFeatures::kindFromString(opt.features);
+  if (m->featureKind_ == FeatureKind::Chord && endpointsOnly)
+    throw GpError("option 'features' = 'chord' does not apply to " +
+                  std::string(opt.kernel == "se_geodesic" ? "kernel se_geodesic" : "idw") +
+                  " (end points on the sphere needed)");
   if (opt.strategy == Strategy::InverseDistance && m->target_.kind() != TargetTransform::Kind::None)
     throw GpError("option 'target' = '" + opt.target +
                   "' applies to the GP strategies (gpf, gpd, gpo), not to idw");
   m->mean_ = m->costs_.mean();
   m->var_ = std::max((m->costs_.array() - m->mean_).square().mean(), 1e-300);
   m->setTargets();
-  m->features_ = TrajectoryFeatures::embed(m->inputs_, m->dim_);
+  m->features_ = TrajectoryFeatures::embed(m->inputs_, m->dim_, m->featureKind_, m->radius_);
 
   if (opt.presetKernel) {
     if (opt.presetKernel->featureDim() != m->kernel_->featureDim())
@@ -140,7 +150,7 @@ void CostModel::setTargets() {
 }
 
 void CostModel::build() {
-  features_ = TrajectoryFeatures::embed(inputs_, dim_);
+  features_ = TrajectoryFeatures::embed(inputs_, dim_, featureKind_, radius_);
   if (strategy_ == Strategy::InverseDistance) {
     // Thesis d_T (Eq. 5.17) uses arc lengths r * angle plus |l - l'|; chords on the sphere of
     // radius r rank the same within each end point.
@@ -163,7 +173,7 @@ Prediction CostModel::predict(const Eigen::VectorXd& input) const {
 
 Prediction CostModel::predict(const double* input) const {
   double f[7];
-  TrajectoryFeatures::embedRow(input, dim_, f);
+  TrajectoryFeatures::embedRow(input, dim_, f, featureKind_, radius_);
   Prediction p;
   switch (strategy_) {
     case Strategy::Full: {

@@ -11,6 +11,7 @@
 #include "ompl_deform/gp/Prediction.h"
 #include "ompl_deform/gp/Strategy.h"
 #include "ompl_deform/gp/TargetTransform.h"
+#include "ompl_deform/gp/TrajectoryFeatures.h"
 
 namespace ompl_deform::gp {
 
@@ -50,6 +51,13 @@ struct CostModelOptions {
   /** \brief Back-transform of the log target: "median" c (e^m - 1) (default, robust) or
       "mean", the lognormal mean c (e^(m + s^2 / 2) - 1). */
   std::string backTransform = "median";
+  /** \brief Kernel features (FeatureKind): "endpoints", "chord" or "auto" (default): "chord"
+      for the GP strategies on 3D data, "endpoints" otherwise (2D data, IDW, and se_geodesic,
+      whose great-circle distance needs end points on the sphere). Measured, 10-fold by
+      trajectory, GPD M 50, endpoints -> chord: foam cube 1,500 NN 0.257 -> 0.181 (three fold
+      splits: 0.26-0.28 -> 0.18-0.20), SE 0.252 -> 0.173; foam cube 6,000 NN 0.210 -> 0.187;
+      curtain 4,693 NN 0.354 -> 0.370 (so not in 2D). */
+  std::string features = "auto";
 };
 
 class CostModel;
@@ -63,12 +71,13 @@ using CostModelPtr = std::shared_ptr<CostModel>;
     With a log target (CostModelOptions::target) training and the local GPs work on
     z = log(1 + y / c) and predictions are mapped back to cost units (TargetTransform).
     Means are clamped to be >= 0. predict() and predictBatch() are const and thread safe.
-    Models are saved to a versioned, self-describing file: line 1 `ompl_deform_gp_model 2`,
+    Models are saved to a versioned, self-describing file: line 1 `ompl_deform_gp_model 3`,
     line 2 a one-line JSON header (object, dataset_checksum, dim, radius, strategy, kernel with
-    its log-hyperparameters, log_noise, neighbors, target, rows, payload_doubles,
+    its log-hyperparameters, log_noise, neighbors, target, features, rows, payload_doubles,
     payload_checksum, ...), then payload_doubles little-endian doubles (raw inputs row by row,
     costs, and for GPF the column-major Cholesky factor and alpha of z), then a line `end`.
-    Version 1 files (no target) load with target "none". */
+    Version 1 files (no target) load with target "none", versions 1 and 2 (no features)
+    with features "endpoints". */
 class CostModel {
  public:
   /** \brief Train on \p data (zero-cost rows left out unless told otherwise). */
@@ -109,6 +118,8 @@ class CostModel {
   double radius() const { return radius_; }
   /** \brief Training rows held by the model. */
   int size() const { return static_cast<int>(costs_.size()); }
+  /** \brief Kernel features of the model. */
+  FeatureKind features() const { return featureKind_; }
   /** \brief Output warp (identity for target "none"). */
   const TargetTransform& target() const { return target_; }
   /** \brief Mean and variance of the training costs (the trivial model of Eq. 5.20), in cost
@@ -132,6 +143,7 @@ class CostModel {
   double logNoise_ = 0, mean_ = 0, var_ = 1, radius_ = 1;
   int dim_ = 2, neighbors_ = 50, localIterations_ = 20;
   TargetTransform target_;
+  FeatureKind featureKind_ = FeatureKind::Endpoints;
   double priorMean_ = 0;    // constant prior mean of the GPs: mean of y_
   Eigen::MatrixXd inputs_;  // raw training inputs
   Eigen::VectorXd costs_;   // training costs (cost units)

@@ -14,8 +14,9 @@ namespace ompl_deform::gp {
 namespace {
 
 const char* const kMagic = "ompl_deform_gp_model";
-// Version 2 added the header field 'target'; version 1 files are read as target "none".
-constexpr int kVersion = 2;
+// Version 2 added the header field 'target', version 3 'features'; version 1 files are read as
+// target "none", versions 1 and 2 as features "endpoints".
+constexpr int kVersion = 3;
 constexpr int kOldestVersion = 1;
 
 /* FNV-1a over 64-bit words (8x faster than bytewise on multi-megabyte payloads). */
@@ -66,6 +67,7 @@ void CostModel::save(const std::string& path) const {
   h["target"] = {{"transform", target_.name()},
                  {"scale", target_.scale()},
                  {"back_transform", target_.backTransformName()}};
+  h["features"] = TrajectoryFeatures::toString(featureKind_);
   h["local_iterations"] = localIterations_;
   h["training_mean"] = mean_;
   h["training_variance"] = var_;
@@ -152,6 +154,16 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
       if (m->strategy_ == Strategy::InverseDistance &&
           m->target_.kind() != TargetTransform::Kind::None)
         fail(path, "header field 'target.transform' must be 'none' for an idw model");
+    }
+    if (version >= 3) {
+      try {
+        m->featureKind_ = TrajectoryFeatures::kindFromString(need("features").get<std::string>());
+      } catch (const GpError& e) {
+        fail(path, std::string("header field 'features': ") + e.what());
+      }
+      if (m->featureKind_ == FeatureKind::Chord &&
+          (m->strategy_ == Strategy::InverseDistance || m->kernelOption_ == "se_geodesic"))
+        fail(path, "header field 'features' must be 'endpoints' for an idw or se_geodesic model");
     }
     m->localIterations_ = need("local_iterations").get<int>();
     m->mean_ = need("training_mean").get<double>();
