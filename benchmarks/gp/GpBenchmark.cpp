@@ -124,10 +124,13 @@ bool sklearnRow(const cost::DataSet& train, const cost::DataSet& test, int queri
   const int dim = train.info.dim;
   const std::string dir = "/tmp", tag = std::to_string(::getpid());
   const int q = std::min(queries, test.size());
-  writeCsv(dir + "/gpb_train" + tag + ".csv", TrajectoryFeatures::embed(train.inputs, dim),
-           train.costs);
-  writeCsv(dir + "/gpb_test" + tag + ".csv", TrajectoryFeatures::embed(test.inputs.topRows(q), dim),
-           test.costs.head(q));
+  // The features our models use by default, so that both GPs see the same inputs.
+  const FeatureKind fk = CostModel::resolveFeatures(CostModelOptions(), dim);
+  const double radius = train.info.radius > 0 ? train.info.radius : 1.0;
+  writeCsv(dir + "/gpb_train" + tag + ".csv",
+           TrajectoryFeatures::embed(train.inputs, dim, fk, radius), train.costs);
+  writeCsv(dir + "/gpb_test" + tag + ".csv",
+           TrajectoryFeatures::embed(test.inputs.topRows(q), dim, fk, radius), test.costs.head(q));
   const std::string cmd = py + " " + OMPL_DEFORM_SOURCE_DIR + "/tests/gp/sklearn_gp.py bench " +
                           dir + "/gpb_train" + tag + ".csv " + dir + "/gpb_test" + tag + ".csv " +
                           dir + "/gpb_out" + tag + ".json";
@@ -235,7 +238,9 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000, bool train
     for (const std::string k : {"se", "nn"})
       for (int threads : {1, 2}) {
         const cost::DataSet d = subset(train, 0, n);
-        Eigen::MatrixXd x = TrajectoryFeatures::embed(d.inputs, d.info.dim);
+        Eigen::MatrixXd x = TrajectoryFeatures::embed(
+            d.inputs, d.info.dim, CostModel::resolveFeatures(CostModelOptions(), d.info.dim),
+            d.info.radius > 0 ? d.info.radius : 1.0);
         Eigen::VectorXd y = d.costs.array() - d.costs.mean();
         KernelPtr kern = makeKernel(k, d.info.dim);
         double ln = 0;

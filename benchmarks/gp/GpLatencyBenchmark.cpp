@@ -1,7 +1,8 @@
 // gp_latency: per-prediction latency of GPD (M = 50) on one core, with the predictions written
 // out so that two builds can be compared to rounding.
 //   gp_latency --data FILE [--kernel nn|se] [--neighbors M] [--queries N] [--repeat R]
-//              [--target none|log] [--out predictions.txt] [--compare predictions.txt]
+//              [--target none|log] [--features auto|endpoints|chord] [--out predictions.txt]
+//              [--compare predictions.txt]
 #include <time.h>
 
 #include <algorithm>
@@ -30,7 +31,7 @@ double threadCpuSeconds() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data, kernel = "nn", out, compare, target = "none";
+  std::string data, kernel = "nn", out, compare, target = "none", features = "auto";
   int m = 50, queries = 1000, repeat = 5;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -50,13 +51,17 @@ int main(int argc, char** argv) {
       repeat = std::stoi(next());
     else if (a == "--target")
       target = next();
+    else if (a == "--features")
+      features = next();
     else if (a == "--out")
       out = next();
     else if (a == "--compare")
       compare = next();
     else {
-      std::cerr << "usage: gp_latency --data FILE [--kernel nn|se] [--neighbors M] [--queries N]"
-                   " [--repeat R] [--target none|log] [--out FILE] [--compare FILE]\n";
+      std::cerr
+          << "usage: gp_latency --data FILE [--kernel nn|se] [--neighbors M] [--queries N]"
+             " [--repeat R] [--target none|log] [--features auto|endpoints|chord] [--out FILE]"
+             " [--compare FILE]\n";
       return 2;
     }
   }
@@ -68,6 +73,7 @@ int main(int argc, char** argv) {
     o.kernel = kernel;
     o.neighbors = m;
     o.target = target;
+    o.features = features;
     o.presetKernel = makeKernel(kernel, d.info.dim);
     Eigen::VectorXd lp = Eigen::VectorXd::Constant(o.presetKernel->numParams(), std::log(0.3));
     const double sy = std::sqrt((d.costs.array() - d.costs.mean()).square().mean());
@@ -98,7 +104,8 @@ int main(int argc, char** argv) {
       cpuUs.push_back(1e6 * (threadCpuSeconds() - c0) / queries);
     }
     std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
-    std::cout << "GPD-" << kernel << " M = " << m << ", target " << target << ", " << model->size()
+    std::cout << "GPD-" << kernel << " M = " << m << ", target " << target << ", features "
+              << TrajectoryFeatures::toString(model->features()) << ", " << model->size()
               << " training rows: median " << std::fixed << std::setprecision(2)
               << us[us.size() / 2] << " us per prediction (" << queries << " queries x " << repeat
               << "), thread CPU time " << *std::min_element(cpuUs.begin(), cpuUs.end())

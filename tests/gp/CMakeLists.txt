@@ -40,6 +40,12 @@ if(TARGET ompl-deform)
       --strategies idw --max-test 50 --split row)
   set_tests_properties(gp_cli_evaluate_split_row PROPERTIES LABELS "gp;cli" TIMEOUT 120
     PASS_REGULAR_EXPRESSION "2-fold cross-validation by row.*IDW")
+  add_test(NAME gp_cli_evaluate_predictions
+    COMMAND $<TARGET_FILE:ompl-deform> evaluate --data ${gp_cli_data} --folds 2 --kernels nn
+      --strategies gpd,idw --max-train 200 --max-test 50 --restarts 1
+      --predictions ${CMAKE_CURRENT_BINARY_DIR}/curtain_predictions.csv)
+  set_tests_properties(gp_cli_evaluate_predictions PROPERTIES LABELS "gp;cli" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "error budget.*GPD-NN +top 1%.*of the error.*wrote .*curtain_predictions.csv \\(per-row predictions\\)")
   add_test(NAME gp_cli_evaluate_split_unknown
     COMMAND $<TARGET_FILE:ompl-deform> evaluate --data ${gp_cli_data} --split rows)
   set_tests_properties(gp_cli_evaluate_split_unknown PROPERTIES LABELS "gp;cli" TIMEOUT 60

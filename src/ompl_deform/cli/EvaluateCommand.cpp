@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/cost/AtomicFile.h"
 #include "ompl_deform/cost/DataSet.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/HyperparameterTrainer.h"
@@ -26,9 +27,9 @@ using Clock = std::chrono::steady_clock;
 using gp::Strategy;
 
 struct EvalArgs {
-  std::string data, curveSize, curveNeighbors, svg, svgKernel = "nn", target = "log",
-                                                    backTransform = "median", split = "trajectory",
-                                                    features = "auto";
+  std::string data, curveSize, curveNeighbors, svg, predictions,
+      svgKernel = "nn", target = "log", backTransform = "median", split = "trajectory",
+      features = "auto";
   std::vector<std::string> kernels{"se", "nn"}, strategies{"gpd", "gpo", "gpf", "idw"};
   int folds = 10, neighbors = 0, idwNeighbors = 10, maxTrain = 1000, maxFull = 1000;
   int maxTest = 300, gpoMaxTest = 50, restarts = 2, threads = 1;
@@ -76,6 +77,8 @@ std::vector<int> sample(std::vector<int> rows, int n, std::mt19937_64& rng) {
 struct Run {
   gp::Scores scores;
   double trainS = 0, predictUs = 0;
+  Eigen::VectorXd mean, var;  // per test row
+  std::vector<int> rows;      // test rows (indices into the data set)
 };
 
 /* Hyperparameters trained once per kernel and training set, shared by GPD, GPO and GPF. */
@@ -127,6 +130,8 @@ Run runOne(const cost::DataSet& train, const cost::DataSet& test, const std::str
   r.predictUs = 1e6 * seconds(t) / std::max(1, test.size());
   r.scores =
       gp::Metrics::score(test.costs, mean, var, model->trainingMean(), model->trainingVariance());
+  r.mean = std::move(mean);
+  r.var = std::move(var);
   return r;
 }
 
@@ -140,17 +145,81 @@ std::string label(Strategy s, const std::string& kernel) {
                                                                 : kernel);
 }
 
+using Runs = std::map<std::string, std::vector<Run>>;
+
+/* Where the squared error comes from: heavy-tailed costs put most of it on a few rows. */
+void errorBudget(const cost::DataSet& d, const Runs& runs, const std::vector<std::string>& order) {
+  std::cout << "error budget, test rows pooled over folds: share of the squared error from the "
+               "rows with the top 1 % / 10 % of costs, and their mean signed relative error\n";
+  for (const auto& l : order) {
+    std::vector<double> y, e;
+    for (const Run& r : runs.at(l))
+      for (size_t i = 0; i < r.rows.size(); ++i) {
+        y.push_back(d.costs[r.rows[i]]);
+        e.push_back(r.mean[static_cast<Eigen::Index>(i)] - y.back());
+      }
+    if (y.empty()) continue;
+    std::vector<double> sorted = y;
+    std::sort(sorted.begin(), sorted.end());
+    double total = 0;
+    for (double v : e) total += v * v;
+    std::cout << "  " << std::left << std::setw(8) << l;
+    for (double q : {0.99, 0.9}) {
+      const double cut = sorted[static_cast<size_t>(q * (sorted.size() - 1))];
+      double se = 0, rel = 0;
+      int n = 0;
+      for (size_t i = 0; i < y.size(); ++i)
+        if (y[i] > cut) {
+          se += e[i] * e[i];
+          rel += e[i] / y[i];
+          ++n;
+        }
+      std::cout << "  top " << std::setw(3)
+                << std::to_string(static_cast<int>(100.5 - 100 * q)) + "%"
+                << " (> " << std::setprecision(4) << std::defaultfloat << cut
+                << " J): " << std::setprecision(3) << (total > 0 ? se / total : 0.0)
+                << " of the error, " << std::showpos << (n ? rel / n : 0.0) << std::noshowpos
+                << " relative";
+    }
+    std::cout << "\n";
+  }
+}
+
+/* One CSV row per test row and strategy: strategy, fold, trajectory, inputs, cost, mean, sd. */
+void writePredictions(const cost::DataSet& d, const std::string& path, const Runs& runs,
+                      const std::vector<std::string>& order) {
+  cost::writeFileAtomically(path, [&](std::ostream& out) {
+    out << "strategy,fold,trajectory";
+    out << (d.info.dim == 2 ? ",theta_s,theta_e,l" : ",theta_s,phi_s,theta_e,phi_e,l");
+    out << ",cost,mean,sd\n";
+    out.precision(10);
+    for (const auto& l : order)
+      for (size_t f = 0; f < runs.at(l).size(); ++f) {
+        const Run& r = runs.at(l)[f];
+        for (size_t i = 0; i < r.rows.size(); ++i) {
+          const int row = r.rows[i];
+          out << l << "," << f << "," << d.trajectoryIds[row];
+          for (int j = 0; j < d.inputDim(); ++j) out << "," << d.inputs(row, j);
+          out << "," << d.costs[row] << "," << r.mean[static_cast<Eigen::Index>(i)] << ","
+              << std::sqrt(r.var[static_cast<Eigen::Index>(i)]) << "\n";
+        }
+      }
+  });
+  std::cout << "wrote " << path << " (per-row predictions)\n";
+}
+
 void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
   const auto folds = makeFolds(d, a.folds, a.seed, a.split == "row");
-  std::map<std::string, std::vector<Run>> runs;
+  Runs runs;
   std::vector<std::string> order;
   std::mt19937_64 rng(a.seed + 1);
   for (int f = 0; f < a.folds; ++f) {
     std::vector<int> trainRows, testRows = sample(folds[f], a.maxTest, rng);
     for (int g = 0; g < a.folds; ++g)
       if (g != f) trainRows.insert(trainRows.end(), folds[g].begin(), folds[g].end());
+    const std::vector<int> gpoRows = sample(testRows, a.gpoMaxTest, rng);
     const cost::DataSet train = d.subset(trainRows), test = d.subset(testRows);
-    const cost::DataSet testGpo = d.subset(sample(testRows, a.gpoMaxTest, rng));
+    const cost::DataSet testGpo = d.subset(gpoRows);
     std::cerr << "evaluate: fold " << f + 1 << "/" << a.folds << ": " << train.size()
               << " training rows, " << test.size() << " test rows\n";
     for (const auto& sname : a.strategies) {
@@ -159,6 +228,7 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
         const std::string l = label(s, "");
         if (!runs.count(l)) order.push_back(l);
         runs[l].push_back(runOne(train, test, "se", s, a.idwNeighbors, nullptr, a));
+        runs[l].back().rows = testRows;
       }
     }
     for (const auto& k : a.kernels) {
@@ -171,8 +241,9 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
         if (s == Strategy::InverseDistance) continue;
         const std::string l = label(s, k);
         if (!runs.count(l)) order.push_back(l);
-        runs[l].push_back(
-            runOne(train, s == Strategy::LocalOptimisation ? testGpo : test, k, s, m, &hyper, a));
+        const bool gpo = s == Strategy::LocalOptimisation;
+        runs[l].push_back(runOne(train, gpo ? testGpo : test, k, s, m, &hyper, a));
+        runs[l].back().rows = gpo ? gpoRows : testRows;
         std::cerr << "  " << l << ": sMSE " << std::setprecision(3) << runs[l].back().scores.smse
                   << "\n";
       }
@@ -208,6 +279,8 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
                      .substr(0, 8)
               << ci([](const Run& r) { return r.predictUs; }) << "\n";
   }
+  errorBudget(d, runs, order);
+  if (!a.predictions.empty()) writePredictions(d, a.predictions, runs, order);
 }
 
 /* Figures 5.7 and 5.8 on one 80/20 split by trajectory. */
@@ -394,6 +467,9 @@ void addEvaluateCommand(CLI::App& app) {
   c->add_option("--threads", a->threads, "Prediction threads (timings are per query)")
       ->capture_default_str();
   c->add_option("--seed", a->seed, "Seed of folds and subsets")->capture_default_str();
+  c->add_option("--predictions", a->predictions,
+                "Write every cross-validation test row's prediction as CSV (strategy, fold, "
+                "trajectory, inputs, cost, mean, sd)");
   c->add_option("--curve-size", a->curveSize, "Write Figure 5.7 (error vs training size) CSV");
   c->add_option("--curve-neighbors", a->curveNeighbors, "Write Figure 5.8 (error vs M) CSV");
   c->add_option("--svg", a->svg, "Write Figure 5.5 heat map (2D data sets) as SVG");

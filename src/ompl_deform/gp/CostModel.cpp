@@ -97,16 +97,7 @@ CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& o
                              : opt.strategy == Strategy::InverseDistance ? "none"
                                                                          : "log";
   m->target_ = TargetTransform::fit(target, opt.backTransform, m->costs_, opt.targetScale);
-  const bool endpointsOnly =
-      opt.strategy == Strategy::InverseDistance || opt.kernel == "se_geodesic";
-  m->featureKind_ =
-      opt.features == "auto"
-          ? (m->dim_ == 3 && !endpointsOnly ? FeatureKind::Chord : FeatureKind::Endpoints)
-          : TrajectoryFeatures::kindFromString(opt.features);
-  if (m->featureKind_ == FeatureKind::Chord && endpointsOnly)
-    throw GpError("option 'features' = 'chord' does not apply to " +
-                  std::string(opt.kernel == "se_geodesic" ? "kernel se_geodesic" : "idw") +
-                  " (end points on the sphere needed)");
+  m->featureKind_ = resolveFeatures(opt, m->dim_);
   if (opt.strategy == Strategy::InverseDistance && m->target_.kind() != TargetTransform::Kind::None)
     throw GpError("option 'target' = '" + opt.target +
                   "' applies to the GP strategies (gpf, gpd, gpo), not to idw");
@@ -141,6 +132,19 @@ CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& o
     m->full_->fit(m->features_, m->y_);
   }
   return m;
+}
+
+FeatureKind CostModel::resolveFeatures(const CostModelOptions& opt, int dim) {
+  const bool endpointsOnly =
+      opt.strategy == Strategy::InverseDistance || opt.kernel == "se_geodesic";
+  if (opt.features == "auto")
+    return dim == 3 && !endpointsOnly ? FeatureKind::Chord : FeatureKind::Endpoints;
+  const FeatureKind k = TrajectoryFeatures::kindFromString(opt.features);
+  if (k == FeatureKind::Chord && endpointsOnly)
+    throw GpError("option 'features' = 'chord' does not apply to " +
+                  std::string(opt.kernel == "se_geodesic" ? "kernel se_geodesic" : "idw") +
+                  " (end points on the sphere needed)");
+  return k;
 }
 
 void CostModel::setTargets() {

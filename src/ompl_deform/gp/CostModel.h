@@ -82,6 +82,9 @@ class CostModel {
  public:
   /** \brief Train on \p data (zero-cost rows left out unless told otherwise). */
   static CostModelPtr fit(const cost::DataSet& data, const CostModelOptions& options);
+  /** \brief Features \p options give for data of dimension \p dim ("auto" resolved); throws
+      GpError for an unknown name or chord with idw or se_geodesic. */
+  static FeatureKind resolveFeatures(const CostModelOptions& options, int dim);
   /** \brief Predict one raw input (inputDim() values). */
   Prediction predict(const double* input) const;
   /** \brief Predict one raw input. */
