@@ -1,9 +1,9 @@
 // gp_benchmark: per-prediction latency and accuracy of GPF (n = 1000), GPD-SE, GPD-NN (M = 50),
 // GPO, IDW and scikit-learn's full GP on the same data in one invocation; training time on
 // 1,000 and 3,000 samples. Data: --data FILE (a project data set) or synthetic 2D and 3D sets.
-//   gp_benchmark [--data FILE]... [--queries N] [--no-3000] [--train-only]
-//   [--write-synthetic FILE --dim D --rows
-//   N]
+//   gp_benchmark [--data FILE]... [--queries N] [--no-3000] [--train-only] [--no-sklearn]
+//                [--features auto|endpoints|chord]
+//   gp_benchmark --write-synthetic FILE --dim D --rows N
 #include <unistd.h>
 
 #include <algorithm>
@@ -118,14 +118,14 @@ void writeCsv(const std::string& path, const Eigen::MatrixXd& x, const Eigen::Ve
   }
 }
 
-bool sklearnRow(const cost::DataSet& train, const cost::DataSet& test, int queries, Row& r) {
+bool sklearnRow(const cost::DataSet& train, const cost::DataSet& test, int queries, FeatureKind fk,
+                Row& r) {
   const std::string py = findPython();
   if (py.empty()) return false;
   const int dim = train.info.dim;
   const std::string dir = "/tmp", tag = std::to_string(::getpid());
   const int q = std::min(queries, test.size());
-  // The features our models use by default, so that both GPs see the same inputs.
-  const FeatureKind fk = CostModel::resolveFeatures(CostModelOptions(), dim);
+  // The features our models use, so that both GPs see the same inputs.
   const double radius = train.info.radius > 0 ? train.info.radius : 1.0;
   writeCsv(dir + "/gpb_train" + tag + ".csv",
            TrajectoryFeatures::embed(train.inputs, dim, fk, radius), train.costs);
@@ -156,7 +156,18 @@ bool sklearnRow(const cost::DataSet& train, const cost::DataSet& test, int queri
   return true;
 }
 
-void benchmark(const cost::DataSet& raw, int queries, bool train3000, bool trainOnly) {
+struct BenchOptions {
+  int queries = 1000;
+  bool train3000 = true, trainOnly = false, sklearn = true;
+  std::string features = "auto";  // CostModelOptions::features of every model
+};
+
+void benchmark(const cost::DataSet& raw, const BenchOptions& opt) {
+  const int queries = opt.queries;
+  const bool train3000 = opt.train3000, trainOnly = opt.trainOnly;
+  CostModelOptions fo;
+  fo.features = opt.features;
+  const FeatureKind fk = CostModel::resolveFeatures(fo, raw.info.dim);
   const cost::DataSet all = nonZeroShuffled(raw, 7);
   const int nTest = std::min(1000, all.size() / 5);
   const cost::DataSet test = subset(all, 0, nTest), train = subset(all, nTest, all.size());
@@ -172,6 +183,7 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000, bool train
       o.kernel = k;
       o.strategy = s;
       o.neighbors = m;
+      if (s != Strategy::InverseDistance) o.features = opt.features;
       if (hyper) {
         o.presetKernel = hyper->kernel().clone();
         o.presetLogNoise = hyper->logNoise();
@@ -199,7 +211,7 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000, bool train
     Row sk;
     std::cerr << "running scikit-learn GaussianProcessRegressor on " << train1000.size()
               << " rows\n";
-    const bool haveSk = sklearnRow(train1000, test, queries, sk);
+    const bool haveSk = opt.sklearn && sklearnRow(train1000, test, queries, fk, sk);
     if (haveSk) rows.push_back(sk);
 
     const double ref = rows[0].medianUs;
@@ -238,9 +250,8 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000, bool train
     for (const std::string k : {"se", "nn"})
       for (int threads : {1, 2}) {
         const cost::DataSet d = subset(train, 0, n);
-        Eigen::MatrixXd x = TrajectoryFeatures::embed(
-            d.inputs, d.info.dim, CostModel::resolveFeatures(CostModelOptions(), d.info.dim),
-            d.info.radius > 0 ? d.info.radius : 1.0);
+        Eigen::MatrixXd x = TrajectoryFeatures::embed(d.inputs, d.info.dim, fk,
+                                                      d.info.radius > 0 ? d.info.radius : 1.0);
         Eigen::VectorXd y = d.costs.array() - d.costs.mean();
         KernelPtr kern = makeKernel(k, d.info.dim);
         double ln = 0;
@@ -262,8 +273,8 @@ void benchmark(const cost::DataSet& raw, int queries, bool train3000, bool train
 
 int main(int argc, char** argv) {
   std::vector<std::string> files;
-  int queries = 1000, dim = 2, rowsN = 5000;
-  bool train3000 = true, trainOnly = false;
+  int dim = 2, rowsN = 5000;
+  BenchOptions opt;
   std::string writeFile;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -274,11 +285,15 @@ int main(int argc, char** argv) {
     if (a == "--data")
       files.push_back(next());
     else if (a == "--queries")
-      queries = std::stoi(next());
+      opt.queries = std::stoi(next());
     else if (a == "--no-3000")
-      train3000 = false;
+      opt.train3000 = false;
     else if (a == "--train-only")
-      trainOnly = true;
+      opt.trainOnly = true;
+    else if (a == "--no-sklearn")
+      opt.sklearn = false;
+    else if (a == "--features")
+      opt.features = next();
     else if (a == "--write-synthetic")
       writeFile = next();
     else if (a == "--dim")
@@ -286,7 +301,8 @@ int main(int argc, char** argv) {
     else if (a == "--rows")
       rowsN = std::stoi(next());
     else {
-      std::cerr << "usage: gp_benchmark [--data FILE]... [--queries N] [--no-3000] [--train-only]\n"
+      std::cerr << "usage: gp_benchmark [--data FILE]... [--queries N] [--no-3000] [--train-only]"
+                   " [--no-sklearn] [--features auto|endpoints|chord]\n"
                    "       gp_benchmark --write-synthetic FILE [--dim 2|3] [--rows N]\n";
       return 2;
     }
@@ -302,12 +318,12 @@ int main(int argc, char** argv) {
           << "no --data given: synthetic smooth cost functions (2D 5,000 rows, 3D 8,000 rows)\n";
       auto d2 = gp::test::syntheticDataSet(5000, 2, 1, 7, 0.02);
       d2.info.object = "synthetic-2d";
-      benchmark(d2, queries, train3000, trainOnly);
+      benchmark(d2, opt);
       auto d3 = gp::test::syntheticDataSet(8000, 3, 2, 7, 0.02);
       d3.info.object = "synthetic-3d";
-      benchmark(d3, queries, train3000, trainOnly);
+      benchmark(d3, opt);
     }
-    for (const auto& f : files) benchmark(cost::DataSet::load(f), queries, train3000, trainOnly);
+    for (const auto& f : files) benchmark(cost::DataSet::load(f), opt);
   } catch (const std::exception& e) {
     std::cerr << "gp_benchmark: " << e.what() << "\n";
     return 1;
