@@ -53,10 +53,13 @@ struct CostModelOptions {
   std::string backTransform = "median";
   /** \brief Kernel features (FeatureKind): "endpoints", "chord" or "auto" (default): "chord"
       for the GP strategies on 3D data, "endpoints" otherwise (2D data, IDW, and se_geodesic,
-      whose great-circle distance needs end points on the sphere). Measured, 10-fold by
-      trajectory, GPD M 50, endpoints -> chord: foam cube 1,500 NN 0.257 -> 0.181 (three fold
-      splits: 0.26-0.28 -> 0.18-0.20), SE 0.252 -> 0.173; foam cube 6,000 NN 0.210 -> 0.187;
-      curtain 4,693 NN 0.354 -> 0.370 (so not in 2D). */
+      whose great-circle distance needs end points on the sphere). Measured with `ompl-deform
+      evaluate` (10 folds by trajectory, M 50), sMSE endpoints -> chord: foam cube 1,500
+      GPD-NN 0.274 -> 0.190 (0.18-0.19 over three fold splits), GPD-SE 0.265 -> 0.173; foam
+      cube 6,000 GPD-NN 0.191 -> 0.171. On the curtain 4,693 (all test rows per fold) GPD-NN
+      0.354 -> 0.370, hence endpoints in 2D. Trained on the foam cube, the NN kernel's
+      length-scales put the cost on the midpoint (0.11-0.18) and the progress (0.14), hardly on
+      the horizontal direction (300-530). */
   std::string features = "auto";
 };
 
