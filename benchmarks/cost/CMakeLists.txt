@@ -10,6 +10,10 @@ target_link_libraries(bench_generate PRIVATE ompl_deform::cost Threads::Threads)
 add_executable(cost_roughness cost_roughness.cpp)
 target_link_libraries(cost_roughness PRIVATE ompl_deform::cost)
 
+# A thin object hit edge-on: cost and slab thickness against the angle (issue #4's curtain).
+add_executable(contact_edge_on contact_edge_on.cpp)
+target_link_libraries(contact_edge_on PRIVATE ompl_deform::cost)
+
 # Contact trajectories against Bullet's deformable solver (issue #3). Not a test: run
 # build/benchmarks/cost/bench_contact_vs_bullet by hand (see its --help). Built only when
 # Bullet is found.

@@ -171,6 +171,8 @@ TEST(TrajectoryFeatures, ModelFilesRecordTheFeatures) {
   expectLoadError(path, "header field 'features' is missing");
   writeAll(path, replaced(v3, "\"features\":\"chord\"", "\"features\":\"polar\""));
   expectLoadError(path, "header field 'features': option 'features': unknown embedding 'polar'");
+  writeAll(path, replaced(v3, "\"radius\":1.0", "\"radius\":-1.0"));
+  expectLoadError(path, "header field 'radius' must be a finite number > 0");
   writeAll(path, replaced(v3, "\"kernel_option\":\"nn\"", "\"kernel_option\":\"se_geodesic\""));
   expectLoadError(path, "must be 'endpoints' for an idw or se_geodesic model");
   std::remove(path.c_str());

@@ -1,6 +1,7 @@
 // Model file I/O of CostModel; layout in docs/gp-model-format.md. A JSON header keeps the file
 // self-describing, a raw little-endian payload keeps loading to a memcpy.
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -130,6 +131,8 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     m->dim_ = need("dim").get<int>();
     if (m->dim_ != 2 && m->dim_ != 3) fail(path, "header field 'dim' must be 2 or 3");
     m->radius_ = need("radius").get<double>();
+    if (!(m->radius_ > 0) || !std::isfinite(m->radius_))
+      fail(path, "header field 'radius' must be a finite number > 0");
     m->strategy_ = strategyFromString(need("strategy").get<std::string>());
     m->kernelOption_ = need("kernel_option").get<std::string>();
     m->kernel_ = Kernel::fromJson(need("kernel"));
