@@ -135,8 +135,7 @@ CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& o
 }
 
 FeatureKind CostModel::resolveFeatures(const CostModelOptions& opt, int dim) {
-  const bool endpointsOnly =
-      opt.strategy == Strategy::InverseDistance || opt.kernel == "se_geodesic";
+  const bool endpointsOnly = needsEndpoints(opt.strategy, opt.kernel);
   if (opt.features == "auto")
     return dim == 3 && !endpointsOnly ? FeatureKind::Chord : FeatureKind::Endpoints;
   const FeatureKind k = TrajectoryFeatures::kindFromString(opt.features);
@@ -154,7 +153,6 @@ void CostModel::setTargets() {
 }
 
 void CostModel::build() {
-  features_ = TrajectoryFeatures::embed(inputs_, dim_, featureKind_, radius_);
   if (strategy_ == Strategy::InverseDistance) {
     // Thesis d_T (Eq. 5.17) uses arc lengths r * angle plus |l - l'|; chords on the sphere of
     // radius r rank the same within each end point.

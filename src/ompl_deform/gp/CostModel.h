@@ -139,7 +139,11 @@ class CostModel {
  private:
   CostModel() = default;
   void setTargets();  // y_ and priorMean_ from costs_ and target_
-  void build();       // derived state from inputs_, costs_, kernel_: targets, features, tree
+  void build();       // derived state from features_ and kernel_: prepared rows, tree
+  // Chord features need end points on the sphere: not for IDW's d_T nor se_geodesic.
+  static bool needsEndpoints(Strategy strategy, const std::string& kernel) {
+    return strategy == Strategy::InverseDistance || kernel == "se_geodesic";
+  }
   Prediction predictLocal(const double* feature, bool optimise) const;
   Prediction predictIdw(const double* feature) const;
 

@@ -164,8 +164,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
       } catch (const GpError& e) {
         fail(path, std::string("header field 'features': ") + e.what());
       }
-      if (m->featureKind_ == FeatureKind::Chord &&
-          (m->strategy_ == Strategy::InverseDistance || m->kernelOption_ == "se_geodesic"))
+      if (m->featureKind_ == FeatureKind::Chord && needsEndpoints(m->strategy_, m->kernelOption_))
         fail(path, "header field 'features' must be 'endpoints' for an idw or se_geodesic model");
     }
     m->localIterations_ = need("local_iterations").get<int>();
@@ -233,6 +232,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
   if (!m->inputs_.allFinite() || !m->costs_.allFinite()) fail(path, "non-finite training data");
   if ((m->costs_.array() < 0).any()) fail(path, "negative training cost");
   m->setTargets();
+  m->features_ = TrajectoryFeatures::embed(m->inputs_, m->dim_, m->featureKind_, m->radius_);
   m->build();
   if (m->strategy_ == Strategy::Full) {
     if (!hasFactor) fail(path, "GPF model without a stored Cholesky factor");
