@@ -3,6 +3,7 @@
 // given angles to its x axis (the curtain's plane); prints the cost, the peak elastic energy
 // and, three quarters along the path, the largest distance between two nodes that share their
 // rest (x, z) (the slab's thickness, 2 cm at rest for the curtain) and the object's x extent.
+// Both contact responses are run: sliding (the default) and held (the first release).
 // Not a test: an experiment that reproduces a README figure.
 //
 //   contact_edge_on [OBJECT [ANGLE_DEG ...]]     default: curtain 0 3 10 30 90
@@ -27,7 +28,6 @@ int main(int argc, char** argv) {
     if (angles.empty()) angles = {0, 3, 10, 30, 90};
     auto object = std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make(name));
     const cost::RobotShape robot = cost::DataSetGenerator::defaultRobot(*object, 2);
-    const cost::ContactSimulator sim(object, robot);
     const double r = cost::DataSetGenerator::defaultRadius(*object, robot, 2);
     const auto& rest = object->mesh.nodes();
     // Node pairs through the thickness: same rest x and z.
@@ -40,23 +40,28 @@ int main(int argc, char** argv) {
     std::printf("%s, robot %s, bounding circle %.3f m, %zu node pairs through the thickness\n",
                 name.c_str(), robot.toString().c_str(), r, pairs.size());
     std::printf(
-        "angle deg   cost J   peak energy J   thickness m   x extent m   (at 3/4 of the path)\n");
-    for (double deg : angles) {
-      const double a = deg * M_PI / 180;
-      const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0);
-      std::vector<Eigen::VectorXd> frames;
-      const auto res = sim.simulate(-r * dir, r * dir, &frames);
-      const Eigen::VectorXd& f = frames[frames.size() * 3 / 4];
-      auto node = [&](int i) { return Eigen::Vector3d(f[3 * i], f[3 * i + 1], f[3 * i + 2]); };
-      double thick = 0, xmin = 1e300, xmax = -1e300;
-      for (const auto& [i, j] : pairs) thick = std::max(thick, (node(i) - node(j)).norm());
-      for (size_t i = 0; i < rest.size(); ++i) {
-        xmin = std::min(xmin, f[3 * i]);
-        xmax = std::max(xmax, f[3 * i]);
+        "response  angle deg   cost J   peak energy J   thickness m   x extent m   (at 3/4 of the "
+        "path)\n");
+    for (auto response : {cost::ContactResponse::Sliding, cost::ContactResponse::Held})
+      for (double deg : angles) {
+        cost::ContactSettings settings;
+        settings.response = response;
+        const cost::ContactSimulator sim(object, robot, settings);
+        const double a = deg * M_PI / 180;
+        const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0);
+        std::vector<Eigen::VectorXd> frames;
+        const auto res = sim.simulate(-r * dir, r * dir, &frames);
+        const Eigen::VectorXd& f = frames[frames.size() * 3 / 4];
+        auto node = [&](int i) { return Eigen::Vector3d(f[3 * i], f[3 * i + 1], f[3 * i + 2]); };
+        double thick = 0, xmin = 1e300, xmax = -1e300;
+        for (const auto& [i, j] : pairs) thick = std::max(thick, (node(i) - node(j)).norm());
+        for (size_t i = 0; i < rest.size(); ++i) {
+          xmin = std::min(xmin, f[3 * i]);
+          xmax = std::max(xmax, f[3 * i]);
+        }
+        std::printf("%-8s %10.1f %8.0f %15.2f %13.3f %12.3f\n", cost::contactResponseName(response),
+                    deg, res.cost, res.peakEnergy, thick, xmax - xmin);
       }
-      std::printf("%9.1f %8.0f %15.2f %13.3f %12.3f\n", deg, res.cost, res.peakEnergy, thick,
-                  xmax - xmin);
-    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "contact_edge_on: %s\n", e.what());
     return 1;

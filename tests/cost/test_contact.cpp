@@ -111,6 +111,42 @@ ContactSimulator curtainSim(const ContactSettings& s = {}) {
   return ContactSimulator(curtain, RobotShape::cylinder(0.15, lo.z() - 0.15, hi.z() + 0.15), s);
 }
 
+// Largest distance between two nodes that share their rest (x, z): the slab's thickness.
+double slabThickness(const DeformableObject& o, const Eigen::VectorXd& x) {
+  const auto& rest = o.mesh.nodes();
+  double t = 0;
+  for (size_t i = 0; i < rest.size(); ++i)
+    for (size_t j = i + 1; j < rest.size(); ++j)
+      if (std::abs(rest[i].x() - rest[j].x()) < 1e-9 && std::abs(rest[i].z() - rest[j].z()) < 1e-9)
+        t = std::max(t, (x.segment<3>(3 * i) - x.segment<3>(3 * j)).norm());
+  return t;
+}
+
+TEST(Contact, SlidingContactPushesAThinSlabHitEdgeOnAsideWhole) {
+  // The 2 cm curtain met edge-on (in its plane) or at 3 deg: with sliding contact the slab
+  // keeps its thickness (it is pushed aside as a body); holding each node at its own closest
+  // point splits the two faces around the robot (benchmarks/cost/contact_edge_on).
+  ContactSettings held;
+  held.response = ContactResponse::Held;
+  const ContactSimulator sliding = curtainSim(), holding = curtainSim(held);
+  std::vector<double> cost;
+  for (double deg : {0.0, 3.0, 90.0}) {
+    const double a = deg * M_PI / 180;
+    const Eigen::Vector3d d(0.7 * std::cos(a), 0.7 * std::sin(a), 0);
+    std::vector<Eigen::VectorXd> frames;
+    cost.push_back(sliding.simulate(-d, d, &frames).cost);
+    EXPECT_LT(slabThickness(sliding.object(), frames[frames.size() * 3 / 4]), 0.025) << deg;
+    if (deg == 0.0) {
+      frames.clear();
+      holding.simulate(-d, d, &frames);
+      EXPECT_GT(slabThickness(holding.object(), frames[frames.size() * 3 / 4]), 0.05);
+    }
+  }
+  // Edge-on and 3 deg cost about the same; face-on, where the whole width bends, costs more.
+  EXPECT_NEAR(cost[1], cost[0], 0.3 * cost[0]);
+  EXPECT_GT(cost[2], 3 * cost[0]);
+}
+
 void expectSameResult(const TrajectoryResult& a, const TrajectoryResult& b) {
   EXPECT_EQ(a.cost, b.cost);
   EXPECT_EQ(a.arcLength, b.arcLength);
@@ -224,6 +260,15 @@ TEST(RobotShape, PushOutLandsOnTheSurfaceAndParsesSpecs) {
       EXPECT_FALSE(shape.pushOut(out));
       EXPECT_TRUE(shape.pushOut(in));
       EXPECT_LE((q - p).norm(), shape.boundingRadius() + 1e-12);
+      // The normal is the outward unit normal there: the push runs along it.
+      Eigen::Vector3d n, r = p;
+      ASSERT_TRUE(shape.pushOut(r, &n));
+      EXPECT_EQ(r, q);
+      EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+      EXPECT_NEAR((q - p).dot(n), (q - p).norm(), 1e-12);
+      Eigen::Vector3d outside = q + 1e-6 * n, inside = q - 1e-6 * n;
+      EXPECT_FALSE(shape.pushOut(outside));
+      EXPECT_TRUE(shape.pushOut(inside));
     }
   }
   EXPECT_THROW(RobotShape::parse("cone:1"), std::invalid_argument);

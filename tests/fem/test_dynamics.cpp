@@ -1,8 +1,12 @@
-// Dynamics: damped settling to the static solution, long-run stability of stiff materials.
+// Dynamics: damped settling to the static solution, long-run stability of stiff materials,
+// kinematic targets and frictionless contact planes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include "FemTestUtil.h"
+
 #include "ompl_deform/fem/DynamicSimulator.h"
+#include "ompl_deform/fem/FemError.h"
 
 namespace ompl_deform::fem {
 namespace {
@@ -165,6 +169,60 @@ TEST(Dynamics, LaggedCholeskyAndJacobiPreconditionersAgree) {
   }
   EXPECT_GT(result[1].norm(), 1e-3);
   EXPECT_LT((result[0] - result[1]).norm(), 1e-8 * result[1].norm());
+}
+
+// A block on a frictionless floor under tilted gravity: the contact planes push only along
+// their normal, so the block's mass-weighted mean x follows the free fall along x exactly
+// (both integrators, from rest: x_N = h^2 g_x N (N + 1) / 2) while the bottom stays on z = lo.
+TEST(Dynamics, ContactPlaneIsFrictionless) {
+  const TetMeshPtr mesh = test::bar(0.2, 0.2, 0.1, {2, 2, 1});
+  Material mat = test::material(5e5, 0.3, 100);
+  mat.massDamping = 0;
+  mat.stiffnessDamping = 1e-3;
+  auto model = std::make_shared<FemModel>(mesh, mat);
+  const double floor = -0.05;
+  const std::vector<int> bottom = test::nodesOnPlane(*mesh, 2, floor);
+  ASSERT_EQ(bottom.size(), 9u);
+  const Eigen::Vector3d g(2.0, 0, -9.81);
+  for (Integrator integ : {Integrator::BackwardEuler, Integrator::Verlet}) {
+    DynamicSettings s;
+    s.integrator = integ;
+    s.timeStep = integ == Integrator::Verlet ? 1e-4 : 1e-3;
+    s.gravity = g;
+    s.solverTolerance = 1e-12;
+    s.maxSolverIterations = 1000;
+    const int steps = integ == Integrator::Verlet ? 2000 : 200;
+    DynamicSimulator sim(model, s);
+    double worstZ = 0;
+    for (int k = 0; k < steps; ++k) {
+      for (int i : bottom) sim.setContactPlane(i, mesh->nodes()[i], Eigen::Vector3d::UnitZ());
+      sim.step();
+      for (int i : bottom) worstZ = std::max(worstZ, std::abs(sim.positions()[3 * i + 2] - floor));
+    }
+    const Eigen::VectorXd& m = model->lumpedMass();
+    const Eigen::VectorXd u = sim.displacement();
+    double mu = 0, mass = 0;
+    for (int i = 0; i < mesh->numNodes(); ++i) {
+      mu += m[3 * i] * u[3 * i];
+      mass += m[3 * i];
+    }
+    const double h = s.timeStep, expected = h * h * g.x() * steps * (steps + 1) / 2;
+    EXPECT_NEAR(mu / mass, expected, 1e-6 * expected) << static_cast<int>(integ);
+    EXPECT_GT(expected, 0.039);
+    // The floor carries the block: without it the bottom would fall 0.2 m.
+    EXPECT_LT(worstZ, 1e-4) << static_cast<int>(integ);
+  }
+}
+
+TEST(Dynamics, ContactPlaneRejectsBadInput) {
+  Beam b;
+  auto model = std::make_shared<FemModel>(b.mesh, dampedFoam());
+  DynamicSimulator sim(model);
+  EXPECT_THROW(sim.setContactPlane(0, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 2)), FemError);
+  EXPECT_THROW(sim.setContactPlane(0, Eigen::Vector3d::Constant(NAN), Eigen::Vector3d::UnitZ()),
+               FemError);
+  EXPECT_THROW(sim.setContactPlane(-1, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()),
+               FemError);
 }
 
 }  // namespace

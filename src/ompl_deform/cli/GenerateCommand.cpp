@@ -29,7 +29,7 @@ using cost::DataSet;
 using cost::DataSetGenerator;
 
 struct GenerateOptions {
-  std::string object, out, shard, robot, anchor = "bottom", merge;
+  std::string object, out, shard, robot, anchor = "bottom", merge, contact = "sliding";
   std::vector<std::string> shardFiles;
   int dim = 0, rows = 5, threads = 0, voxelCells = 16;
   long long count = 0;
@@ -96,6 +96,11 @@ cost::GeneratorSettings makeSettings(const GenerateOptions& o) {
   if (o.stepLength > 0) s.contact.stepLength = o.stepLength;
   if (o.maxTimeStep < 0) optionError("--max-time-step", "must be > 0");
   if (o.maxTimeStep > 0) s.contact.maxTimeStep = o.maxTimeStep;
+  try {
+    s.contact.response = cost::contactResponseFromName(o.contact);
+  } catch (const std::invalid_argument& e) {
+    optionError("--contact", e.what());
+  }
   if (!o.shard.empty()) {
     const size_t slash = o.shard.find('/');
     bool ok = slash != std::string::npos;
@@ -119,7 +124,8 @@ void describe(const DataSetGenerator& gen, const cost::DeformableObject& obj, st
   const auto& s = gen.settings();
   std::cout << "object " << obj.name << " (" << obj.mesh.numTets() << " tets, "
             << obj.mesh.numNodes() << " nodes), dim " << s.dim << ", radius " << s.radius
-            << " m, robot " << s.robot->toString() << ", step " << s.contact.stepLength << " m\n"
+            << " m, robot " << s.robot->toString() << ", step " << s.contact.stepLength << " m, "
+            << cost::contactResponseName(s.contact.response) << " contact\n"
             << "candidates drawn " << gen.trajectoriesDrawn() << ", discarded "
             << gen.trajectoriesDiscarded() << " (cannot touch), kept " << gen.keptIds().size();
   if (s.shardCount > 1) std::cout << "; shard " << s.shardIndex << "/" << s.shardCount;
@@ -364,6 +370,10 @@ void addGenerateCommand(CLI::App& app) {
                   "+ robot radius + 0.02)");
   cmd->add_option("--step-length", o->stepLength, "robot advance per simulation step in m (0.01)");
   cmd->add_option("--max-time-step", o->maxTimeStep, "largest FEM time step in s (0.005)");
+  cmd->add_option("--contact", o->contact,
+                  "contact response: sliding (frictionless, nodes slide along the robot) or held "
+                  "(nodes held at their closest surface point, the first release's)")
+      ->capture_default_str();
   cmd->add_option("--youngs-modulus", o->youngsModulus, "Young's modulus in Pa (mesh files)");
   cmd->add_option("--poisson-ratio", o->poissonRatio, "Poisson ratio (mesh files)");
   cmd->add_option("--density", o->density, "density in kg/m^3 (mesh files)");

@@ -8,6 +8,16 @@
 
 namespace ompl_deform::cost {
 
+const char* contactResponseName(ContactResponse r) {
+  return r == ContactResponse::Sliding ? "sliding" : "held";
+}
+
+ContactResponse contactResponseFromName(const std::string& name) {
+  if (name == "sliding") return ContactResponse::Sliding;
+  if (name == "held") return ContactResponse::Held;
+  throw std::invalid_argument("contact response '" + name + "' is unknown (sliding, held)");
+}
+
 void ContactSettings::validate() const {
   auto positive = [](double v, const char* name) {
     if (!(v > 0) || !std::isfinite(v))
@@ -197,9 +207,12 @@ TrajectoryResult ContactSimulator::run(const std::vector<Eigen::Vector3d>& point
                  Eigen::Vector3d(p.x() + h.x(), p.y() + h.y(), p.z() + zHi), candidates);
       for (int i : candidates) {
         if (sim.isFixed(i)) continue;
-        Eigen::Vector3d local = sim.positions().segment<3>(3 * i) - p;
-        if (robot_.pushOut(local)) {
-          sim.setKinematicTarget(i, p + local);
+        Eigen::Vector3d local = sim.positions().segment<3>(3 * i) - p, normal;
+        if (robot_.pushOut(local, &normal)) {
+          if (settings_.response == ContactResponse::Sliding)
+            sim.setContactPlane(i, p + local, normal);
+          else
+            sim.setKinematicTarget(i, p + local);
           contact = true;
         }
       }

@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "ompl_deform/cost/ObjectLibrary.h"
@@ -9,8 +10,28 @@
 
 namespace ompl_deform::cost {
 
+/** \brief How nodes inside the robot are moved out of it. */
+enum class ContactResponse {
+  /** \brief Frictionless sliding: the node is put on the robot's tangent plane at its closest
+      surface point and is free to slide along it during the step, so the elastic forces
+      decide where it goes (as in the thesis's predict-and-project scheme, 3.1.2). A thin
+      object hit edge-on is pushed aside as a whole. */
+  Sliding,
+  /** \brief Held: the node is moved to its closest surface point and held there for the
+      step (the first release). Each node leaves by its own closest point, so a thin slab hit
+      edge-on is split between its faces (benchmarks/cost/contact_edge_on). */
+  Held
+};
+
+/** \brief Name of a contact response ("sliding", "held"). */
+const char* contactResponseName(ContactResponse r);
+/** \brief Contact response from its name; throws std::invalid_argument for unknown names. */
+ContactResponse contactResponseFromName(const std::string& name);
+
 /** \brief Settings of the robot-object contact simulation. */
 struct ContactSettings {
+  /** \brief How nodes inside the robot are moved out of it. */
+  ContactResponse response = ContactResponse::Sliding;
   /** \brief Robot advance per discrete step in m (thesis 5.1: configurations zeta_i). Halving
       it from the 1 cm default changes a cost by less than 3 % (tests/cost/test_contact.cpp,
       foam cube, 4 cm sphere robot); the robot should be wider than the mesh's elements. */
@@ -62,12 +83,13 @@ struct TrajectoryResult {
 /** \brief Simulates a kinematic rigid robot moving on a straight line through a deformable
     object, and its deformation cost (thesis 3.1, 5.1).
 
-    Per FEM step: nodes are hashed (SpatialHash); nodes inside the robot are moved to the
-    closest point of its surface and held there as kinematic nodes for this step (with a
-    kinematic robot the contact response acts on the object only, thesis 3.1.2); then the
-    implicit FEM step runs. Limits: only nodes are tested, so a robot thinner than the mesh's
-    elements can slip between nodes; there is no friction and no self-collision of the object.
-    simulate() and simulatePath() are const and thread safe. */
+    Per FEM step: nodes are hashed (SpatialHash); nodes inside the robot get a frictionless
+    contact on its tangent plane at their closest surface point (or, with
+    ContactResponse::Held, are held at that point) for this step (with a kinematic robot the
+    contact response acts on the object only, thesis 3.1.2); then the implicit FEM step runs.
+   Limits: only nodes are tested, so a robot thinner than the mesh's elements can slip between
+   nodes; there is no friction and no self-collision of the object. simulate() and simulatePath()
+   are const and thread safe. */
 class ContactSimulator {
  public:
   /** \brief Simulator for \p object pushed by \p robot. */

@@ -139,6 +139,7 @@ DataSetInfo DataSetGenerator::info() const {
   s["stiffness_damping"] = c.stiffnessDamping;
   s["solver_tolerance"] = c.solverTolerance;
   s["settle_tolerance"] = c.settleTolerance;
+  s["contact"] = contactResponseName(c.response);
   s["rows_per_trajectory"] = settings_.rowsPerTrajectory;
   s["point_set"] = settings_.dim == 2 ? "circle 1 deg" : "spiral 5473";
   s["integrator"] = "backward_euler";

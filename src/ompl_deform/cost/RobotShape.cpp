@@ -104,34 +104,36 @@ double RobotShape::planarRadius() const {
   return radius_;
 }
 
-bool RobotShape::pushOut(Eigen::Vector3d& p) const {
+bool RobotShape::pushOut(Eigen::Vector3d& p, Eigen::Vector3d* normal) const {
+  Eigen::Vector3d n;
   if (type_ == Type::Sphere) {
     const double d = p.norm();
     if (d >= radius_) return false;
-    p = d > 1e-12 ? Eigen::Vector3d(p * (radius_ / d)) : Eigen::Vector3d(radius_, 0, 0);
-    return true;
-  }
-  if (type_ == Type::Cylinder) {
+    n = d > 1e-12 ? Eigen::Vector3d(p / d) : Eigen::Vector3d::UnitX();
+    p = radius_ * n;
+  } else if (type_ == Type::Cylinder) {
     if (p.z() <= zMin_ || p.z() >= zMax_) return false;
     const double r = p.head<2>().norm();
     if (r >= radius_) return false;
     // Leave through the nearest of the mantle, the top and the bottom cap.
     const double side = radius_ - r, top = zMax_ - p.z(), bottom = p.z() - zMin_;
     if (side <= top && side <= bottom) {
-      if (r > 1e-12)
-        p.head<2>() *= radius_ / r;
-      else
-        p.x() = radius_;
+      n = r > 1e-12 ? Eigen::Vector3d(p.x() / r, p.y() / r, 0) : Eigen::Vector3d::UnitX();
+      p.head<2>() = radius_ * n.head<2>();
     } else {
+      n = Eigen::Vector3d(0, 0, top < bottom ? 1 : -1);
       p.z() = top < bottom ? zMax_ : zMin_;
     }
-    return true;
+  } else {
+    const Eigen::Vector3d gap = half_ - p.cwiseAbs();
+    if ((gap.array() <= 0).any()) return false;
+    int axis;
+    gap.minCoeff(&axis);
+    n = Eigen::Vector3d::Zero();
+    n[axis] = p[axis] >= 0 ? 1 : -1;
+    p[axis] = n[axis] * half_[axis];
   }
-  const Eigen::Vector3d gap = half_ - p.cwiseAbs();
-  if ((gap.array() <= 0).any()) return false;
-  int axis;
-  gap.minCoeff(&axis);
-  p[axis] = p[axis] >= 0 ? half_[axis] : -half_[axis];
+  if (normal) *normal = n;
   return true;
 }
 

@@ -36,8 +36,9 @@ class RobotShape {
   /** \brief Horizontal (xy) radius for sphere and cylinder, half diagonal for a box. */
   double planarRadius() const;
   /** \brief If \p p (relative to the reference point) is strictly inside, move it to the
-      closest point of the surface and return true; otherwise leave it and return false. */
-  bool pushOut(Eigen::Vector3d& p) const;
+      closest point of the surface and return true; otherwise leave it and return false.
+      \p normal, if given, receives the surface's outward unit normal there. */
+  bool pushOut(Eigen::Vector3d& p, Eigen::Vector3d* normal = nullptr) const;
 
  private:
   Type type_ = Type::Sphere;

@@ -1,5 +1,6 @@
 #include "ompl_deform/fem/DynamicSimulator.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <cmath>
@@ -73,6 +74,14 @@ void DynamicSimulator::setKinematicTarget(int node, const Eigen::Vector3d& posit
   targets_.emplace_back(node, position);
 }
 
+void DynamicSimulator::setContactPlane(int node, const Eigen::Vector3d& point,
+                                       const Eigen::Vector3d& normal) {
+  checkNode(node, "contact");
+  if (!point.allFinite() || !normal.allFinite() || std::abs(normal.norm() - 1) > 1e-6)
+    throw FemError("DynamicSimulator: contact plane needs a finite point and a unit normal");
+  planes_.push_back({node, point, normal});
+}
+
 void DynamicSimulator::setExternalForce(int node, const Eigen::Vector3d& force) {
   checkNode(node, "loaded");
   if (!force.allFinite()) throw FemError("DynamicSimulator: external force is not finite");
@@ -108,7 +117,8 @@ Eigen::VectorXd DynamicSimulator::externalForces() const {
 void DynamicSimulator::step() {
   // At exact rest with no load the elastic forces are exactly zero (the corotated strain is
   // computed from rest-relative edges), so both integrators would return the same state.
-  const bool unloaded = targets_.empty() && forces_.empty() && settings_.gravity.isZero();
+  const bool unloaded =
+      targets_.empty() && planes_.empty() && forces_.empty() && settings_.gravity.isZero();
   if (!(atRest_ && unloaded)) {
     if (settings_.integrator == Integrator::Verlet)
       stepVerlet();
@@ -118,6 +128,7 @@ void DynamicSimulator::step() {
     rotationsCurrent_ = false;
   }
   targets_.clear();
+  planes_.clear();
   time_ += settings_.timeStep;
   if (!x_.allFinite() || !v_.allFinite()) {
     std::ostringstream s;
@@ -142,6 +153,11 @@ void DynamicSimulator::stepVerlet() {
   const Eigen::VectorXd& rest = model_->restPositions();
   for (int i = 0; i < model_->mesh().numNodes(); ++i)
     if (fixed_[i]) xNew.segment<3>(3 * i) = rest.segment<3>(3 * i);
+  for (const auto& c : planes_)
+    if (!fixed_[c.node]) {
+      auto xi = xNew.segment<3>(3 * c.node);
+      xi += c.normal * (c.point - xi).dot(c.normal);
+    }
   for (const auto& [node, target] : targets_) xNew.segment<3>(3 * node) = target;
   xPrev_ = x_;
   x_ = xNew;
@@ -168,6 +184,8 @@ void DynamicSimulator::stepBackwardEuler() {
   const int* inner = A_.innerIndexPtr();
   Eigen::Map<Eigen::VectorXd>(val, A_.nonZeros()) *= kScale;
   for (int r = 0; r < n; ++r) val[diagonal_[r]] += mScale * m[r];
+  std::vector<char> contact(n / 3, 0);
+  const std::vector<Eigen::Matrix3d> basis = rotateToContactBases(b, contact);
   // Constrained DOFs: known dv; move their columns to the right-hand side, then make their
   // rows and columns identity so CG solves only for the free DOFs. A is symmetric, so row c
   // also holds column c: only the constrained rows are visited.
@@ -181,6 +199,13 @@ void DynamicSimulator::stepBackwardEuler() {
   for (const auto& [node, target] : targets_) {
     for (int k = 0; k < 3; ++k) constrained[3 * node + k] = 1;
     dvc.segment<3>(3 * node) = (target - x_.segment<3>(3 * node)) / h - v_.segment<3>(3 * node);
+  }
+  for (const auto& pl : planes_) {  // rotated basis: DOF 3 i is the normal one
+    const int i = pl.node;
+    if (!contact[i]) continue;
+    constrained[3 * i] = 1;
+    dvc[3 * i] =
+        (pl.point - x_.segment<3>(3 * i)).dot(pl.normal) / h - v_.segment<3>(3 * i).dot(pl.normal);
   }
   std::vector<int> rows;
   for (int r = 0; r < n; ++r)
@@ -198,8 +223,9 @@ void DynamicSimulator::stepBackwardEuler() {
   if (settings_.laggedCholesky) {
     // Refresh when CG struggled last step or the constrained DOFs changed (contact): a
     // factor with other identity rows is a poor preconditioner.
-    if (refactor_ || !factor_ || constrained != factorConstrained_) {
+    if (refactor_ || !factor_ || constrained != factorConstrained_ || contact != factorContact_) {
       factorConstrained_ = constrained;
+      factorContact_ = contact;
       if (!factor_) {  // the pattern never changes: order and analyse once
         factor_ = std::make_unique<LaggedCholeskyPreconditioner::Factor>();
         factor_->analyzePattern(A_);
@@ -230,10 +256,54 @@ void DynamicSimulator::stepBackwardEuler() {
     dv = cg.solveWithGuess(b, dvGuess_);
     lastIterations_ = static_cast<int>(cg.iterations());
   }
+  for (int i = 0; i < n / 3; ++i)
+    if (contact[i]) dv.segment<3>(3 * i) = basis[i] * dv.segment<3>(3 * i);
   dvGuess_ = dv;
   v_ += dv;
   x_ += h * v_;
   xPrev_ = x_ - h * v_;
+}
+
+std::vector<Eigen::Matrix3d> DynamicSimulator::rotateToContactBases(Eigen::VectorXd& b,
+                                                                    std::vector<char>& contact) {
+  // Each contact node's DOFs are expressed in the basis [n t1 t2] (Q^T A Q, Q^T b), so its
+  // normal DOF can be constrained like a kinematic one while the tangential ones stay free.
+  const int nodes = model_->mesh().numNodes();
+  std::vector<Eigen::Matrix3d> basis(nodes);
+  std::vector<char> target(nodes, 0);
+  for (const auto& t : targets_) target[t.first] = 1;
+  for (const auto& pl : planes_) {
+    if (fixed_[pl.node] || target[pl.node]) continue;
+    const Eigen::Vector3d& nrm = pl.normal;
+    const Eigen::Vector3d t1 =
+        (std::abs(nrm.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
+            .cross(nrm)
+            .normalized();
+    basis[pl.node] << nrm, t1, nrm.cross(t1);
+    contact[pl.node] = 1;
+  }
+  double* val = A_.valuePtr();
+  const int* outer = A_.outerIndexPtr();
+  const int* inner = A_.innerIndexPtr();
+  for (int bi = 0; bi < nodes; ++bi) {
+    const int r0 = 3 * bi, len = outer[r0 + 1] - outer[r0];
+    for (int off = 0; off < len; off += 3) {
+      const int bj = inner[outer[r0] + off] / 3;
+      if (!contact[bi] && !contact[bj]) continue;
+      Eigen::Matrix3d block;
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) block(a, c) = val[outer[r0 + a] + off + c];
+      if (contact[bi]) block = basis[bi].transpose() * block;
+      if (contact[bj]) block = block * basis[bj];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) val[outer[r0 + a] + off + c] = block(a, c);
+    }
+    if (contact[bi]) {
+      b.segment<3>(r0) = basis[bi].transpose() * b.segment<3>(r0);
+      dvGuess_.segment<3>(r0) = basis[bi].transpose() * dvGuess_.segment<3>(r0);
+    }
+  }
+  return basis;
 }
 
 double DynamicSimulator::elasticEnergy(std::vector<double>* perElement) const {

@@ -56,6 +56,12 @@ class DynamicSimulator {
   void fixNodes(const std::vector<int>& nodes);
   /** \brief Prescribe where \p node is after the next step(). */
   void setKinematicTarget(int node, const Eigen::Vector3d& position);
+  /** \brief Frictionless sliding contact for the next step(): \p node ends the step on the
+      plane through \p point with unit \p normal, free to slide along it. Backward Euler
+      constrains only the normal velocity (Baraff & Witkin 1998): the node's DOFs are solved in
+      the basis [normal, tangent, tangent]; Verlet projects the node onto the plane. Ignored
+      for fixed and kinematic nodes. */
+  void setContactPlane(int node, const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
   /** \brief Constant external point force (N) on \p node until cleared. */
   void setExternalForce(int node, const Eigen::Vector3d& force);
   /** \brief Remove all external point forces. */
@@ -105,6 +111,13 @@ class DynamicSimulator {
   std::vector<char> fixed_;
   std::vector<std::pair<int, Eigen::Vector3d>> targets_;
   std::vector<std::pair<int, Eigen::Vector3d>> forces_;
+  struct ContactPlane {
+    int node;
+    Eigen::Vector3d point, normal;
+  };
+  std::vector<ContactPlane> planes_;
+  // Rotates A_, b and dvGuess_ of the contact nodes to their [n t1 t2] bases (returned).
+  std::vector<Eigen::Matrix3d> rotateToContactBases(Eigen::VectorXd& b, std::vector<char>& contact);
   RotationState rot_;
   FemModel::SparseMatrix A_;
   std::vector<int> diagonal_, transpose_;  // value indices in A_ (symmetric pattern)
@@ -113,7 +126,7 @@ class DynamicSimulator {
   bool refactor_ = true, factorOk_ = false;
   bool atRest_ = true;             // x == rest and v == 0 exactly
   bool rotationsCurrent_ = false;  // rot_ already refined for x_ (updateElasticEnergy)
-  std::vector<char> factorConstrained_;
+  std::vector<char> factorConstrained_, factorContact_;
   double time_ = 0;
   int lastIterations_ = 0;
   int factorisations_ = 0;
