@@ -2,7 +2,8 @@
 // the foam mat (3D), serial and on 2 threads, with the same trajectories (same seed), and a
 // phase profile of one contact simulation (where the time goes).
 //
-//   bench_generate [--count N] [--reps R] [--step-length M] [--objects curtain,foam_mat] (--help)
+//   bench_generate [--count N] [--reps R] [--step-length M] [--objects curtain,foam_mat]
+//                  [--compare-held] (--help)
 //
 // Thesis anchor (Table 5.1): curtain 4,693 trajectories in 10 h (0.13/s), foam 22,950 in 24 h
 // (0.27/s). Target on a 2-core machine: full curtain set < 5 min, full foam set < 30 min.
@@ -86,8 +87,12 @@ Phases profile(const cost::ContactSimulator& sim, const Eigen::Vector3d& a,
       auto c1 = Clock::now();
       for (int i : cand) {
         if (fs.isFixed(i)) continue;
-        Eigen::Vector3d local = fs.positions().segment<3>(3 * i) - q;
-        if (robot.pushOut(local)) fs.setKinematicTarget(i, q + local);
+        Eigen::Vector3d local = fs.positions().segment<3>(3 * i) - q, normal;
+        if (!robot.pushOut(local, &normal)) continue;
+        if (sim.settings().response == cost::ContactResponse::Sliding)
+          fs.setContactPlane(i, q + local, normal);
+        else
+          fs.setKinematicTarget(i, q + local);
       }
       auto c2 = Clock::now();
       fs.step();
@@ -170,7 +175,7 @@ int runSweep(const std::vector<std::string>& objects, int count) {
 int main(int argc, char** argv) {
   int count = 6, reps = 3;
   double stepLength = 0.01, maxTimeStep = 0.005;
-  bool sweep = false;
+  bool sweep = false, compareHeld = false;
   std::vector<std::string> objects{"curtain", "foam_mat"};
   CLI::App app{
       "bench_generate: data-set generation throughput (trajectories per second) and a "
@@ -191,6 +196,9 @@ int main(int argc, char** argv) {
   app.add_flag("--sweep", sweep,
                "cost error and speed of coarser step lengths / FEM time steps against the "
                "defaults, on the same trajectories");
+  app.add_flag("--compare-held", compareHeld,
+               "also time the first release's held contact on the same trajectories (1 thread) "
+               "and print the sliding / held CPU time ratio");
   CLI11_PARSE(app, argc, argv);
   if (sweep) return runSweep(objects, count);
   std::vector<Row> rows;
@@ -255,6 +263,14 @@ int main(int argc, char** argv) {
           "  %d thread(s): median %.3f trajectories/s (wall) over %d reps; %.3f per CPU-second "
           "(load-independent)\n",
           threads, rate.wall, reps, rate.cpu);
+      if (compareHeld && threads == 1) {
+        auto held = s;
+        held.contact.response = cost::ContactResponse::Held;
+        const bench::GeneratorRates h = bench::timeGenerator(obj, held, 1, reps);
+        std::printf(
+            "  held contact, 1 thread: %.3f per CPU-second; sliding / held CPU time %.2fx\n", h.cpu,
+            h.cpu / rate.cpu);
+      }
     }
   }
   // "idle" assumes every thread gets a core: full set / (rate per CPU-second * threads).

@@ -3,12 +3,13 @@
 // demos/models/foam_cube_3d.ds (1,500 trajectories, 3,285 non-zero rows) and curtain_2d.ds,
 // with the library defaults (nn kernel, log target, noise floor, chord features in 3D), M = 50.
 //
-// Foam cube, asserted: sMSE < 0.2 (the target) and below 0.85 x IDW's. Measured here
-// GPD-NN 0.188, IDW 0.347; `ompl-deform evaluate --data demos/models/foam_cube_3d.ds --kernels
-// nn --strategies gpd,idw --neighbors 50 --seed S` (at most 300 test rows per fold) gives
-// 0.190 / 0.182 / 0.184 for S = 1, 2, 3. With the endpoint features (`features = "endpoints"`,
-// the default before) GPD-NN scores 0.26-0.28 and the first assertion fails; with target none
-// and sigma_n floor 1e-3 (the defaults before those) it scores 0.302 and the second fails too.
+// Both asserted: sMSE < 0.2 (the target) and below IDW's (0.85 x IDW's on the foam
+// cube). Measured here with the sliding-contact sets: foam cube GPD-NN 0.060, IDW 0.272;
+// curtain GPD-NN 0.062, IDW 0.078 (`ompl-deform evaluate --data demos/models/curtain_2d.ds
+// --kernels nn --strategies gpd,idw --neighbors 50 --seed S`, at most 300 test rows per fold:
+// 0.060 / 0.058 for S = 1, 2). With the first release's held contact the curtain scored 0.43
+// (IDW 0.58) and the foam cube 0.188 (IDW 0.347): held contact split the curtain when met
+// edge-on, and 1 % of the rows carried 81 % of the squared error.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -83,15 +84,13 @@ TEST(ProjectData, GpdNnBelowPointTwoAndIdwOnFoamCubeByTrajectory) {
   EXPECT_LT(nn, 0.85 * idw) << "GPD-NN " << nn << ", IDW " << idw;
 }
 
-/* The curtain (2D, committed 1,500 trajectories): GPD-NN beats IDW; sMSE < 0.2 is not reached
-   (measured 0.43 here, 0.36 on the thesis-size 4,693 set) and not asserted: most of the
-   squared error sits on the 1 % of rows that plough along the curtain's plane (see the
-   error budget of `ompl-deform evaluate` and README, Performance). */
-TEST(ProjectData, GpdNnBelowIdwOnCurtainByTrajectory) {
+/* The curtain (2D, committed 1,500 trajectories, endpoint features). */
+TEST(ProjectData, GpdNnBelowPointTwoAndIdwOnCurtainByTrajectory) {
   const auto [nn, idw] = crossValidatedSmse("demos/models/curtain_2d.ds", 50);
   RecordProperty("smse_gpd_nn", std::to_string(nn));
   RecordProperty("smse_idw", std::to_string(idw));
-  EXPECT_LT(nn, 0.85 * idw) << "GPD-NN " << nn << ", IDW " << idw;
+  EXPECT_LT(nn, 0.2) << "GPD-NN " << nn;
+  EXPECT_LT(nn, idw) << "GPD-NN " << nn << ", IDW " << idw;
 }
 
 }  // namespace

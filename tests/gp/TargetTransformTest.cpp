@@ -215,9 +215,9 @@ TEST(TargetTransform, ModelFileRoundTripIsBitwise) {
 }
 
 TEST(TargetTransform, VersionOneFilesLoadAsTargetNone) {
-  // The shipped demo model is a version 1 file.
+  // The first release's curtain demo model, a version 1 file kept as a fixture.
   const auto demo =
-      CostModel::load(std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/models/curtain_2d.gpm");
+      CostModel::load(std::string(OMPL_DEFORM_SOURCE_DIR) + "/tests/gp/data/curtain_2d_v1.gpm");
   EXPECT_EQ(demo->target().kind(), TargetTransform::Kind::None);
   EXPECT_GT(demo->predict(Eigen::Vector3d(0.5, 3.5, 1.0)).variance, 0.0);
   // A version 1 file written from a model with target none: same predictions.

@@ -327,15 +327,15 @@ void print(const char* what, const Agreement& a) {
       what, a.n, a.meanSim, a.meanGp, a.rmse, a.smse, 100 * a.within2Sigma);
 }
 
-// Tolerances, from the measured agreement (40 held-out chords; test model: SMSE 0.48, mean
-// 51 vs 39 J, 98 % within 2 sigma; shipped model: SMSE 0.47, mean 74 vs 78 J, RMSE 147 J,
-// 98 % within 2 sigma). Single chords scatter widely: grazing the curtain's free edge or
-// not changes the cost by hundreds of J between neighbouring angles, which the model
-// explains as noise (sigma_n ~ 175 J for the shipped model). So: the GP must explain a good
-// part of the variance (SMSE < 0.7, 1 being the trivial mean predictor), its variance must be
-// honest (>= 85 % within 2 sigma) and its mean unbiased within 3 standard errors.
+// Tolerances, from the measured agreement (40 held-out chords, sliding contact): test model
+// SMSE 0.023 (mean 15.7 vs 17.8 J), shipped curtain model 0.002 (36.1 vs 35.4 J), shipped
+// foam cube model 0.030 (7.5 vs 7.6 J), 98-100 % within 2 sigma. With the first release's
+// held contact the curtain models scored 0.47-0.48: meeting the curtain edge-on split it,
+// and neighbouring angles differed by hundreds of J. So: the GP must explain most of the
+// variance (SMSE < 0.2, 1 being the trivial mean predictor), its variance must be honest
+// (>= 85 % within 2 sigma) and its mean unbiased within 3 standard errors.
 void expectAgreement(const Agreement& a) {
-  EXPECT_LT(a.smse, 0.7);
+  EXPECT_LT(a.smse, 0.2);
   EXPECT_GE(a.within2Sigma, 0.85);
   EXPECT_NEAR(a.meanGp, a.meanSim, 3 * a.biasStandardError());
 }
