@@ -2,6 +2,7 @@
 // kinematic targets and frictionless contact planes.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include "FemTestUtil.h"
 
@@ -172,45 +173,59 @@ TEST(Dynamics, LaggedCholeskyAndJacobiPreconditionersAgree) {
 }
 
 // A block on a frictionless floor under tilted gravity: the contact planes push only along
-// their normal, so the block's mass-weighted mean x follows the free fall along x exactly
-// (both integrators, from rest: x_N = h^2 g_x N (N + 1) / 2) while the bottom stays on z = lo.
+// their normal, so the block's mass-weighted mean displacement along the floor follows the
+// free fall exactly (both integrators, from rest: x_N = h^2 g_x N (N + 1) / 2) while the
+// bottom stays on the floor. Run axis-aligned and with everything rotated by R (an oblique
+// floor normal exercises the general rotated node basis).
 TEST(Dynamics, ContactPlaneIsFrictionless) {
-  const TetMeshPtr mesh = test::bar(0.2, 0.2, 0.1, {2, 2, 1});
+  const TetMeshPtr box = test::bar(0.2, 0.2, 0.1, {2, 2, 1});
+  const std::vector<int> bottom = test::nodesOnPlane(*box, 2, -0.05);
+  ASSERT_EQ(bottom.size(), 9u);
   Material mat = test::material(5e5, 0.3, 100);
   mat.massDamping = 0;
   mat.stiffnessDamping = 1e-3;
-  auto model = std::make_shared<FemModel>(mesh, mat);
-  const double floor = -0.05;
-  const std::vector<int> bottom = test::nodesOnPlane(*mesh, 2, floor);
-  ASSERT_EQ(bottom.size(), 9u);
   const Eigen::Vector3d g(2.0, 0, -9.81);
-  for (Integrator integ : {Integrator::BackwardEuler, Integrator::Verlet}) {
-    DynamicSettings s;
-    s.integrator = integ;
-    s.timeStep = integ == Integrator::Verlet ? 1e-4 : 1e-3;
-    s.gravity = g;
-    s.solverTolerance = 1e-12;
-    s.maxSolverIterations = 1000;
-    const int steps = integ == Integrator::Verlet ? 2000 : 200;
-    DynamicSimulator sim(model, s);
-    double worstZ = 0;
-    for (int k = 0; k < steps; ++k) {
-      for (int i : bottom) sim.setContactPlane(i, mesh->nodes()[i], Eigen::Vector3d::UnitZ());
-      sim.step();
-      for (int i : bottom) worstZ = std::max(worstZ, std::abs(sim.positions()[3 * i + 2] - floor));
+  for (const Eigen::Matrix3d& R :
+       {Eigen::Matrix3d(Eigen::Matrix3d::Identity()),
+        Eigen::Matrix3d(Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()))}) {
+    std::vector<Eigen::Vector3d> nodes;
+    for (const auto& x : box->nodes()) nodes.push_back(R * x);
+    const auto mesh = std::make_shared<TetMesh>(nodes, box->tets());
+    auto model = std::make_shared<FemModel>(mesh, mat);
+    const Eigen::Vector3d normal = R * Eigen::Vector3d::UnitZ();
+    for (Integrator integ : {Integrator::BackwardEuler, Integrator::Verlet}) {
+      DynamicSettings s;
+      s.integrator = integ;
+      s.timeStep = integ == Integrator::Verlet ? 1e-4 : 1e-3;
+      s.gravity = R * g;
+      s.solverTolerance = 1e-12;
+      s.maxSolverIterations = 1000;
+      const int steps = integ == Integrator::Verlet ? 2000 : 200;
+      DynamicSimulator sim(model, s);
+      double worst = 0;  // distance of a bottom node from the floor
+      for (int k = 0; k < steps; ++k) {
+        for (int i : bottom) sim.setContactPlane(i, nodes[i], normal);
+        sim.step();
+        for (int i : bottom)
+          worst =
+              std::max(worst, std::abs((sim.positions().segment<3>(3 * i) - nodes[i]).dot(normal)));
+      }
+      const Eigen::VectorXd& m = model->lumpedMass();
+      const Eigen::VectorXd u = sim.displacement();
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      double mass = 0;
+      for (int i = 0; i < mesh->numNodes(); ++i) {
+        mean += m[3 * i] * u.segment<3>(3 * i);
+        mass += m[3 * i];
+      }
+      const Eigen::Vector3d local = R.transpose() * mean / mass;
+      const double h = s.timeStep, expected = h * h * g.x() * steps * (steps + 1) / 2;
+      EXPECT_GT(expected, 0.039);
+      EXPECT_NEAR(local.x(), expected, 1e-6 * expected) << static_cast<int>(integ);
+      EXPECT_NEAR(local.y(), 0.0, 1e-9) << static_cast<int>(integ);
+      // The floor carries the block: without it the bottom would fall 0.2 m.
+      EXPECT_LT(worst, 1e-4) << static_cast<int>(integ);
     }
-    const Eigen::VectorXd& m = model->lumpedMass();
-    const Eigen::VectorXd u = sim.displacement();
-    double mu = 0, mass = 0;
-    for (int i = 0; i < mesh->numNodes(); ++i) {
-      mu += m[3 * i] * u[3 * i];
-      mass += m[3 * i];
-    }
-    const double h = s.timeStep, expected = h * h * g.x() * steps * (steps + 1) / 2;
-    EXPECT_NEAR(mu / mass, expected, 1e-6 * expected) << static_cast<int>(integ);
-    EXPECT_GT(expected, 0.039);
-    // The floor carries the block: without it the bottom would fall 0.2 m.
-    EXPECT_LT(worstZ, 1e-4) << static_cast<int>(integ);
   }
 }
 
