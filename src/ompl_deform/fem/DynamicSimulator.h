@@ -47,7 +47,8 @@ struct DynamicSettings {
 /** \brief Dynamic FEM simulation of one object with fixed, kinematic and loaded nodes.
 
     Fixed nodes stay at their rest positions. Kinematic nodes reach a prescribed position at
-    the end of the next step (used for robot contact); targets apply to one step only. */
+    the end of the next step; contact nodes end it on a prescribed plane, sliding freely along
+    it (used for robot contact). Targets and planes apply to one step only. */
 class DynamicSimulator {
  public:
   /** \brief Simulator at rest for \p model. */
