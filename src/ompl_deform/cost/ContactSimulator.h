@@ -87,9 +87,9 @@ struct TrajectoryResult {
     contact on its tangent plane at their closest surface point (or, with
     ContactResponse::Held, are held at that point) for this step (with a kinematic robot the
     contact response acts on the object only, thesis 3.1.2); then the implicit FEM step runs.
-   Limits: only nodes are tested, so a robot thinner than the mesh's elements can slip between
-   nodes; there is no friction and no self-collision of the object. simulate() and simulatePath()
-   are const and thread safe. */
+    Limits: only nodes are tested, so a robot thinner than the mesh's elements can slip between
+    nodes; there is no friction and no self-collision of the object. simulate() and
+    simulatePath() are const and thread safe. */
 class ContactSimulator {
  public:
   /** \brief Simulator for \p object pushed by \p robot. */

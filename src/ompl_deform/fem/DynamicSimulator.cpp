@@ -221,11 +221,11 @@ void DynamicSimulator::stepBackwardEuler() {
   }
   Eigen::VectorXd dv;
   if (settings_.laggedCholesky) {
-    // Refresh when CG struggled last step or the constrained DOFs changed (contact): a
-    // factor with other identity rows is a poor preconditioner.
-    if (refactor_ || !factor_ || constrained != factorConstrained_ || contact != factorContact_) {
+    // Refresh when CG struggled last step or the constrained DOFs changed (contact; a contact
+    // node constrains only its normal DOF, so its set shows here too): a factor with other
+    // identity rows is a poor preconditioner.
+    if (refactor_ || !factor_ || constrained != factorConstrained_) {
       factorConstrained_ = constrained;
-      factorContact_ = contact;
       if (!factor_) {  // the pattern never changes: order and analyse once
         factor_ = std::make_unique<LaggedCholeskyPreconditioner::Factor>();
         factor_->analyzePattern(A_);
@@ -282,6 +282,7 @@ std::vector<Eigen::Matrix3d> DynamicSimulator::rotateToContactBases(Eigen::Vecto
     basis[pl.node] << nrm, t1, nrm.cross(t1);
     contact[pl.node] = 1;
   }
+  if (std::find(contact.begin(), contact.end(), 1) == contact.end()) return basis;
   double* val = A_.valuePtr();
   const int* outer = A_.outerIndexPtr();
   const int* inner = A_.innerIndexPtr();

@@ -127,7 +127,7 @@ class DynamicSimulator {
   bool refactor_ = true, factorOk_ = false;
   bool atRest_ = true;             // x == rest and v == 0 exactly
   bool rotationsCurrent_ = false;  // rot_ already refined for x_ (updateElasticEnergy)
-  std::vector<char> factorConstrained_, factorContact_;
+  std::vector<char> factorConstrained_;
   double time_ = 0;
   int lastIterations_ = 0;
   int factorisations_ = 0;
