@@ -75,7 +75,10 @@ int main(int argc, char** argv) {
     ss.setPlanner(planner);
     ss.setup();
     planner->growRoadmap(500);
-    const ob::PlannerStatus status = ss.solve(10.0);
+    // The roadmap is built: answer the query at once (its first solution is the roadmap's optimum).
+    const ob::PlannerStatus status = ss.solve(ob::plannerOrTerminationCondition(
+        ob::timedPlannerTerminationCondition(10.0),
+        ob::exactSolnPlannerTerminationCondition(ss.getProblemDefinition())));
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) {
       std::cout << "downstream_plan: no exact solution (" << status.asString() << ")\n";
       return 1;

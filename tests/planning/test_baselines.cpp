@@ -17,6 +17,7 @@
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/Scene.h"
 #include "ompl_deform/planning/SceneSetup.h"
+#include "FirstSolution.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -64,7 +65,8 @@ TEST_P(CorridorBackends, RigidViewFailsAwareSucceeds) {
   EXPECT_FALSE(rigid->simpleSetup()->haveExactSolutionPath());
 
   auto aware = makeSetup("curtain_corridor_2d.yaml", PlanningView::Aware, GetParam());
-  ASSERT_TRUE(exact(aware->simpleSetup()->solve(5.0)));
+  ASSERT_TRUE(exact(aware->simpleSetup()->solve(
+      planning_test::firstSolution(aware->simpleSetup()->getProblemDefinition(), 5.0))));
   // The path crosses the wall line y = 1.5 between the walls (x in 0.9 .. 3.1).
   const og::PathGeometric& path = aware->simpleSetup()->getSolutionPath();
   const auto& g = *aware->space().geometry();
@@ -89,7 +91,8 @@ TEST(Baselines, FoamNicheRigidFailsAwareGoesThroughFoam) {
   EXPECT_FALSE(exact(rigid->simpleSetup()->solve(1.0)));
 
   auto aware = makeSetup("foam_niche_3d.yaml", PlanningView::Aware, "bullet");
-  ASSERT_TRUE(exact(aware->simpleSetup()->solve(10.0)));
+  ASSERT_TRUE(exact(aware->simpleSetup()->solve(
+      planning_test::firstSolution(aware->simpleSetup()->getProblemDefinition(), 10.0))));
   const auto& foam = *aware->predictors().at(0);
   const Eigen::Vector3d c = foam.pose().translation();
   og::PathGeometric path = aware->simpleSetup()->getSolutionPath();
@@ -108,14 +111,16 @@ TEST(Baselines, AlphaZeroIsTheIgnoringPlannersCost) {
   auto* prm = dynamic_cast<DeformationPRMstar*>(s->simpleSetup()->getPlanner().get());
   ASSERT_NE(prm, nullptr);
   prm->growRoadmap(400);
-  ASSERT_TRUE(exact(s->simpleSetup()->solve(2.0)));
+  ASSERT_TRUE(exact(
+      s->simpleSetup()->solve(planning_test::firstSolution(s->simpleSetup()->getProblemDefinition(), 2.0))));
   const double aware =
       pathLength(*s->simpleSetup()->getSpaceInformation(), s->simpleSetup()->getSolutionPath());
 
   prm->clearQuery();
   s->simpleSetup()->getProblemDefinition()->clearSolutionPaths();
   prm->setAlpha(0);
-  ASSERT_TRUE(exact(s->simpleSetup()->solve(2.0)));
+  ASSERT_TRUE(exact(
+      s->simpleSetup()->solve(planning_test::firstSolution(s->simpleSetup()->getProblemDefinition(), 2.0))));
   const auto& si = s->simpleSetup()->getSpaceInformation();
   const double travel = pathLength(*si, s->simpleSetup()->getSolutionPath());
 

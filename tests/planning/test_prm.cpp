@@ -18,6 +18,7 @@
 #include "PrmTestWorld.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/PlanningError.h"
+#include "FirstSolution.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -79,7 +80,7 @@ DeformationPRMstarPtr builtPlanner(const World& w, unsigned milestones, unsigned
 ob::PlannerStatus solveQuery(DeformationPRMstar& p, const ob::ProblemDefinitionPtr& pdef,
                              double seconds = 5) {
   p.setProblemDefinition(pdef);
-  return p.solve(ob::timedPlannerTerminationCondition(seconds));
+  return p.solve(planning_test::firstSolution(pdef, seconds));
 }
 
 // Where the path crosses x = 5 (the wall line); NaN if it does not.
@@ -528,13 +529,17 @@ TEST(DeformationPRMstar, ParametersByName) {
   auto planner = std::make_shared<DeformationPRMstar>(w.si);
   planner->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
   for (const char* name :
-       {"alpha", "risk_factor", "max_nearest_neighbors", "threads", "grow_until_timeout"})
+       {"alpha", "risk_factor", "max_nearest_neighbors", "threads"})
     EXPECT_TRUE(planner->params().hasParam(name)) << name;
   EXPECT_TRUE(planner->params().setParam("alpha", "0.25"));
   EXPECT_EQ(w.objective->alpha(), 0.25);
   EXPECT_TRUE(planner->params().setParam("risk_factor", "2"));
   EXPECT_EQ(w.objective->riskFactor(), 2);
   EXPECT_TRUE(planner->params().setParam("threads", "3"));
+  EXPECT_EQ(planner->getThreads(), 3u);
+  // "-1" reads as 4294967295: refused, not thousands of threads.
+  EXPECT_FALSE(planner->params().setParam("threads", "-1"));
+  EXPECT_FALSE(planner->params().setParam("threads", "1000"));
   EXPECT_EQ(planner->getThreads(), 3u);
   EXPECT_TRUE(planner->params().setParam("max_nearest_neighbors", "4"));
   EXPECT_EQ(planner->getMaxNearestNeighbors(), 4u);
@@ -557,15 +562,15 @@ TEST(DeformationPRMstar, ParametersByName) {
   EXPECT_GT(prm->edgeCount(), bound / 2);
 }
 
-// grow_until_timeout: solve() keeps growing until the termination condition, then searches.
-TEST(DeformationPRMstar, GrowUntilTimeout) {
+// Without a cost threshold solve() keeps growing until the termination condition; the cost it
+// reports is the optimum over its final graph (Dijkstra on the exported weights).
+TEST(DeformationPRMstar, SolveImprovesUntilTheLimit) {
   World w = makeWorld(0.5);
   auto planner = builtPlanner(w, 100);
-  EXPECT_TRUE(planner->params().setParam("grow_until_timeout", "1"));
-  EXPECT_TRUE(planner->getGrowUntilTimeout());
   const std::size_t before = planner->milestoneCount();
   auto pdef = makeQuery(w, 1, 1, 9, 9);
-  ASSERT_EQ(solveQuery(*planner, pdef, 0.2), ob::PlannerStatus::EXACT_SOLUTION);
+  planner->setProblemDefinition(pdef);
+  ASSERT_EQ(planner->solve(0.3), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_GT(planner->milestoneCount(), before + 100);
   ob::PlannerData pd(w.si);
   planner->getPlannerData(pd);
@@ -573,6 +578,7 @@ TEST(DeformationPRMstar, GrowUntilTimeout) {
                                    return truthWeight(w, a, b);
                                  }));
   EXPECT_NEAR(planner->lastSolutionCost(), truth, 1e-9 * (1 + truth));
+  EXPECT_NEAR(pdef->getSolutionPath()->cost(w.objective).value(), truth, 1e-9 * (1 + truth));
 }
 
 // An objective with negative motion costs is reported (CRASH), not thrown through solve().
@@ -637,10 +643,16 @@ TEST(DeformationPRMstar, DisconnectedAndInvalidQueries) {
   EXPECT_EQ(solveQuery(*planner, pdef, 0.3), ob::PlannerStatus::TIMEOUT);
   EXPECT_FALSE(pdef->hasSolution());
   EXPECT_GT(planner->milestoneCount(), before + 2);  // it kept growing
-  for (const auto& e : planner->edgeCosts()) {       // the grown part is costed too
+  // Costing stopped at the limit: the edges costed carry exact costs, the rest is costed by
+  // the next call that needs them.
+  std::size_t costed = 0;
+  for (const auto& e : planner->edgeCosts()) {
+    if (!e.costed) continue;
+    ++costed;
     const double t = truthWeight(w, planner->milestoneState(e.u), planner->milestoneState(e.v));
     ASSERT_NEAR(e.weight, t, 1e-12 * (1 + t));
   }
+  EXPECT_GT(costed, planner->edgeCount() / 2);
   EXPECT_EQ(solveQuery(*planner, makeQuery(w, 5, 5, 9, 9)), ob::PlannerStatus::INVALID_START);
 }
 

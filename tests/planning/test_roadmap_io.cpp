@@ -17,6 +17,7 @@
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/RoadmapFile.h"
+#include "FirstSolution.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -119,8 +120,8 @@ TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
     auto pa = makeQuery(w, c[0], c[1], c[2], c[3]), pb = makeQuery(w, c[0], c[1], c[2], c[3]);
     a->setProblemDefinition(pa);
     b->setProblemDefinition(pb);
-    ASSERT_EQ(a->solve(ob::timedPlannerTerminationCondition(5)), ob::PlannerStatus::EXACT_SOLUTION);
-    ASSERT_EQ(b->solve(ob::timedPlannerTerminationCondition(5)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(a->solve(planning_test::firstSolution(pa, 5)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(b->solve(planning_test::firstSolution(pb, 5)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(a->lastSolutionCost(), b->lastSolutionCost());
     const auto& xa = *pa->getSolutionPath()->as<og::PathGeometric>();
     const auto& xb = *pb->getSolutionPath()->as<og::PathGeometric>();
@@ -304,8 +305,8 @@ TEST(RoadmapFile, BothDirectionsRoundTrip) {
     auto pa = makeQuery(w, sx, sy, gx, gy), pb = makeQuery(w, sx, sy, gx, gy);
     a->setProblemDefinition(pa);
     b->setProblemDefinition(pb);
-    ASSERT_EQ(a->solve(ob::timedPlannerTerminationCondition(5)), ob::PlannerStatus::EXACT_SOLUTION);
-    ASSERT_EQ(b->solve(ob::timedPlannerTerminationCondition(5)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(a->solve(planning_test::firstSolution(pa, 5)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(b->solve(planning_test::firstSolution(pb, 5)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(a->lastSolutionCost(), b->lastSolutionCost());
   }
   std::remove(file.c_str());

@@ -24,6 +24,7 @@
 #include "ompl_deform/planning/PathEvaluator.h"
 #include "ompl_deform/planning/Scene.h"
 #include "ompl_deform/planning/SceneSetup.h"
+#include "FirstSolution.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -142,7 +143,9 @@ TEST(SceneSetup, DeformationPrmPathsNeverTouchRigidObstacles) {
     const auto a = randomValid(*p.setup), b = randomValid(*p.setup);
     p.prm->clearQuery();
     ss->setStartAndGoalStates(a, b, 1e-6);
-    if (ss->solve(2.0) != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    if (ss->solve(planning_test::firstSolution(ss->getProblemDefinition(), 2.0)) !=
+        ob::PlannerStatus::EXACT_SOLUTION)
+      continue;
     ++solved;
     EXPECT_EQ(collisions(*p.setup, ss->getSolutionPath(), *fcl, "query " + std::to_string(q)), 0);
   }
@@ -240,7 +243,9 @@ TEST(SceneSetup, ReloadedRoadmapGivesIdenticalSolutions) {
           .string();
   Planned a = corridorPrm(400);
   a.prm->saveRoadmap(file);
-  ASSERT_EQ(a.setup->simpleSetup()->solve(2.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(a.setup->simpleSetup()->solve(planning_test::firstSolution(
+                a.setup->simpleSetup()->getProblemDefinition(), 2.0)),
+            ob::PlannerStatus::EXACT_SOLUTION);
   const auto pathA = states(*a.setup, a.setup->simpleSetup()->getSolutionPath());
   const double costA = a.prm->lastSolutionCost();
 
@@ -252,7 +257,9 @@ TEST(SceneSetup, ReloadedRoadmapGivesIdenticalSolutions) {
   b.prm->loadRoadmap(file);
   std::filesystem::remove(file);
   EXPECT_EQ(b.prm->milestoneCount(), a.prm->milestoneCount() - 2);
-  ASSERT_EQ(b.setup->simpleSetup()->solve(2.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(b.setup->simpleSetup()->solve(planning_test::firstSolution(
+                b.setup->simpleSetup()->getProblemDefinition(), 2.0)),
+            ob::PlannerStatus::EXACT_SOLUTION);
   const auto pathB = states(*b.setup, b.setup->simpleSetup()->getSolutionPath());
   EXPECT_DOUBLE_EQ(b.prm->lastSolutionCost(), costA);
   ASSERT_EQ(pathB.size(), pathA.size());
@@ -267,7 +274,9 @@ TEST(SceneSetup, PathEvaluatorMatchesObjectiveSegmentCosts) {
   const auto& obj = p.setup->deformationObjective();
   for (std::size_t i = 0; i < obj->objects().size(); ++i) obj->setObjectWeight(i, 1.0);
   p.prm->recostAllEdges();
-  ASSERT_EQ(p.setup->simpleSetup()->solve(2.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(p.setup->simpleSetup()->solve(planning_test::firstSolution(
+                p.setup->simpleSetup()->getProblemDefinition(), 2.0)),
+            ob::PlannerStatus::EXACT_SOLUTION);
   og::PathGeometric straight(p.setup->simpleSetup()->getSpaceInformation(),
                              p.setup->space().start().get(), p.setup->space().goal().get());
   const PathEvaluator evaluator = p.setup->evaluator(false);

@@ -26,7 +26,7 @@ namespace {
 struct BenchArgs {
   std::string config, output;
   int runs = 0;
-  double time = 0;
+  double time = 0, simplify = 0;
   std::uint32_t seed = 1;
   bool noSimulate = false, verbose = false;
 };
@@ -107,19 +107,34 @@ void runBench(const BenchArgs& a) {
       planning::PlannerFactory::setParams(*planner, p.params);
       b.addPlanner(planner);
     }
+    // Every figure describes the path the planner returned: Benchmark's own simplification is
+    // off (og::PathSimplifier ignores the objective); --simplify records the cost-aware
+    // simplifier's result separately, as "simplified ..." properties.
+    auto record = [&](ot::Benchmark::RunProperties& run, const std::string& prefix,
+                      const og::PathGeometric& path) {
+      const planning::PathCost cost = evaluator.evaluate(path);
+      run[prefix + "travel cost REAL"] = std::to_string(cost.travelLength);
+      run[prefix + "deformation cost REAL"] = std::to_string(cost.predicted.mean);
+      run[prefix + "deformation cost stddev REAL"] =
+          std::to_string(std::sqrt(cost.predicted.variance));
+      run[prefix + "objective REAL"] = std::to_string(cost.predictedObjective(c.alpha));
+      if (cost.simulated)
+        run[prefix + "simulated deformation REAL"] = std::to_string(cost.simulatedCost);
+    };
     b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
       const auto pdef = planner->getProblemDefinition();
       if (!pdef->hasExactSolution()) return;
-      const auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
-      const planning::PathCost cost = evaluator.evaluate(*path);
-      run["travel cost REAL"] = std::to_string(cost.travelLength);
-      run["deformation cost REAL"] = std::to_string(cost.predicted.mean);
-      run["deformation cost stddev REAL"] = std::to_string(std::sqrt(cost.predicted.variance));
-      run["objective REAL"] = std::to_string(weightedObjective(cost, scene, c.alpha));
-      if (cost.simulated) run["simulated deformation REAL"] = std::to_string(cost.simulatedCost);
+      const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+      record(run, "", path);
+      if (a.simplify > 0) {
+        og::PathGeometric simplified(path);
+        setup.simplifier()->simplify(simplified, a.simplify);
+        record(run, "simplified ", simplified);
+      }
     });
     ot::Benchmark::Request req(c.timeLimit, c.memLimit, c.runCount);
     req.displayProgress = true;
+    req.simplify = false;
     std::cerr << "bench: " << c.name << ", view " << viewName << ": " << c.planners.size()
               << " planner(s) x " << c.runCount << " run(s), " << c.timeLimit << " s each\n";
     b.benchmark(req);
@@ -147,6 +162,11 @@ void addBenchCommand(CLI::App& app) {
   c->add_option("--runs", a->runs, "override run_count")->check(CLI::PositiveNumber);
   c->add_option("--time", a->time, "override time_limit (s)")->check(CLI::PositiveNumber);
   c->add_option("--seed", a->seed, "OMPL random seed")->capture_default_str();
+  c->add_option("--simplify", a->simplify,
+                "also record each solution simplified for up to this many s by the cost-aware "
+                "DeformationPathSimplifier, as 'simplified ...' properties (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   c->add_flag("--no-simulate", a->noSimulate, "do not simulate solution paths");
   c->add_flag("-v,--verbose", a->verbose, "OMPL's informational output");
   c->callback([a] { runBench(*a); });

@@ -22,7 +22,7 @@ struct PlanArgs {
   std::string scene, planner = "deformation_prmstar", views = "aware", collision = "bullet";
   std::string svg, csv, roadmapIn, roadmapOut;
   std::vector<std::string> params;
-  double alpha = 0.5, risk = 0, time = 2;
+  double alpha = 0.5, risk = 0, time = 2, simplify = 0;
   unsigned milestones = 0;
   std::uint32_t seed = 1;
   bool noSimulate = false, verbose = false;
@@ -64,6 +64,9 @@ void runPlan(const PlanArgs& a) {
     std::unique_ptr<planning::SceneSetup> own;
     ompl::base::PlannerPtr planner;
     planning::SceneSetup* setup = nullptr;
+    // A roadmap built (or loaded) before the query answers it at once: the first search of a
+    // connected roadmap is its optimum. Otherwise the planner improves until --time.
+    bool prebuilt = share && shared;
     const auto t0 = std::chrono::steady_clock::now();
     if (share && shared) {
       setup = shared.get();
@@ -79,18 +82,31 @@ void runPlan(const PlanArgs& a) {
       auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
       if (prm && share && !a.roadmapIn.empty()) {
         prm->loadRoadmap(a.roadmapIn);
+        const auto [droppedMilestones, droppedEdges] = prm->lastLoadDropped();
         std::cerr << "plan: loaded " << a.roadmapIn << ": " << prm->milestoneCount()
-                  << " milestones, " << prm->edgeCount() << " edges\n";
+                  << " milestones, " << prm->edgeCount() << " edges";
+        if (droppedMilestones + droppedEdges > 0)
+          std::cerr << " (dropped " << droppedMilestones << " milestones and " << droppedEdges
+                    << " edges invalid in this scene)";
+        std::cerr << "\n";
+        prebuilt = true;
       } else if (prm && a.milestones > 0) {
         std::cerr << "plan: building a roadmap of " << a.milestones << " milestones ..."
                   << std::flush;
         prm->growRoadmap(a.milestones);
+        prebuilt = true;
         std::cerr << " " << prm->edgeCount() << " edges, deformation costs in " << std::fixed
                   << std::setprecision(3) << prm->edgeCostSeconds() << " s\n";
       }
     }
     std::cerr << "plan: " << v.label << " with " << a.planner << " ..." << std::flush;
-    const ompl::base::PlannerStatus status = setup->simpleSetup()->solve(a.time);
+    auto& ss = *setup->simpleSetup();
+    const ompl::base::PlannerStatus status =
+        prebuilt ? ss.solve(ompl::base::plannerOrTerminationCondition(
+                       ompl::base::timedPlannerTerminationCondition(a.time),
+                       ompl::base::exactSolnPlannerTerminationCondition(ss.getProblemDefinition())))
+                 : ss.solve(a.time);
+    if (a.simplify > 0 && ss.haveExactSolutionPath()) setup->simplifySolution(a.simplify);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     PlanRow row = evaluatePlan(*setup, v.label, o.alpha, status, seconds, !a.noSimulate);
@@ -154,6 +170,11 @@ void addPlanCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   c->add_option("--risk", a->risk, "k of mean + k stddev (risk-averse plans)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c->add_option("--simplify", a->simplify,
+                "simplify each returned path for up to this many s with the cost-aware "
+                "DeformationPathSimplifier (0: report the planner's path)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   c->add_option("--time", a->time, "planning time limit per view in s")

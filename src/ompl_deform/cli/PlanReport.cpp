@@ -60,17 +60,8 @@ PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label
   const auto& geometry = *setup.space().geometry();
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
     row.points.push_back(geometry.position(path.getState(i)));
-  row.objective = weightedObjective(row.cost, setup.scene(), alpha);
+  row.objective = row.cost.predictedObjective(alpha);
   return row;
-}
-
-double weightedObjective(const planning::PathCost& cost, const planning::Scene& scene,
-                         double alpha) {
-  double deformation = 0;
-  const auto& d = scene.deformables;
-  for (std::size_t i = 0; i < cost.objects.size() && i < d.size(); ++i)
-    deformation += d[i].costWeight * cost.objects[i].predicted.mean;
-  return alpha * deformation + (1 - alpha) * cost.travelLength;
 }
 
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmapEdges(

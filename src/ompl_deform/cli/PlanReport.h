@@ -47,11 +47,6 @@ struct PlanRow {
 PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label, double alpha,
                      const ompl::base::PlannerStatus& status, double seconds, bool simulate);
 
-/** \brief Eq. 6.1 summed over a path: alpha * sum of the scene's cost_weight times each
-    object's predicted deformation + (1 - alpha) * travel. */
-double weightedObjective(const planning::PathCost& cost, const planning::Scene& scene,
-                         double alpha);
-
 /** \brief World end points of the edges of \p planner's roadmap (its PlannerData). */
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmapEdges(
     const ompl::base::Planner& planner, const planning::StateGeometry& geometry);

@@ -4,9 +4,11 @@
 
 namespace ompl_deform::planning {
 
-bool DeformationCostFunction::mayAffect(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-  Eigen::Vector3d p = pose_.inverse() * a;
-  Eigen::Vector3d d = pose_.inverse() * b - p;
+bool DeformationCostFunction::mayAffectAt(const Eigen::Isometry3d& pose, const Eigen::Vector3d& a,
+                                          const Eigen::Vector3d& b) const {
+  const Eigen::Isometry3d inv = pose.inverse();
+  Eigen::Vector3d p = inv * a;
+  Eigen::Vector3d d = inv * b - p;
   if (dim_ == 2) {  // circle in the object's xy plane, extruded along z
     p.z() = 0;
     d.z() = 0;

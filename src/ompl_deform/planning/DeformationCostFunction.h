@@ -24,7 +24,12 @@ class DeformationCostFunction {
   virtual gp::Prediction segmentCost(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const = 0;
   /** \brief Fast conservative test: false only if the segment cannot touch the object (it
       misses the bounding sphere / circle). */
-  bool mayAffect(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  bool mayAffect(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    return mayAffectAt(pose_, a, b);
+  }
+  /** \brief mayAffect for the object placed at \p pose instead of pose(). */
+  bool mayAffectAt(const Eigen::Isometry3d& pose, const Eigen::Vector3d& a,
+                   const Eigen::Vector3d& b) const;
   /** \brief Name of the placed instance. */
   const std::string& name() const { return name_; }
   /** \brief World pose of the object frame. */

@@ -76,7 +76,7 @@ gp::Prediction DeformationCostObjective::deformationPrediction(const ob::State* 
 double DeformationCostObjective::deformationCost(const ob::State* s1, const ob::State* s2) const {
   if (objects_.empty()) return 0;
   const DeformationParts p = deformationParts(geometry_->position(s1), geometry_->position(s2));
-  return p.mean + (riskFactor_ > 0 ? riskFactor_ * p.stddev : 0.0);
+  return riskAdjusted(p.mean, p.stddev, riskFactor_);
 }
 
 bool DeformationCostObjective::affects(std::size_t index, const ob::State* s1,

@@ -1,5 +1,6 @@
 #pragma once
 #include <ompl/base/OptimizationObjective.h>
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -42,7 +43,8 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   bool isSymmetric() const override { return false; }
   /** \brief C_travel: distance(s1, s2) in the state space. */
   double travelCost(const ompl::base::State* s1, const ompl::base::State* s2) const;
-  /** \brief C_def: sum over objects of mean + riskFactor * stddev of the segment cost. */
+  /** \brief C_def: riskAdjusted(sum of weighted means, sum of weighted stddevs, riskFactor)
+      of the segment. */
   double deformationCost(const ompl::base::State* s1, const ompl::base::State* s2) const;
   /** \brief Weighted per-object mean and variance of the segment s1 -> s2, summed (variances
       add). */
@@ -62,6 +64,12 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
       robot reference point moving from \p a to \p b (world frame); objects whose bounding
       sphere the segment misses, or whose weight is 0, are skipped. */
   DeformationParts deformationParts(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  /** \brief The priced deformation of a segment, max(0, mean + k sd): GP means may be
+      negative, costs may not. The one rule the objective, DeformationPRMstar and
+      PathEvaluator apply. */
+  static double riskAdjusted(double mean, double stddev, double k) {
+    return std::max(0.0, k > 0 ? mean + k * stddev : mean);
+  }
   /** \brief Combine precomputed parts: alpha * deformation + (1 - alpha) * travel. */
   double combine(double deformation, double travel) const {
     return alpha_ * deformation + (1 - alpha_) * travel;

@@ -7,19 +7,15 @@
 #include <ompl/tools/config/SelfConfig.h>
 
 #include <algorithm>
-#include <atomic>
-#include <boost/graph/exception.hpp>
 #include <boost/math/constants/constants.hpp>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
-#include <thread>
 
+#include "ompl_deform/planning/ParallelFor.h"
 #include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/RoadmapFile.h"
 
@@ -34,13 +30,38 @@ namespace {
 constexpr std::size_t kInitialGoals = 10;
 // Growth iterations between attempts to add one more goal milestone.
 constexpr std::size_t kGoalPeriod = 50;
+// Milestones grown between two searches: at least kMinBatch, else a tenth of the roadmap,
+// so that searching costs a bounded share of the time.
+constexpr std::size_t kMinBatch = 16;
+
+const ob::PlannerTerminationCondition& never() {
+  static const ob::PlannerTerminationCondition p = ob::plannerNonTerminatingCondition();
+  return p;
+}
+
+RoadmapFile::Object describe(const DeformationCostFunction& f) {
+  RoadmapFile::Object o;
+  o.name = f.name();
+  o.radius = f.radius();
+  o.dimension = f.dimension();
+  const Eigen::Matrix3d r = f.pose().linear();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) o.pose.push_back(r(i, j));
+  for (int i = 0; i < 3; ++i) o.pose.push_back(f.pose().translation()(i));
+  return o;
+}
+
+bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return a.matrix() == b.matrix();
+}
 
 }  // namespace
 
 DeformationPRMstar::DeformationPRMstar(const ob::SpaceInformationPtr& si)
     : ob::Planner(si, "DeformationPRMstar"),
       defaultObjective_(std::make_shared<ob::PathLengthOptimizationObjective>(si)),
-      lastSolutionCost_(std::numeric_limits<double>::infinity()) {
+      bestCost_(std::numeric_limits<double>::infinity()),
+      bestCostProgress_(std::numeric_limits<double>::infinity()) {
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = true;
@@ -53,8 +74,10 @@ DeformationPRMstar::DeformationPRMstar(const ob::SpaceInformationPtr& si)
                          &DeformationPRMstar::getMaxNearestNeighbors, "0:1:100");
   declareParam<unsigned>("threads", this, &DeformationPRMstar::setThreads,
                          &DeformationPRMstar::getThreads, "0:1:64");
-  declareParam<bool>("grow_until_timeout", this, &DeformationPRMstar::setGrowUntilTimeout,
-                     &DeformationPRMstar::getGrowUntilTimeout, "0,1");
+  addPlannerProgressProperty("iterations INTEGER",
+                             [this] { return std::to_string(iterations_.load()); });
+  addPlannerProgressProperty("best cost REAL",
+                             [this] { return std::to_string(bestCostProgress_.load()); });
 }
 
 DeformationPRMstar::~DeformationPRMstar() { freeGraph(); }
@@ -62,20 +85,28 @@ DeformationPRMstar::~DeformationPRMstar() { freeGraph(); }
 void DeformationPRMstar::setup() {
   ob::Planner::setup();
   if (!nn_) {
-    nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Vertex>(this));
-    nn_->setDistanceFunction(
-        [this](const Vertex a, const Vertex b) { return si_->distance(g_[a].state, g_[b].state); });
+    nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<std::size_t>(this));
+    nn_->setDistanceFunction([this](std::size_t a, std::size_t b) {
+      return si_->distance(milestones_[a].state, milestones_[b].state);
+    });
   }
   if (!sampler_) sampler_ = si_->allocValidStateSampler();
 }
 
+void DeformationPRMstar::setThreads(unsigned n) {
+  if (n > kMaxThreads)
+    throw std::invalid_argument("DeformationPRMstar: threads must be in [0, " +
+                                std::to_string(kMaxThreads) + "], got " + std::to_string(n));
+  threads_ = n;
+}
+
 void DeformationPRMstar::freeGraph() {
-  for (auto v : boost::make_iterator_range(boost::vertices(g_)))
-    if (g_[v].state) si_->freeState(g_[v].state);
-  g_.clear();
+  for (Milestone& m : milestones_)
+    if (m.state) si_->freeState(m.state);
+  milestones_.clear();
+  edges_.clear();
   pending_.clear();
   parent_.clear();
-  byIndex_.clear();
   startM_.clear();
   goalM_.clear();
 }
@@ -88,8 +119,12 @@ void DeformationPRMstar::clear() {
   // runs and then solve() without setup()).
   costedWith_.reset();
   dobj_ = nullptr;
+  key_ = CostKey();
   adoptCosts_ = false;
-  lastSolutionCost_ = std::numeric_limits<double>::infinity();
+  bestCost_ = ob::Cost(std::numeric_limits<double>::infinity());
+  bestCostProgress_ = bestCost_.value();
+  solvedPdef_ = nullptr;
+  iterations_ = 0;
 }
 
 void DeformationPRMstar::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
@@ -101,38 +136,70 @@ void DeformationPRMstar::clearQuery() {
   // Not ob::Planner::clearQuery(): in OMPL 1.5 it calls clear(), dropping the roadmap.
   pis_.clear();
   if (pdef_) pis_.use(pdef_);
-  lastSolutionCost_ = std::numeric_limits<double>::infinity();
+  bestCost_ = ob::Cost(std::numeric_limits<double>::infinity());
+  bestCostProgress_ = bestCost_.value();
+  solvedPdef_ = nullptr;
   if (startM_.empty() && goalM_.empty()) return;
-  pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
-                                [this](const Edge& e) {
-                                  return g_[boost::source(e, g_)].query ||
-                                         g_[boost::target(e, g_)].query;
-                                }),
-                 pending_.end());
-  std::vector<Vertex> query = startM_;
-  query.insert(query.end(), goalM_.begin(), goalM_.end());
-  for (Vertex v : query) {
-    if (nn_) nn_->remove(v);
-    boost::clear_vertex(v, g_);
-    si_->freeState(g_[v].state);
-    boost::remove_vertex(v, g_);
-  }
+  bool removed = true;
+  for (std::size_t v : startM_) removed = nn_->remove(v) && removed;
+  for (std::size_t v : goalM_) removed = nn_->remove(v) && removed;
   startM_.clear();
   goalM_.clear();
-  renumber();
+  compact();
+  // A state the distance cannot place (e.g. NaN) may stay in the structure; rebuild it then.
+  if (!removed || nn_->size() != milestones_.size()) rebuildNearestNeighbors();
 }
 
-void DeformationPRMstar::renumber() {
-  std::size_t i = 0;
-  byIndex_.clear();
-  for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
-    g_[v].index = i++;
-    byIndex_.push_back(v);
+void DeformationPRMstar::rebuildNearestNeighbors() {
+  nn_->clear();
+  std::vector<std::size_t> all(milestones_.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  nn_->add(all);
+}
+
+void DeformationPRMstar::compact() {
+  // Drops query milestones and their edges; the others keep their relative order.
+  const std::size_t none = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> newIndex(milestones_.size(), none);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < milestones_.size(); ++i) {
+    if (milestones_[i].query) {
+      si_->freeState(milestones_[i].state);
+      continue;
+    }
+    newIndex[i] = n;
+    if (n != i) milestones_[n] = std::move(milestones_[i]);
+    milestones_[n].edges.clear();
+    ++n;
   }
-  parent_.resize(i);
+  milestones_.resize(n);
+  std::vector<std::size_t> newEdge(edges_.size(), none);
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < edges_.size(); ++k) {
+    EdgeRecord e = edges_[k];
+    if (newIndex[e.from] == none || newIndex[e.to] == none) continue;
+    e.from = newIndex[e.from];
+    e.to = newIndex[e.to];
+    newEdge[k] = m;
+    edges_[m] = e;
+    milestones_[e.from].edges.push_back(m);
+    milestones_[e.to].edges.push_back(m);
+    ++m;
+  }
+  edges_.resize(m);
+  std::vector<std::size_t> pending;
+  for (std::size_t k : pending_)
+    if (newEdge[k] != none) pending.push_back(newEdge[k]);
+  pending_.swap(pending);
+  // The nearest-neighbour structure stores indices: renumber by rebuilding it only if some
+  // survivor moved.
+  bool moved = false;
+  for (std::size_t i = 0; i < newIndex.size() && !moved; ++i)
+    moved = newIndex[i] != none && newIndex[i] != i;
+  if (moved) rebuildNearestNeighbors();
+  parent_.resize(n);
   std::iota(parent_.begin(), parent_.end(), std::size_t{0});
-  for (auto e : boost::make_iterator_range(boost::edges(g_)))
-    unite(g_[boost::source(e, g_)].index, g_[boost::target(e, g_)].index);
+  for (const EdgeRecord& e : edges_) unite(e.from, e.to);
 }
 
 std::size_t DeformationPRMstar::findSet(std::size_t i) {
@@ -159,20 +226,6 @@ ob::OptimizationObjectivePtr DeformationPRMstar::objective() const {
   return defaultObjective_;
 }
 
-namespace {
-RoadmapFile::Object describe(const DeformationCostFunction& f) {
-  RoadmapFile::Object o;
-  o.name = f.name();
-  o.radius = f.radius();
-  o.dimension = f.dimension();
-  const Eigen::Matrix3d r = f.pose().linear();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) o.pose.push_back(r(i, j));
-  for (int i = 0; i < 3; ++i) o.pose.push_back(f.pose().translation()(i));
-  return o;
-}
-}  // namespace
-
 bool DeformationPRMstar::sameObjects(const DeformationCostObjective& d) const {
   if (d.objects().size() != loadedObjects_.size()) return false;
   for (std::size_t i = 0; i < loadedObjects_.size(); ++i) {
@@ -184,135 +237,157 @@ bool DeformationPRMstar::sameObjects(const DeformationCostObjective& d) const {
   return true;
 }
 
-bool DeformationPRMstar::syncObjective() {
+DeformationPRMstar::CostKey DeformationPRMstar::currentKey() const {
+  CostKey k;
+  k.objective = costedWith_.get();
+  if (dobj_) {
+    for (std::size_t i = 0; i < dobj_->objects().size(); ++i) {
+      k.weights.push_back(dobj_->objectWeight(i));
+      k.poses.push_back(dobj_->objects()[i]->pose());
+    }
+    k.alpha = dobj_->alpha();
+    k.risk = dobj_->riskFactor();
+  }
+  return k;
+}
+
+void DeformationPRMstar::markAllUncosted() {
+  pending_.clear();
+  for (std::size_t k = 0; k < edges_.size(); ++k) {
+    edges_[k].costed = false;
+    pending_.push_back(k);
+  }
+}
+
+void DeformationPRMstar::markUncosted(const std::vector<std::size_t>& edges) {
+  for (std::size_t k : edges)
+    if (edges_[k].costed) {
+      edges_[k].costed = false;
+      pending_.push_back(k);
+    }
+}
+
+std::vector<std::size_t> DeformationPRMstar::edgesAffectedBy(std::size_t object,
+                                                             const Eigen::Isometry3d& a,
+                                                             const Eigen::Isometry3d& b) const {
+  // Edges whose segment may touch the object at pose a or at pose b.
+  const DeformationCostFunction& f = *dobj_->objects()[object];
+  const StateGeometry& geometry = dobj_->geometry();
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < edges_.size(); ++k) {
+    const Eigen::Vector3d p = geometry.position(milestones_[edges_[k].from].state);
+    const Eigen::Vector3d q = geometry.position(milestones_[edges_[k].to].state);
+    if (f.mayAffectAt(a, p, q) || f.mayAffectAt(b, p, q)) out.push_back(k);
+  }
+  return out;
+}
+
+void DeformationPRMstar::syncObjective() {
   ob::OptimizationObjectivePtr opt = objective();
-  if (opt == costedWith_) {
+  if (opt != costedWith_) {
+    auto* d = dynamic_cast<DeformationCostObjective*>(opt.get());
+    if (d) {  // a new deformation objective takes the planner's alpha and risk if set
+      if (alpha_ >= 0) d->setAlpha(alpha_);
+      if (riskFactor_ >= 0) d->setRiskFactor(riskFactor_);
+    }
+    const bool kind = d != nullptr;
+    bool adopt = adoptCosts_ && kind == costedDeformation_;
+    if (adopt && d && !sameObjects(*d)) {
+      OMPL_WARN("%s: the loaded roadmap was costed with other deformable objects or poses",
+                getName().c_str());
+      adopt = false;
+    }
+    adoptCosts_ = false;
+    costedWith_ = opt;
+    dobj_ = d;
+    costedDeformation_ = kind;
+    if (!adopt && !edges_.empty()) {
+      OMPL_INFORM("%s: objective changed, re-costing %zu edges", getName().c_str(),
+                  edges_.size());
+      markAllUncosted();
+    }
+    key_ = currentKey();
     recombine();
-    return false;
+    return;
   }
-  auto* d = dynamic_cast<DeformationCostObjective*>(opt.get());
-  if (d) {  // a new deformation objective takes the planner's alpha and risk if set
-    if (alpha_ >= 0) d->setAlpha(alpha_);
-    if (riskFactor_ >= 0) d->setRiskFactor(riskFactor_);
+  const CostKey now = currentKey();
+  if (dobj_) {
+    if (now.weights != key_.weights) {
+      markAllUncosted();
+    } else {
+      for (std::size_t i = 0; i < now.poses.size(); ++i)
+        if (!samePose(now.poses[i], key_.poses[i]))
+          markUncosted(edgesAffectedBy(i, key_.poses[i], now.poses[i]));
+    }
+    if (now.alpha != key_.alpha || now.risk != key_.risk) {
+      key_ = now;
+      recombine();
+    }
   }
-  const bool kind = d != nullptr;
-  bool adopt = adoptCosts_ && kind == costedDeformation_;
-  if (adopt && d && !sameObjects(*d)) {
-    OMPL_WARN("%s: the loaded roadmap was costed with other deformable objects or poses",
-              getName().c_str());
-    adopt = false;
-  }
-  adoptCosts_ = false;
-  costedWith_ = opt;
-  dobj_ = d;
-  costedDeformation_ = kind;
-  if (!adopt && boost::num_edges(g_) > 0) {
-    OMPL_INFORM("%s: objective changed, re-costing %zu edges", getName().c_str(),
-                boost::num_edges(g_));
-    costAllEdges();
-    return true;
-  }
-  recombine();
-  return false;
+  key_ = now;
 }
 
 double DeformationPRMstar::combined(const ArcCosts& c) const {
   if (!dobj_) return c.travel;
-  const double k = dobj_->riskFactor();
-  const double def = std::max(0.0, k > 0 ? c.mean + k * c.stddev : c.mean);
-  return dobj_->combine(def, c.travel);
-}
-
-std::size_t DeformationPRMstar::direction(const Edge& e) const {
-  // Out-edges of an undirected graph have the vertex they leave as source.
-  return boost::source(e, g_) == g_[e].from ? 0 : 1;
-}
-
-DeformationPRMstar::Vertex DeformationPRMstar::otherEnd(const Edge& e) const {
-  return boost::source(e, g_) == g_[e].from ? boost::target(e, g_) : boost::source(e, g_);
+  return dobj_->combine(DeformationCostObjective::riskAdjusted(c.mean, c.stddev, dobj_->riskFactor()),
+                        c.travel);
 }
 
 void DeformationPRMstar::recombine() {
-  for (auto e : boost::make_iterator_range(boost::edges(g_)))
-    if (g_[e].costed)
-      for (ArcCosts& c : g_[e].dir) c.weight = combined(c);
+  for (EdgeRecord& e : edges_)
+    if (e.costed)
+      for (ArcCosts& c : e.dir) c.weight = combined(c);
 }
 
-void DeformationPRMstar::costEdges(const std::vector<Edge>& edges) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const DeformationCostObjective* d = dobj_;
-  const ob::OptimizationObjective* opt = costedWith_ ? costedWith_.get() : objective().get();
-  const bool symmetric = !d && opt->isSymmetric();
-  // Workers read states and const objective methods and write only their own edge's props;
-  // one worker costs both directions of an edge, in a fixed order (bitwise deterministic).
-  auto costOne = [&](const Edge& e) {
-    EdgeProps& p = g_[e];
-    const Vertex from = p.from;
-    const Vertex to = otherEnd(e);
-    const ob::State* a = g_[from].state;
-    const ob::State* b = g_[to].state;
-    ArcCosts& fwd = p.dir[0];
-    ArcCosts& rev = p.dir[1];
-    fwd.mean = fwd.stddev = rev.mean = rev.stddev = 0;
-    if (d) {
-      fwd.travel = rev.travel = d->travelCost(a, b);  // the distance is symmetric
-      if (!d->objects().empty()) {
-        const Eigen::Vector3d pa = d->geometry().position(a), pb = d->geometry().position(b);
-        const auto f = d->deformationParts(pa, pb), r = d->deformationParts(pb, pa);  // directed
-        fwd.mean = f.mean;
-        fwd.stddev = f.stddev;
-        rev.mean = r.mean;
-        rev.stddev = r.stddev;
-      }
-    } else {
-      fwd.travel = opt->motionCost(a, b).value();
-      rev.travel = symmetric ? fwd.travel : opt->motionCost(b, a).value();
+void DeformationPRMstar::costEdge(EdgeRecord& e) const {
+  // Called from workers: reads states and const objective methods, writes only e.
+  const ob::State* a = milestones_[e.from].state;
+  const ob::State* b = milestones_[e.to].state;
+  ArcCosts& fwd = e.dir[0];
+  ArcCosts& rev = e.dir[1];
+  fwd.mean = fwd.stddev = rev.mean = rev.stddev = 0;
+  if (dobj_) {
+    fwd.travel = rev.travel = dobj_->travelCost(a, b);  // the distance is symmetric
+    if (!dobj_->objects().empty()) {
+      const Eigen::Vector3d pa = dobj_->geometry().position(a), pb = dobj_->geometry().position(b);
+      const auto f = dobj_->deformationParts(pa, pb), r = dobj_->deformationParts(pb, pa);
+      fwd.mean = f.mean;
+      fwd.stddev = f.stddev;
+      rev.mean = r.mean;
+      rev.stddev = r.stddev;
     }
-  };
-  unsigned workers = threads_ ? threads_ : std::max(1u, std::thread::hardware_concurrency());
-  workers = static_cast<unsigned>(std::min<std::size_t>(workers, edges.size()));
-  if (workers <= 1) {
-    for (const Edge& e : edges) costOne(e);
   } else {
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr error;
-    std::mutex errorMutex;
-    auto run = [&] {
-      try {
-        for (std::size_t i; (i = next.fetch_add(1)) < edges.size();) costOne(edges[i]);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(errorMutex);
-        if (!error) error = std::current_exception();
-        next = edges.size();
-      }
-    };
-    std::vector<std::thread> pool;
-    pool.reserve(workers);
-    for (unsigned i = 0; i < workers; ++i) pool.emplace_back(run);
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
+    const ob::OptimizationObjective& opt = *costedWith_;
+    fwd.travel = opt.motionCost(a, b).value();
+    rev.travel = opt.isSymmetric() ? fwd.travel : opt.motionCost(b, a).value();
   }
-  for (const Edge& e : edges) {
-    g_[e].costed = true;
-    for (ArcCosts& c : g_[e].dir) c.weight = combined(c);
-  }
-  edgeCostSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  edgeCostBatch_ = edges.size();
+  fwd.weight = combined(fwd);
+  rev.weight = combined(rev);
 }
 
-void DeformationPRMstar::costPendingEdges() {
-  if (pending_.empty()) return;
-  std::vector<Edge> batch;
+bool DeformationPRMstar::costPending(const ob::PlannerTerminationCondition& ptc) {
+  if (pending_.empty()) return true;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::size_t> batch;
   batch.swap(pending_);
+  std::size_t started = 0;
   try {
-    costEdges(batch);
-  } catch (...) {  // keep them pending (a cost function threw)
+    started = parallelFor(
+        batch.size(), threads_, [&](std::size_t i) { costEdge(edges_[batch[i]]); },
+        [&] { return ptc(); });
+  } catch (...) {  // a cost function threw: keep every edge of the batch pending
     pending_.swap(batch);
     throw;
   }
+  for (std::size_t i = 0; i < started; ++i) edges_[batch[i]].costed = true;
+  pending_.assign(batch.begin() + static_cast<std::ptrdiff_t>(started), batch.end());
+  edgeCostSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  edgeCostBatch_ = started;
+  return pending_.empty();
 }
 
-DeformationPRMstar::Vertex DeformationPRMstar::addMilestone(ob::State* state, bool query) {
+std::size_t DeformationPRMstar::addMilestone(ob::State* state, bool query,
+                                             const ob::PlannerTerminationCondition* ptc) {
   std::size_t k = maxNearestNeighbors_;
   if (k == 0) {
     const double e = boost::math::constants::e<double>();
@@ -320,21 +395,20 @@ DeformationPRMstar::Vertex DeformationPRMstar::addMilestone(ob::State* state, bo
     k = static_cast<std::size_t>(
         std::ceil((e + e / static_cast<double>(si_->getStateDimension())) * std::log(n)));
   }
-  const Vertex v = boost::add_vertex(g_);
-  g_[v].state = state;
-  g_[v].index = boost::num_vertices(g_) - 1;
-  g_[v].query = query;
-  parent_.push_back(g_[v].index);
-  byIndex_.push_back(v);
-  std::vector<Vertex> nbh;
+  const std::size_t v = milestones_.size();
+  milestones_.push_back(Milestone{state, query, {}});
+  parent_.push_back(v);
+  std::vector<std::size_t> nbh;
   if (nn_->size() > 0 && k > 0) nn_->nearestK(v, k, nbh);
-  for (Vertex n : nbh) {
-    if (!si_->checkMotion(state, g_[n].state)) continue;
-    // Both directions are costed, so the orientation (new milestone -> neighbour) is a label.
-    const Edge e = boost::add_edge(v, n, g_).first;
-    g_[e].from = v;
-    pending_.push_back(e);
-    unite(g_[v].index, g_[n].index);
+  for (std::size_t n : nbh) {
+    if (ptc && (*ptc)()) break;  // a query milestone must not hold up the limit
+    if (!si_->checkMotion(state, milestones_[n].state)) continue;
+    const std::size_t id = edges_.size();
+    edges_.push_back(EdgeRecord{v, n, {}, false});
+    milestones_[v].edges.push_back(id);
+    milestones_[n].edges.push_back(id);
+    pending_.push_back(id);
+    unite(v, n);
   }
   nn_->add(v);
   return v;
@@ -350,6 +424,19 @@ bool DeformationPRMstar::sampleMilestone() {
   return true;
 }
 
+std::size_t DeformationPRMstar::grow(std::size_t milestones,
+                                     const ob::PlannerTerminationCondition& ptc) {
+  std::size_t added = 0;
+  while (added < milestones && !ptc) {
+    if (sampleMilestone()) ++added;
+    const std::size_t it = ++iterations_;
+    if (it % kGoalPeriod == 0 && pdef_ && pis_.haveMoreGoalStates())
+      if (const ob::State* g = pis_.nextGoal())
+        goalM_.push_back(addMilestone(si_->cloneState(g), true, &ptc));
+  }
+  return added;
+}
+
 void DeformationPRMstar::growRoadmap(unsigned milestones) {
   if (!setup_) setup();
   syncObjective();
@@ -359,90 +446,139 @@ void DeformationPRMstar::growRoadmap(unsigned milestones) {
     if (sampleMilestone()) {
       ++added;
     } else if (++failures > maxFailures) {
-      costPendingEdges();
+      costPending(never());
       throw PlanningError("DeformationPRMstar::growRoadmap: no valid state found in " +
                           std::to_string(failures) + " sampling rounds (added " +
                           std::to_string(added) + " of " + std::to_string(milestones) +
                           " milestones)");
     }
   }
-  costPendingEdges();
+  costPending(never());
 }
 
 void DeformationPRMstar::constructRoadmap(const ob::PlannerTerminationCondition& ptc) {
   if (!setup_) setup();
   syncObjective();
   while (!ptc) sampleMilestone();
-  costPendingEdges();
+  costPending(never());
 }
 
 bool DeformationPRMstar::connected() {
-  for (Vertex s : startM_)
-    for (Vertex g : goalM_)
-      if (findSet(g_[s].index) == findSet(g_[g].index)) return true;
+  for (std::size_t s : startM_)
+    for (std::size_t g : goalM_)
+      if (findSet(s) == findSet(g)) return true;
   return false;
 }
 
-bool DeformationPRMstar::search(std::vector<Vertex>& path, double& cost) {
-  // Plain A* over the out-edges: boost::astar_search (its relax()) also relaxes an undirected
-  // edge backwards with the forward weight, which is wrong for direction-dependent costs.
-  const std::size_t n = boost::num_vertices(g_);
-  const double inf = std::numeric_limits<double>::infinity();
-  const ob::OptimizationObjective* opt = costedWith_.get();
-  std::vector<char> isGoal(n, 0), closed(n, 0);
-  for (Vertex g : goalM_) isGoal[g_[g].index] = 1;
-  std::vector<double> dist(n, inf), h(n, -1);
+bool DeformationPRMstar::search(std::vector<std::size_t>& path, ob::Cost& cost) {
+  // A* over the costed edges with the objective's own cost algebra. Each undirected edge is
+  // charged in the direction it is traversed (boost::astar_search would relax an undirected
+  // edge backwards with the forward weight).
+  const ob::OptimizationObjective& opt = *costedWith_;
+  const std::size_t n = milestones_.size();
+  const ob::Cost inf = opt.infiniteCost();
+  std::vector<char> isGoal(n, 0), hasH(n, 0);
+  for (std::size_t g : goalM_) isGoal[g] = 1;
+  std::vector<ob::Cost> dist(n, inf), h(n, opt.identityCost());
   std::vector<std::size_t> pred(n, n);
   auto heuristic = [&](std::size_t i) {
-    if (h[i] < 0) {
-      double best = inf;
-      for (Vertex g : goalM_)
-        best = std::min(best, opt->motionCostHeuristic(g_[byIndex_[i]].state, g_[g].state).value());
-      h[i] = best;
+    if (!hasH[i]) {
+      ob::Cost best = inf;
+      for (std::size_t g : goalM_) {
+        const ob::Cost c = opt.motionCostHeuristic(milestones_[i].state, milestones_[g].state);
+        if (opt.isCostBetterThan(c, best)) best = c;
+      }
+      h[i] = isGoal[i] ? opt.identityCost() : best;
+      hasH[i] = 1;
     }
     return h[i];
   };
-  using Item = std::pair<double, std::size_t>;  // (f = g + h, index); ties by index
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  for (Vertex s : startM_) {
-    const std::size_t i = g_[s].index;
+  struct Item {
+    ob::Cost f, g;
+    std::size_t i;
+  };
+  auto worse = [&opt](const Item& a, const Item& b) {  // priority: best f first, then index
+    if (opt.isCostBetterThan(b.f, a.f)) return true;
+    if (opt.isCostBetterThan(a.f, b.f)) return false;
+    return a.i > b.i;
+  };
+  std::priority_queue<Item, std::vector<Item>, decltype(worse)> open(worse);
+  for (std::size_t s : startM_) {
     bool reachable = false;
-    for (Vertex g : goalM_) reachable = reachable || findSet(i) == findSet(g_[g].index);
-    if (!reachable || dist[i] == 0) continue;
-    dist[i] = 0;
-    pred[i] = i;
-    open.push({heuristic(i), i});
+    for (std::size_t g : goalM_) reachable = reachable || findSet(s) == findSet(g);
+    if (!reachable || pred[s] == s) continue;
+    dist[s] = opt.identityCost();
+    pred[s] = s;
+    open.push({opt.combineCosts(dist[s], heuristic(s)), dist[s], s});
   }
   while (!open.empty()) {
-    const auto [f, i] = open.top();
+    const Item top = open.top();
     open.pop();
-    if (closed[i] || f != dist[i] + h[i]) continue;  // stale entry
+    const std::size_t i = top.i;
+    if (top.g.value() != dist[i].value()) continue;  // stale entry
     if (isGoal[i]) {
       cost = dist[i];
       path.clear();
       for (std::size_t x = i;; x = pred[x]) {
-        path.push_back(byIndex_[x]);
+        path.push_back(x);
         if (pred[x] == x) break;
       }
       std::reverse(path.begin(), path.end());
       return true;
     }
-    closed[i] = 1;
-    for (auto e : boost::make_iterator_range(boost::out_edges(byIndex_[i], g_))) {
-      const double w = arc(e).weight;  // the direction i -> j
-      if (w < 0) throw boost::negative_edge();
-      const std::size_t j = g_[boost::target(e, g_)].index;
-      const double d = dist[i] + w;
-      if (d < dist[j]) {  // reopens j if closed (heuristics need not be consistent)
+    for (std::size_t k : milestones_[i].edges) {
+      const EdgeRecord& e = edges_[k];
+      if (!e.costed) continue;
+      const bool forward = e.from == i;
+      const std::size_t j = forward ? e.to : e.from;
+      const ob::Cost w(e.dir[forward ? 0 : 1].weight);
+      const ob::Cost d = opt.combineCosts(dist[i], w);
+      if (opt.isCostBetterThan(d, dist[i]) || std::isnan(w.value()))
+        throw PlanningError(getName() + ": the objective's cost improves along an edge (" +
+                            std::to_string(w.value()) +
+                            "); motion costs must not make a path better, e.g. no negative "
+                            "costs with an additive objective");
+      if (opt.isCostBetterThan(d, dist[j])) {  // reopens j (heuristics need not be consistent)
         dist[j] = d;
         pred[j] = i;
-        closed[j] = 0;
-        open.push({d + heuristic(j), j});
+        open.push({opt.combineCosts(d, heuristic(j)), d, j});
       }
     }
   }
   cost = inf;
   return false;
+}
+
+bool DeformationPRMstar::improveSolution() {
+  // Searches the costed roadmap; adds the path to the problem definition if it beats the best.
+  if (!connected()) return false;
+  std::vector<std::size_t> vertices;
+  ob::Cost cost;
+  if (!search(vertices, cost)) return false;
+  const ob::OptimizationObjective& opt = *costedWith_;
+  if (!opt.isCostBetterThan(cost, bestCost_)) return false;
+  auto path = std::make_shared<og::PathGeometric>(si_);
+  for (std::size_t v : vertices) path->append(milestones_[v].state);
+  bestCost_ = cost;
+  bestCostProgress_ = cost.value();
+  ob::PlannerSolution psol(path);
+  psol.setPlannerName(getName());
+  psol.setOptimized(costedWith_, cost, opt.isSatisfied(cost));
+  pdef_->addSolutionPath(psol);
+  return true;
+}
+
+bool DeformationPRMstar::queryMatchesProblem() const {
+  for (std::size_t v : startM_) {
+    bool found = false;
+    for (unsigned i = 0; i < pdef_->getStartStateCount() && !found; ++i)
+      found = si_->equalStates(milestones_[v].state, pdef_->getStartState(i));
+    if (!found) return false;
+  }
+  const ob::Goal& goal = *pdef_->getGoal();
+  for (std::size_t v : goalM_)
+    if (!goal.isSatisfied(milestones_[v].state)) return false;
+  return true;
 }
 
 ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -453,17 +589,34 @@ ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationConditio
     OMPL_ERROR("%s: unknown goal type (a GoalSampleableRegion is required)", getName().c_str());
     return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
   }
+  // A query whose start or goal changed in the problem definition (SimpleSetup's
+  // setStartAndGoalStates does not tell the planner) starts afresh.
+  if (!queryMatchesProblem()) clearQuery();
   syncObjective();
-  costPendingEdges();
+  // Solutions ranked under other costs are stale: the problem definition would keep returning
+  // them by their old cost.
+  const CostKey key = currentKey();
+  const bool sameRanking = solvedPdef_ == pdef_.get() && key.objective == solvedKey_.objective &&
+                           key.weights == solvedKey_.weights && key.alpha == solvedKey_.alpha &&
+                           key.risk == solvedKey_.risk &&
+                           std::equal(key.poses.begin(), key.poses.end(), solvedKey_.poses.begin(),
+                                      solvedKey_.poses.end(), samePose);
+  if (!sameRanking) {
+    if (solvedPdef_ == pdef_.get()) pdef_->clearSolutionPaths();
+    bestCost_ = costedWith_->infiniteCost();
+    bestCostProgress_ = bestCost_.value();
+  }
+  solvedPdef_ = pdef_.get();
+  solvedKey_ = key;
 
   while (const ob::State* st = pis_.nextStart())
-    startM_.push_back(addMilestone(si_->cloneState(st), true));
+    startM_.push_back(addMilestone(si_->cloneState(st), true, &ptc));
   if (startM_.empty()) {
     OMPL_ERROR("%s: no valid start state", getName().c_str());
     return ob::PlannerStatus::INVALID_START;
   }
   auto addGoal = [&](const ob::State* st) {
-    if (st) goalM_.push_back(addMilestone(si_->cloneState(st), true));
+    if (st) goalM_.push_back(addMilestone(si_->cloneState(st), true, &ptc));
     return st != nullptr;
   };
   if (goalM_.empty()) addGoal(pis_.nextGoal(ptc));
@@ -474,65 +627,45 @@ ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationConditio
     return ob::PlannerStatus::INVALID_GOAL;
   }
 
-  std::size_t iterations = 0;
-  while (growUntilTimeout_ ? !ptc : !connected()) {
-    if (ptc) {
-      costPendingEdges();  // keep the grown roadmap fully costed
-      OMPL_INFORM("%s: start and goal not connected (%zu milestones, %zu edges)", getName().c_str(),
-                  milestoneCount(), edgeCount());
-      return ob::PlannerStatus::TIMEOUT;
-    }
-    sampleMilestone();
-    if (++iterations % kGoalPeriod == 0 && pis_.haveMoreGoalStates()) addGoal(pis_.nextGoal());
-  }
-  costPendingEdges();
-  if (!connected()) {  // only with grow_until_timeout
-    OMPL_INFORM("%s: start and goal not connected (%zu milestones, %zu edges)", getName().c_str(),
-                milestoneCount(), edgeCount());
-    return ob::PlannerStatus::TIMEOUT;
-  }
-
-  std::vector<Vertex> vertices;
-  double cost = 0;
+  const ob::OptimizationObjective& opt = *costedWith_;
   try {
-    if (!search(vertices, cost)) {  // cannot happen: connected() said a start reaches a goal
-      OMPL_ERROR("%s: A* found no path between connected milestones", getName().c_str());
-      return ob::PlannerStatus::CRASH;
+    for (;;) {
+      costPending(ptc);
+      improveSolution();
+      if (opt.isCostBetterThan(bestCost_, opt.infiniteCost()) && opt.isSatisfied(bestCost_)) break;
+      if (ptc) break;
+      grow(std::max(kMinBatch, milestones_.size() / 10), ptc);
     }
-  } catch (const boost::negative_edge&) {
-    OMPL_ERROR("%s: negative edge weight; the objective's motion costs must be >= 0",
-               getName().c_str());
+  } catch (const PlanningError& e) {
+    OMPL_ERROR("%s", e.what());
     return ob::PlannerStatus::CRASH;
   }
-  auto path = std::make_shared<og::PathGeometric>(si_);
-  for (Vertex v : vertices) path->append(g_[v].state);
-  lastSolutionCost_ = cost;
-  ob::PlannerSolution psol(path);
-  psol.setPlannerName(getName());
-  psol.setOptimized(costedWith_, ob::Cost(cost), costedWith_->isSatisfied(ob::Cost(cost)));
-  pdef_->addSolutionPath(psol);
-  return ob::PlannerStatus::EXACT_SOLUTION;
+  if (opt.isCostBetterThan(bestCost_, opt.infiniteCost()) || pdef_->hasExactSolution())
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  OMPL_INFORM("%s: start and goal not connected (%zu milestones, %zu edges)", getName().c_str(),
+              milestoneCount(), edgeCount());
+  return ob::PlannerStatus::TIMEOUT;
 }
 
 void DeformationPRMstar::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
-  std::vector<unsigned> id(boost::num_vertices(g_));
+  std::vector<unsigned> id(milestones_.size());
   std::vector<char> start(id.size(), 0), goal(id.size(), 0);
-  for (Vertex v : startM_) start[g_[v].index] = 1;
-  for (Vertex v : goalM_) goal[g_[v].index] = 1;
-  for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
-    const std::size_t i = g_[v].index;
-    const ob::PlannerDataVertex pv(g_[v].state, static_cast<int>(componentOf(i)));
+  for (std::size_t v : startM_) start[v] = 1;
+  for (std::size_t v : goalM_) goal[v] = 1;
+  for (std::size_t i = 0; i < milestones_.size(); ++i) {
+    const ob::PlannerDataVertex pv(milestones_[i].state, static_cast<int>(componentOf(i)));
     id[i] = start[i]  ? data.addStartVertex(pv)
             : goal[i] ? data.addGoalVertex(pv)
                       : data.addVertex(pv);
   }
-  for (auto e : boost::make_iterator_range(boost::edges(g_))) {
-    const std::size_t d = direction(e);  // the arc source -> target is dir[d]
-    const unsigned a = id[g_[boost::source(e, g_)].index], b = id[g_[boost::target(e, g_)].index];
-    data.addEdge(a, b, ob::PlannerDataEdge(), ob::Cost(g_[e].dir[d].weight));
-    data.addEdge(b, a, ob::PlannerDataEdge(), ob::Cost(g_[e].dir[1 - d].weight));
+  for (const EdgeRecord& e : edges_) {
+    if (!e.costed) continue;
+    data.addEdge(id[e.from], id[e.to], ob::PlannerDataEdge(), ob::Cost(e.dir[0].weight));
+    data.addEdge(id[e.to], id[e.from], ob::PlannerDataEdge(), ob::Cost(e.dir[1].weight));
   }
+  data.properties["milestone count INTEGER"] = std::to_string(milestones_.size());
+  data.properties["edge count INTEGER"] = std::to_string(edges_.size());
 }
 
 void DeformationPRMstar::setAlpha(double alpha) {
@@ -541,7 +674,7 @@ void DeformationPRMstar::setAlpha(double alpha) {
                                 std::to_string(alpha));
   alpha_ = alpha;
   if (auto* d = dynamic_cast<DeformationCostObjective*>(objective().get())) d->setAlpha(alpha);
-  if (dobj_) recombine();
+  if (dobj_) syncObjective();  // re-combine the cached costs now
 }
 
 double DeformationPRMstar::getAlpha() const {
@@ -550,12 +683,12 @@ double DeformationPRMstar::getAlpha() const {
 }
 
 void DeformationPRMstar::setRiskFactor(double k) {
-  if (!(k >= 0))
-    throw std::invalid_argument("DeformationPRMstar: risk factor must be >= 0, got " +
+  if (!(k >= 0) || !std::isfinite(k))
+    throw std::invalid_argument("DeformationPRMstar: risk factor must be finite and >= 0, got " +
                                 std::to_string(k));
   riskFactor_ = k;
   if (auto* d = dynamic_cast<DeformationCostObjective*>(objective().get())) d->setRiskFactor(k);
-  if (dobj_) recombine();
+  if (dobj_) syncObjective();
 }
 
 double DeformationPRMstar::getRiskFactor() const {
@@ -565,8 +698,8 @@ double DeformationPRMstar::getRiskFactor() const {
 
 std::size_t DeformationPRMstar::objectMoved(std::size_t objectIndex,
                                             const Eigen::Isometry3d& oldPose) {
-  syncObjective();
-  costPendingEdges();
+  if (!setup_) setup();
+  syncObjective();  // marks the edges touched by pose changes since the last costing
   if (!dobj_)
     throw PlanningError(
         "DeformationPRMstar::objectMoved: the objective is not a DeformationCostObjective");
@@ -574,47 +707,26 @@ std::size_t DeformationPRMstar::objectMoved(std::size_t objectIndex,
     throw PlanningError("DeformationPRMstar::objectMoved: object index " +
                         std::to_string(objectIndex) + " out of range (the objective has " +
                         std::to_string(dobj_->objects().size()) + " objects)");
-  DeformationCostFunction& object = *dobj_->objects()[objectIndex];
-  const Eigen::Isometry3d newPose = object.pose();
-  std::vector<Edge> all;
-  all.reserve(boost::num_edges(g_));
-  for (auto e : boost::make_iterator_range(boost::edges(g_))) all.push_back(e);
-  std::vector<char> touched(all.size(), 0);
-  auto mark = [&] {
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (!touched[i] && dobj_->affects(objectIndex, g_[boost::source(all[i], g_)].state,
-                                        g_[boost::target(all[i], g_)].state))
-        touched[i] = 1;
-  };
-  object.setPose(oldPose);
-  mark();
-  object.setPose(newPose);
-  mark();
-  std::vector<Edge> batch;
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (touched[i]) batch.push_back(all[i]);
-  costEdges(batch);
+  // Edges already marked by syncObjective() are not marked twice, so each is costed once.
+  const Eigen::Isometry3d newPose = dobj_->objects()[objectIndex]->pose();
+  const std::vector<std::size_t> batch = edgesAffectedBy(objectIndex, oldPose, newPose);
+  markUncosted(batch);
+  costPending(never());
   return batch.size();
 }
 
 std::size_t DeformationPRMstar::recostAllEdges() {
   if (!setup_) setup();
-  if (!syncObjective()) costAllEdges();
-  return boost::num_edges(g_);
-}
-
-void DeformationPRMstar::costAllEdges() {
-  pending_.clear();
-  std::vector<Edge> all;
-  all.reserve(boost::num_edges(g_));
-  for (auto e : boost::make_iterator_range(boost::edges(g_))) all.push_back(e);
-  costEdges(all);
+  syncObjective();
+  markAllUncosted();
+  costPending(never());
+  return edges_.size();
 }
 
 void DeformationPRMstar::saveRoadmap(const std::string& path) {
   if (!setup_) setup();
   syncObjective();
-  costPendingEdges();
+  costPending(never());
   const ob::StateSpacePtr& space = si_->getStateSpace();
   RoadmapFile f;
   f.spaceName = space->getName();
@@ -623,29 +735,25 @@ void DeformationPRMstar::saveRoadmap(const std::string& path) {
   f.deformationCosts = costedDeformation_;
   if (dobj_)
     for (const auto& o : dobj_->objects()) f.objects.push_back(describe(*o));
-  std::vector<std::size_t> fileIndex(boost::num_vertices(g_), 0);
-  for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
-    if (g_[v].query) continue;
-    fileIndex[g_[v].index] = f.vertices.size();
+  std::vector<std::size_t> fileIndex(milestones_.size(), 0);
+  for (std::size_t i = 0; i < milestones_.size(); ++i) {
+    if (milestones_[i].query) continue;
+    fileIndex[i] = f.vertices.size();
     std::vector<double> reals;
-    space->copyToReals(reals, g_[v].state);
+    space->copyToReals(reals, milestones_[i].state);
     f.vertices.push_back(std::move(reals));
   }
-  for (auto e : boost::make_iterator_range(boost::edges(g_))) {
-    const EdgeProps& p = g_[e];
-    const Vertex to = otherEnd(e);
-    const auto& a = g_[p.from];
-    const auto& b = g_[to];
-    if (a.query || b.query) continue;
+  for (const EdgeRecord& e : edges_) {
+    if (milestones_[e.from].query || milestones_[e.to].query) continue;
     RoadmapFile::Edge fe;
-    fe.u = fileIndex[a.index];
-    fe.v = fileIndex[b.index];
-    fe.travel = p.dir[0].travel;
-    fe.mean = p.dir[0].mean;
-    fe.stddev = p.dir[0].stddev;
-    fe.travelReverse = p.dir[1].travel;
-    fe.meanReverse = p.dir[1].mean;
-    fe.stddevReverse = p.dir[1].stddev;
+    fe.u = fileIndex[e.from];
+    fe.v = fileIndex[e.to];
+    fe.travel = e.dir[0].travel;
+    fe.mean = e.dir[0].mean;
+    fe.stddev = e.dir[0].stddev;
+    fe.travelReverse = e.dir[1].travel;
+    fe.meanReverse = e.dir[1].mean;
+    fe.stddevReverse = e.dir[1].stddev;
     f.edges.push_back(fe);
   }
   f.write(path);
@@ -663,76 +771,116 @@ void DeformationPRMstar::loadRoadmap(const std::string& path) {
                         " reals per state), but the planner's space is '" + space->getName() +
                         "' (dimension " + std::to_string(space->getDimension()) + ", " +
                         std::to_string(reals) + " reals per state)");
+  for (std::size_t i = 0; i < f.vertices.size(); ++i)
+    for (double x : f.vertices[i])
+      if (!std::isfinite(x))
+        throw PlanningError(path + ": milestone " + std::to_string(i) +
+                            " has a non-finite coordinate");
+  // Re-validate against this planner's scene: milestones out of bounds or invalid, and edges
+  // whose motion is invalid, are dropped (the file may come from another scene).
+  std::vector<ob::State*> states(f.vertices.size(), nullptr);
+  std::vector<char> keep(f.vertices.size(), 0);
+  for (std::size_t i = 0; i < f.vertices.size(); ++i) {
+    states[i] = si_->allocState();
+    space->copyFromReals(states[i], f.vertices[i]);
+  }
+  parallelFor(states.size(), threads_, [&](std::size_t i) {
+    keep[i] = space->satisfiesBounds(states[i]) && si_->isValid(states[i]);
+  });
+  std::vector<char> keepEdge(f.edges.size(), 0);
+  parallelFor(f.edges.size(), threads_, [&](std::size_t k) {
+    const auto& e = f.edges[k];
+    keepEdge[k] = keep[e.u] && keep[e.v] && si_->checkMotion(states[e.u], states[e.v]);
+  });
   // Replace the graph only now that the file is known to be good.
   pis_.clear();
   if (pdef_) pis_.use(pdef_);
   freeGraph();
   nn_->clear();
-  std::vector<Vertex> vs;
-  vs.reserve(f.vertices.size());
-  for (const auto& r : f.vertices) {
-    ob::State* s = si_->allocState();
-    space->copyFromReals(s, r);
-    const Vertex v = boost::add_vertex(g_);
-    g_[v].state = s;
-    vs.push_back(v);
+  const std::size_t none = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> index(states.size(), none);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (!keep[i]) {
+      si_->freeState(states[i]);
+      continue;
+    }
+    index[i] = milestones_.size();
+    milestones_.push_back(Milestone{states[i], false, {}});
   }
-  for (const auto& e : f.edges) {
-    const Edge ed = boost::add_edge(vs[e.u], vs[e.v], g_).first;
-    EdgeProps& p = g_[ed];
-    p.from = vs[e.u];
-    p.dir[0].travel = e.travel;
-    p.dir[0].mean = e.mean;
-    p.dir[0].stddev = e.stddev;
-    p.dir[1].travel = e.travelReverse;
-    p.dir[1].mean = e.meanReverse;
-    p.dir[1].stddev = e.stddevReverse;
-    p.costed = true;
+  for (std::size_t k = 0; k < f.edges.size(); ++k) {
+    if (!keepEdge[k]) continue;
+    const auto& e = f.edges[k];
+    EdgeRecord r;
+    r.from = index[e.u];
+    r.to = index[e.v];
+    r.dir[0].travel = e.travel;
+    r.dir[0].mean = e.mean;
+    r.dir[0].stddev = e.stddev;
+    r.dir[1].travel = e.travelReverse;
+    r.dir[1].mean = e.meanReverse;
+    r.dir[1].stddev = e.stddevReverse;
+    r.costed = true;
+    milestones_[r.from].edges.push_back(edges_.size());
+    milestones_[r.to].edges.push_back(edges_.size());
+    edges_.push_back(r);
   }
-  nn_->add(vs);
-  renumber();
+  rebuildNearestNeighbors();
+  parent_.resize(milestones_.size());
+  std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+  for (const EdgeRecord& e : edges_) unite(e.from, e.to);
+  lastLoadDropped_ = {f.vertices.size() - milestones_.size(), f.edges.size() - edges_.size()};
+  if (lastLoadDropped_.first > 0 || lastLoadDropped_.second > 0)
+    OMPL_WARN("%s: %s: dropped %zu of %zu milestones and %zu of %zu edges that are invalid in "
+              "this scene",
+              getName().c_str(), path.c_str(), lastLoadDropped_.first, f.vertices.size(),
+              lastLoadDropped_.second, f.edges.size());
   costedWith_.reset();
   dobj_ = nullptr;
+  key_ = CostKey();
   costedDeformation_ = f.deformationCosts;
   loadedObjects_ = std::move(f.objects);
   adoptCosts_ = true;
-  lastSolutionCost_ = std::numeric_limits<double>::infinity();
-  if (pdef_ && pdef_->hasOptimizationObjective()) syncObjective();
+  bestCost_ = ob::Cost(std::numeric_limits<double>::infinity());
+  bestCostProgress_ = bestCost_.value();
+  solvedPdef_ = nullptr;
+  if (pdef_ && pdef_->hasOptimizationObjective()) {
+    syncObjective();
+    costPending(never());
+  }
 }
 
-std::size_t DeformationPRMstar::edgeCount() const { return boost::num_edges(g_); }
+std::size_t DeformationPRMstar::edgeCount() const { return edges_.size(); }
 
-std::size_t DeformationPRMstar::milestoneCount() const { return boost::num_vertices(g_); }
+std::size_t DeformationPRMstar::milestoneCount() const { return milestones_.size(); }
 
 const ob::State* DeformationPRMstar::milestoneState(std::size_t i) const {
-  if (i < byIndex_.size()) return g_[byIndex_[i]].state;
+  if (i < milestones_.size()) return milestones_[i].state;
   throw PlanningError("DeformationPRMstar::milestoneState: index " + std::to_string(i) +
                       " out of range (" + std::to_string(milestoneCount()) + " milestones)");
 }
 
 std::vector<DeformationPRMstar::EdgeCosts> DeformationPRMstar::edgeCosts() const {
   std::vector<EdgeCosts> out;
-  out.reserve(boost::num_edges(g_));
+  out.reserve(edges_.size());
   const double k = dobj_ ? dobj_->riskFactor() : 0.0;
   auto deformation = [&](const ArcCosts& a) {
-    return dobj_ ? std::max(0.0, k > 0 ? a.mean + k * a.stddev : a.mean) : 0.0;
+    return dobj_ ? DeformationCostObjective::riskAdjusted(a.mean, a.stddev, k) : 0.0;
   };
-  for (auto e : boost::make_iterator_range(boost::edges(g_))) {
-    const EdgeProps& p = g_[e];
-    const Vertex to = otherEnd(e);
+  for (const EdgeRecord& e : edges_) {
     EdgeCosts c;
-    c.u = g_[p.from].index;
-    c.v = g_[to].index;
-    c.travel = p.dir[0].travel;
-    c.deformationMean = p.dir[0].mean;
-    c.deformationStddev = p.dir[0].stddev;
-    c.deformation = deformation(p.dir[0]);
-    c.weight = p.dir[0].weight;
-    c.travelReverse = p.dir[1].travel;
-    c.deformationMeanReverse = p.dir[1].mean;
-    c.deformationStddevReverse = p.dir[1].stddev;
-    c.deformationReverse = deformation(p.dir[1]);
-    c.weightReverse = p.dir[1].weight;
+    c.u = e.from;
+    c.v = e.to;
+    c.costed = e.costed;
+    c.travel = e.dir[0].travel;
+    c.deformationMean = e.dir[0].mean;
+    c.deformationStddev = e.dir[0].stddev;
+    c.deformation = deformation(e.dir[0]);
+    c.weight = e.dir[0].weight;
+    c.travelReverse = e.dir[1].travel;
+    c.deformationMeanReverse = e.dir[1].mean;
+    c.deformationStddevReverse = e.dir[1].stddev;
+    c.deformationReverse = deformation(e.dir[1]);
+    c.weightReverse = e.dir[1].weight;
     out.push_back(c);
   }
   return out;

@@ -4,9 +4,10 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 
 #include <Eigen/Geometry>
-#include <boost/graph/adjacency_list.hpp>
+#include <atomic>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ompl_deform/planning/DeformationCostObjective.h"
@@ -14,38 +15,41 @@
 
 namespace ompl_deform::planning {
 
-/** \brief Multi-query PRM* over C_free + C_def (thesis 6.1) with cached, separately stored
-    travel and deformation costs for both directions of every edge.
+/** \brief PRM* over C_free + C_def (thesis 6.1) with cached, separately stored travel and
+    deformation costs for both directions of every edge; an asymptotically optimal planner that
+    follows OMPL's contract for optimizing planners and doubles as a multi-query roadmap.
 
-    The roadmap of the static world is grown once (constructRoadmap, growRoadmap, or solve()
-    while start and goal are disconnected): each valid sample is connected to its k nearest
-    milestones, k = ceil(e (1 + 1/d) log n) (or max_nearest_neighbors), by si->checkMotion.
-    New edges are costed in one batch after growth, in parallel (`threads` workers that only
-    call const methods of the objective, its geometry and its cost functions).
+    solve(ptc) adds the query's start and goal milestones, searches the roadmap it has, and
+    then grows it (each valid sample connected to its k nearest milestones, k = ceil(e (1 +
+    1/d) log n) or max_nearest_neighbors, by si->checkMotion), costing the new edges in
+    parallel (`threads` workers that call only const methods of the objective) and searching
+    again after each batch. It returns when the objective's cost threshold is satisfied
+    (OptimizationObjective::isSatisfied: a threshold of infinity stops at the first solution)
+    or when the termination condition fires; edge costing checks the condition between edges,
+    so solve() does not overrun it by more than one edge's cost. Every better path found is
+    added to the problem definition; repeated solve() calls on the same query keep growing the
+    same roadmap and never return a worse cost.
+
+    Multi-query use: build the roadmap first (growRoadmap, constructRoadmap or loadRoadmap),
+    then answer each query at once with solve(ob::exactSolnPlannerTerminationCondition(pdef))
+    (or a cost threshold of infinity): the first search of a connected roadmap is its optimum.
+    clearQuery() removes the query milestones and their edges; the roadmap stays.
 
     Eq. 6.2 depends on the direction of motion (DeformationCostObjective::isSymmetric() is
-    false), so the roadmap is direction-aware: the graph is undirected (one edge {u, v} per
-    connected pair, which is what edgeCount() counts), but every edge caches its costs for
-    u -> v and v -> u, and A* charges the direction it traverses. With a
-    DeformationCostObjective each direction keeps C_travel (the distance, shared), the summed
-    deformation mean and the summed per-object standard deviation (each times the objective's
-    object weight; change weights before costing or call recostAllEdges() after), so
-    setAlpha / setRiskFactor only re-combine: weight = alpha * max(0, mean + risk * stddev) +
-    (1 - alpha) * travel (negative GP means are clamped to 0 so that A* stays valid). Any other
-    objective: weight = motionCost of that direction (assumed additive and non-negative; the
-    reverse is evaluated only if the objective is not symmetric). Costs of an edge are computed
-    once (both directions by the same worker, so parallel costing is bitwise the serial one); a
-    change of objective re-costs all edges, objectMoved() only the touched ones. A solution's
-    cost is the sum of the forward-direction motion costs along its path (up to the clamp).
-    The search is a plain A* over out-edges, not boost::astar_search: boost's relax() also
-    relaxes an undirected edge backwards with the forward weight.
-
-    A query adds its start and goal states as milestones (only their new edges are costed),
-    runs A* with the objective's motionCostHeuristic, and returns an exact solution, or
-    TIMEOUT when they stay disconnected until the termination condition (no approximate
-    solutions). clearQuery() removes the query milestones and their edges. solve() returns as
-    soon as start and goal are connected (multi-query use: build first, then query), or with
-    grow_until_timeout keeps growing until the termination condition. */
+    false): the graph is undirected (one edge {u, v} per connected pair, which edgeCount()
+    counts), but every edge caches the costs of u -> v and v -> u, and the search charges the
+    direction it traverses. With a DeformationCostObjective each direction keeps C_travel, the
+    summed weighted deformation mean and standard deviation, so alpha and the risk factor only
+    re-combine cached parts (weight = alpha * riskAdjusted(mean, sd, k) + (1 - alpha) *
+    travel); changed object weights or poses re-cost the edges they affect at the next call.
+    Any other objective: weight = motionCost of that direction (the reverse evaluated only if
+    the objective is not symmetric), combined along paths with the objective's combineCosts
+    and compared with isCostBetterThan, so additive and minimax objectives (e.g. OMPL's
+    MaximizeMinClearanceObjective) are both optimised; an objective whose combined cost gets
+    better along an edge (a negative cost) is reported as an error. A path's cost is the
+    objective's cost of the returned path. Solutions ranked under other parameters (alpha,
+    risk, weights, poses, objective) are removed from the problem definition before a new
+    search. */
 class DeformationPRMstar : public ompl::base::Planner {
  public:
   /** \brief Cached costs of one undirected roadmap edge {u, v} (for tests, benchmarks and
@@ -54,6 +58,9 @@ class DeformationPRMstar : public ompl::base::Planner {
   struct EdgeCosts {
     /** \brief Milestone indices (0 .. milestoneCount() - 1) of the ends. */
     std::size_t u = 0, v = 0;
+    /** \brief False while the edge waits for costing (after an interrupted solve() or a
+        change of objective, weights or poses); its cost fields are then stale. */
+    bool costed = true;
     /** \brief C_travel, or the motion cost u -> v of a non-deformation objective. */
     double travel = 0;
     /** \brief Summed deformation mean over the objects, u -> v. */
@@ -83,7 +90,9 @@ class DeformationPRMstar : public ompl::base::Planner {
 
   /** \brief Set up the sampler and the nearest-neighbour structure. */
   void setup() override;
-  /** \brief Answer the query of the problem definition (see class comment). */
+  using ompl::base::Planner::solve;
+  /** \brief Answer the query of the problem definition, improving it until \p ptc or the
+      objective's cost threshold (see class comment). */
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   /** \brief Drop the roadmap and the query. */
   void clear() override;
@@ -91,12 +100,13 @@ class DeformationPRMstar : public ompl::base::Planner {
   void clearQuery() override;
   /** \brief Set the problem; clears the previous query. */
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
-  /** \brief Milestones (query start / goal marked) and both directed arcs of every edge,
-      each WITH its own combined weight (u -> v and v -> u differ in general), so
+  /** \brief Milestones (query start / goal marked) and both directed arcs of every costed
+      edge, each with its own combined weight (u -> v and v -> u differ in general), so
       PlannerDataStorage and benchmarks keep the costs. */
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  /** \brief Grow the roadmap until \p ptc, then cost the new edges. */
+  /** \brief Grow the roadmap until \p ptc, then cost all uncosted edges (not bounded by
+      \p ptc: a build step before queries). */
   void constructRoadmap(const ompl::base::PlannerTerminationCondition& ptc);
   /** \brief Add \p milestones valid milestones, then cost the new edges; throws
       PlanningError if no valid state can be sampled. */
@@ -116,17 +126,11 @@ class DeformationPRMstar : public ompl::base::Planner {
   void setMaxNearestNeighbors(unsigned k) { maxNearestNeighbors_ = k; }
   /** \brief Fixed number of neighbours; 0 = PRM* rule. */
   unsigned getMaxNearestNeighbors() const { return maxNearestNeighbors_; }
-  /** \brief Worker threads for edge costing; 0 = hardware concurrency. */
-  void setThreads(unsigned n) { threads_ = n; }
+  /** \brief Worker threads for edge costing and roadmap validation; 0 = hardware
+      concurrency; throws std::invalid_argument above kMaxThreads. */
+  void setThreads(unsigned n);
   /** \brief Worker threads for edge costing; 0 = hardware concurrency. */
   unsigned getThreads() const { return threads_; }
-
-  /** \brief If true, solve() grows the roadmap until the termination condition (PRM*-like,
-      for single-query benchmarks) and then searches; false (default): it stops growing as
-      soon as start and goal are connected (multi-query use). */
-  void setGrowUntilTimeout(bool grow) { growUntilTimeout_ = grow; }
-  /** \brief See setGrowUntilTimeout. */
-  bool getGrowUntilTimeout() const { return growUntilTimeout_; }
 
   /** \brief Call after moving cost function \p objectIndex of the objective with setPose()
       away from \p oldPose: re-costs (both directions of) exactly the edges whose segment may
@@ -143,10 +147,15 @@ class DeformationPRMstar : public ompl::base::Planner {
       of every edge to \p path atomically in the RoadmapFile format. */
   void saveRoadmap(const std::string& path);
   /** \brief Replace the roadmap by the one in \p path (costs taken from the file, adopted by
-      the current objective if it has the same kind); PlanningError naming the file if it is
-      unreadable, corrupt, truncated, of an older format version (one-direction costs) or of
-      another state space. */
+      the current objective if it has the same kind and objects). Every milestone and edge is
+      re-validated against the current validity checker (rigid scene): milestones that are
+      invalid or outside the space's bounds and edges whose motion is invalid are dropped,
+      with a warning giving their numbers (see lastLoadDropped()). PlanningError naming the
+      file if it is unreadable, corrupt, truncated, of an older format version, of another
+      state space, or holds non-finite coordinates. */
   void loadRoadmap(const std::string& path);
+  /** \brief Milestones and edges dropped by the last loadRoadmap as invalid in this scene. */
+  std::pair<std::size_t, std::size_t> lastLoadDropped() const { return lastLoadDropped_; }
 
   /** \brief Undirected edges in the graph (roadmap plus current query); each is two
       directed arcs in getPlannerData. */
@@ -159,64 +168,74 @@ class DeformationPRMstar : public ompl::base::Planner {
   std::size_t edgeCostBatchSize() const { return edgeCostBatch_; }
   /** \brief State of milestone \p i (index as in EdgeCosts). */
   const ompl::base::State* milestoneState(std::size_t i) const;
-  /** \brief Costs of both directions of every edge, one entry per undirected edge (pending
-      edges are costed first by the growth calls, so all are final outside solve()). */
+  /** \brief Costs of both directions of every edge, one entry per undirected edge (edges
+      left uncosted by an interrupted solve() have costed == false). */
   std::vector<EdgeCosts> edgeCosts() const;
-  /** \brief Combined cost of the last solution (infinity if none). */
-  double lastSolutionCost() const { return lastSolutionCost_; }
+  /** \brief Cost of the best solution of the current query under the current parameters
+      (infinity if none). */
+  double lastSolutionCost() const { return bestCost_.value(); }
 
  private:
-  struct VertexProps {
-    ompl::base::State* state = nullptr;
-    std::size_t index = 0;  // dense index 0 .. n-1 (renumbered after removals)
-    bool query = false;     // start or goal milestone of the current query
-  };
   /** Costs of one direction of an edge. */
   struct ArcCosts {
     double travel = 0, mean = 0, stddev = 0, weight = 0;
   };
-  using Traits = boost::adjacency_list_traits<boost::listS, boost::listS, boost::undirectedS>;
-  struct EdgeProps {
-    Traits::vertex_descriptor from{};  // end the edge was added from: dir[0] is from -> other
+  struct Milestone {
+    ompl::base::State* state = nullptr;
+    bool query = false;              // start or goal milestone of the current query
+    std::vector<std::size_t> edges;  // incident edge ids
+  };
+  struct EdgeRecord {
+    std::size_t from = 0, to = 0;  // dir[0] is from -> to, dir[1] to -> from
     ArcCosts dir[2];
     bool costed = false;
   };
-  using Graph =
-      boost::adjacency_list<boost::listS, boost::listS, boost::undirectedS, VertexProps, EdgeProps>;
-  using Vertex = Graph::vertex_descriptor;
-  using Edge = Graph::edge_descriptor;
+  /** What the cached costs and weights were computed for. */
+  struct CostKey {
+    const ompl::base::OptimizationObjective* objective = nullptr;
+    std::vector<double> weights;
+    std::vector<Eigen::Isometry3d> poses;
+    double alpha = -1, risk = -1;
+  };
 
-  Vertex addMilestone(ompl::base::State* state, bool query);
-  Vertex otherEnd(const Edge& e) const;  // the end that is not g_[e].from
+  std::size_t addMilestone(ompl::base::State* state, bool query,
+                           const ompl::base::PlannerTerminationCondition* ptc = nullptr);
   bool sampleMilestone();
-  void costEdges(const std::vector<Edge>& edges);
-  void costPendingEdges();
+  std::size_t grow(std::size_t milestones, const ompl::base::PlannerTerminationCondition& ptc);
+  bool costPending(const ompl::base::PlannerTerminationCondition& ptc);
+  void costEdge(EdgeRecord& e) const;
   void recombine();
   double combined(const ArcCosts& c) const;
-  std::size_t direction(const Edge& e) const;  // index into dir[] of traversing e source -> target
-  const ArcCosts& arc(const Edge& e) const { return g_[e].dir[direction(e)]; }
   bool sameObjects(const DeformationCostObjective& d) const;
-  bool syncObjective();  // true if it re-costed all edges
-  void costAllEdges();
+  void syncObjective();
+  CostKey currentKey() const;
+  void markAllUncosted();
+  void markUncosted(const std::vector<std::size_t>& edges);
+  std::vector<std::size_t> edgesAffectedBy(std::size_t object, const Eigen::Isometry3d& a,
+                                           const Eigen::Isometry3d& b) const;
   ompl::base::OptimizationObjectivePtr objective() const;
-  void renumber();
+  void compact();
   std::size_t findSet(std::size_t i);
   std::size_t componentOf(std::size_t i) const;
   void unite(std::size_t a, std::size_t b);
   bool connected();
-  bool search(std::vector<Vertex>& path, double& cost);
+  bool search(std::vector<std::size_t>& path, ompl::base::Cost& cost);
+  bool improveSolution();
+  bool queryMatchesProblem() const;
   void freeGraph();
+  void rebuildNearestNeighbors();
 
-  Graph g_;
-  std::unique_ptr<ompl::NearestNeighbors<Vertex>> nn_;
+  std::vector<Milestone> milestones_;
+  std::vector<EdgeRecord> edges_;
+  std::unique_ptr<ompl::NearestNeighbors<std::size_t>> nn_;
   ompl::base::ValidStateSamplerPtr sampler_;
-  std::vector<Vertex> startM_, goalM_;
-  std::vector<Edge> pending_;
-  std::vector<std::size_t> parent_;  // union-find over vertex indices
-  std::vector<Vertex> byIndex_;      // vertex of each index
+  std::vector<std::size_t> startM_, goalM_;
+  std::vector<std::size_t> pending_;  // edges not yet costed
+  std::vector<std::size_t> parent_;   // union-find over milestones
 
   ompl::base::OptimizationObjectivePtr defaultObjective_;
   ompl::base::OptimizationObjectivePtr costedWith_;  // objective the cached costs belong to
+  CostKey key_;                                       // parameters of the cached weights
   bool costedDeformation_ = true;  // cached costs are deformation parts (file kind)
   bool adoptCosts_ = false;        // loaded costs: adopt the next objective of the same kind
   DeformationCostObjective* dobj_ = nullptr;        // costedWith_ as deformation objective
@@ -224,10 +243,15 @@ class DeformationPRMstar : public ompl::base::Planner {
 
   double alpha_ = -1, riskFactor_ = -1;  // < 0: take the objective's
   unsigned maxNearestNeighbors_ = 0, threads_ = 0;
-  bool growUntilTimeout_ = false;
   double edgeCostSeconds_ = 0;
   std::size_t edgeCostBatch_ = 0;
-  double lastSolutionCost_ = 0;
+  std::pair<std::size_t, std::size_t> lastLoadDropped_{0, 0};
+
+  ompl::base::Cost bestCost_;                     // best solution of the current query
+  const ompl::base::ProblemDefinition* solvedPdef_ = nullptr;  // pdef of bestCost_
+  CostKey solvedKey_;                             // parameters bestCost_ was ranked under
+  std::atomic<std::size_t> iterations_{0};        // progress properties
+  std::atomic<double> bestCostProgress_;
 };
 
 /** \brief Shared pointer to a DeformationPRMstar. */

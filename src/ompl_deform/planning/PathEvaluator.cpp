@@ -1,16 +1,22 @@
 #include "ompl_deform/planning/PathEvaluator.h"
 
 #include <ompl/base/SpaceInformation.h>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include "ompl_deform/planning/DeformationCostObjective.h"
 
 namespace ompl_deform::planning {
 
 PathEvaluator::PathEvaluator(StateGeometryPtr geometry,
                              std::vector<DeformationCostFunctionPtr> objects,
-                             std::vector<SimulatedDeformationCostPtr> simulators)
+                             std::vector<SimulatedDeformationCostPtr> simulators,
+                             PathPricing pricing)
     : geometry_(std::move(geometry)),
       objects_(std::move(objects)),
-      simulators_(std::move(simulators)) {
+      simulators_(std::move(simulators)),
+      pricing_(std::move(pricing)) {
   if (!geometry_) throw std::invalid_argument("PathEvaluator: state geometry is null");
   for (size_t i = 0; i < objects_.size(); ++i)
     if (!objects_[i])
@@ -19,6 +25,15 @@ PathEvaluator::PathEvaluator(StateGeometryPtr geometry,
     throw std::invalid_argument("PathEvaluator: " + std::to_string(simulators_.size()) +
                                 " simulators for " + std::to_string(objects_.size()) +
                                 " objects (need none or one per object)");
+  if (pricing_.weights.empty()) pricing_.weights.assign(objects_.size(), 1.0);
+  if (pricing_.weights.size() != objects_.size())
+    throw std::invalid_argument("PathEvaluator: " + std::to_string(pricing_.weights.size()) +
+                                " weights for " + std::to_string(objects_.size()) + " objects");
+  for (double w : pricing_.weights)
+    if (!(w >= 0) || !std::isfinite(w))
+      throw std::invalid_argument("PathEvaluator: object weights must be finite and >= 0");
+  if (!(pricing_.riskFactor >= 0) || !std::isfinite(pricing_.riskFactor))
+    throw std::invalid_argument("PathEvaluator: the risk factor must be finite and >= 0");
 }
 
 PathCost PathEvaluator::evaluate(const ompl::geometric::PathGeometric& path) const {
@@ -66,6 +81,8 @@ PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& point
   for (size_t i = 1; i < points.size(); ++i)
     c.workspaceLength += (points[i] - points[i - 1]).norm();
   c.simulated = !objects_.empty() && !simulators_.empty();
+  // Per segment, the weighted sums that DeformationCostObjective prices.
+  std::vector<double> segMean(points.size(), 0.0), segSd(points.size(), 0.0);
   for (size_t k = 0; k < objects_.size(); ++k) {
     const DeformationCostFunction& f = *objects_[k];
     ObjectPathCost o;
@@ -76,6 +93,10 @@ PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& point
       o.predicted.mean += p.mean;
       o.predicted.variance += p.variance;
       ++o.segmentsAffected;
+      const double w = pricing_.weights[k];
+      if (w == 0) continue;  // as the objective: an object of weight 0 is not evaluated
+      segMean[i] += w * p.mean;
+      segSd[i] += w * std::sqrt(std::max(0.0, p.variance));
     }
     c.predicted.mean += o.predicted.mean;
     c.predicted.variance += o.predicted.variance;
@@ -88,6 +109,10 @@ PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& point
     }
     c.objects.push_back(std::move(o));
   }
+  for (size_t i = 1; i < points.size(); ++i)
+    if (segMean[i] != 0 || segSd[i] != 0)
+      c.pricedDeformation +=
+          DeformationCostObjective::riskAdjusted(segMean[i], segSd[i], pricing_.riskFactor);
   return c;
 }
 

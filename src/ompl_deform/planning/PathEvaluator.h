@@ -43,15 +43,28 @@ struct PathCost {
   double simulatedCost = 0;
   /** \brief Per-object breakdown, in the order of the evaluator's objects. */
   std::vector<ObjectPathCost> objects;
-  /** \brief alpha * predicted.mean + (1 - alpha) * travelLength (Eq. 6.1 summed over the
-      path, object weights 1, risk factor 0). */
+  /** \brief C_def as DeformationCostObjective charges it, summed over the path's segments:
+      per segment max(0, sum_i w_i mean_i + k sum_i w_i sd_i) with the evaluator's object
+      weights w_i and risk factor k. */
+  double pricedDeformation = 0;
+  /** \brief alpha * pricedDeformation + (1 - alpha) * travelLength: Eq. 6.1 summed over the
+      path, the DeformationCostObjective's cost of the path with the same weights and risk. */
   double predictedObjective(double alpha) const {
-    return alpha * predicted.mean + (1 - alpha) * travelLength;
+    return alpha * pricedDeformation + (1 - alpha) * travelLength;
   }
   /** \brief alpha * simulatedCost + (1 - alpha) * travelLength. */
   double simulatedObjective(double alpha) const {
     return alpha * simulatedCost + (1 - alpha) * travelLength;
   }
+};
+
+/** \brief How predicted deformation is priced in PathCost::pricedDeformation, as in
+    DeformationCostObjective. */
+struct PathPricing {
+  /** \brief Price per J of each object (empty: 1 for all). */
+  std::vector<double> weights;
+  /** \brief k of max(0, mean + k sd). */
+  double riskFactor = 0;
 };
 
 /** \brief Reports a plan's cost as predicted (the planner's cost functions summed over the
@@ -66,11 +79,11 @@ struct PathCost {
 class PathEvaluator {
  public:
   /** \brief Evaluator of paths whose states \p geometry maps to the world, with predictors
-      \p objects and either no simulators or one per object (nullptr: that object is not
-      simulated). Throws std::invalid_argument for a null geometry or object, or a simulator
-      list of another length. */
+      \p objects, either no simulators or one per object (nullptr: that object is not
+      simulated), and \p pricing. Throws std::invalid_argument for a null geometry or object,
+      a simulator or weight list of another length, or a negative weight or risk factor. */
   PathEvaluator(StateGeometryPtr geometry, std::vector<DeformationCostFunctionPtr> objects,
-                std::vector<SimulatedDeformationCostPtr> simulators = {});
+                std::vector<SimulatedDeformationCostPtr> simulators = {}, PathPricing pricing = {});
 
   /** \brief Costs of \p path (travel from its space information's distance). */
   PathCost evaluate(const ompl::geometric::PathGeometric& path) const;
@@ -93,6 +106,7 @@ class PathEvaluator {
   StateGeometryPtr geometry_;
   std::vector<DeformationCostFunctionPtr> objects_;
   std::vector<SimulatedDeformationCostPtr> simulators_;
+  PathPricing pricing_;
 };
 
 /** \brief Shared pointer to a path evaluator. */

@@ -133,11 +133,27 @@ const std::vector<SimulatedDeformationCostPtr>& SceneSetup::simulators() const {
   return simulators_;
 }
 
+DeformationPathSimplifierPtr SceneSetup::simplifier() const {
+  return std::make_shared<DeformationPathSimplifier>(setup_->getSpaceInformation(),
+                                                     setup_->getOptimizationObjective());
+}
+
+bool SceneSetup::simplifySolution(double maxTime) {
+  const ob::ProblemDefinitionPtr& pdef = setup_->getProblemDefinition();
+  if (!pdef->hasSolution()) return false;
+  auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  return simplifier()->simplify(*path, maxTime);
+}
+
 PathEvaluator SceneSetup::evaluator(bool simulate) const {
   std::vector<DeformationCostFunctionPtr> objects = predictors_;
   std::vector<SimulatedDeformationCostPtr> sims;
   if (simulate && predictors_.size() == scene_.deformables.size()) sims = simulators();
-  return PathEvaluator(space_->geometry(), objects, sims);
+  PathPricing pricing;
+  if (predictors_.size() == scene_.deformables.size())
+    for (const auto& d : scene_.deformables) pricing.weights.push_back(d.costWeight);
+  pricing.riskFactor = options_.riskFactor;
+  return PathEvaluator(space_->geometry(), objects, sims, pricing);
 }
 
 }  // namespace ompl_deform::planning

@@ -9,6 +9,7 @@
 #include "ompl_deform/cost/ContactSimulator.h"
 #include "ompl_deform/planning/CollisionWorld.h"
 #include "ompl_deform/planning/DeformationCostObjective.h"
+#include "ompl_deform/planning/DeformationPathSimplifier.h"
 #include "ompl_deform/planning/GpDeformationCost.h"
 #include "ompl_deform/planning/PathEvaluator.h"
 #include "ompl_deform/planning/Scene.h"
@@ -74,7 +75,15 @@ class SceneSetup {
   const std::vector<DeformationCostFunctionPtr>& predictors() const { return predictors_; }
   /** \brief Contact simulators, one per deformable (built on first use; thread safe). */
   const std::vector<SimulatedDeformationCostPtr>& simulators() const;
-  /** \brief Evaluator of paths with the GP predictors and (if \p simulate) the simulators. */
+  /** \brief A new simplifier for the setup's objective: use it instead of
+      simpleSetup()->simplifySolution(), whose og::PathSimplifier accepts every valid shortcut
+      and so undoes deformation-aware detours. */
+  DeformationPathSimplifierPtr simplifier() const;
+  /** \brief Simplify the solution path of simpleSetup() in place with simplifier() for at
+      most \p maxTime s; returns true if its cost improved (false without a solution). */
+  bool simplifySolution(double maxTime = 1.0);
+  /** \brief Evaluator of paths with the GP predictors and (if \p simulate) the simulators,
+      pricing deformation with the scene's cost weights and the options' risk factor. */
   PathEvaluator evaluator(bool simulate = true) const;
   /** \brief Simulation robot of the scene's robot for \p object: a vertical cylinder over the
       object's height in dimension 2 (as DataSetGenerator::defaultRobot), else a sphere or
