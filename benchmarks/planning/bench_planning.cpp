@@ -8,6 +8,7 @@
 //
 //   bench_planning [--quick] [--edges N] [--queries N] [--milestones-online N] [--seed S]
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -41,7 +42,8 @@ struct Args {
       std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/scenes/curtain_corridor_2d.yaml";
   std::size_t edges = 6400;
   unsigned queries = 20, reps = 5, sampleEdges = 30, onlineMilestones = 60, onlineNeighbors = 0;
-  std::vector<int> figures{1, 2, 3};
+  std::vector<int> figures{1, 2, 3, 4};
+  unsigned clearMilestones = 20000;
   double alpha = 0.5;
   std::uint32_t seed = 1;
   bool quick = false;
@@ -75,7 +77,10 @@ ob::PlannerStatus query(ob::Planner& planner, const ob::ProblemDefinitionPtr& pd
   planner.clearQuery();
   pdef->clearSolutionPaths();
   const auto t0 = Clock::now();
-  const ob::PlannerStatus s = planner.solve(ob::timedPlannerTerminationCondition(timeLimit));
+  // The multi-query fast path: the first solution of a built roadmap is its optimum.
+  const ob::PlannerStatus s = planner.solve(
+      ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(timeLimit),
+                                        ob::exactSolnPlannerTerminationCondition(pdef)));
   seconds = since(t0);
   return s;
 }
@@ -377,6 +382,46 @@ void figureGpVsOnline(const Args& a, const Scene& scene) {
       "plan's simulated objective vs the online plan's, >= 0; target within 5 %%)\n");
 }
 
+// ---------------------------------------------------------------------------------------------
+// Figure 4: clear() of a large roadmap, ours against og::PRMstar's of the same size (empty unit
+// square, path length: only the graph's bookkeeping is measured).
+void figureClear(const Args& a) {
+  std::printf("\n== 4. clear() of a %u-milestone roadmap: DeformationPRMstar vs PRMstar ==\n",
+              a.clearMilestones);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0, 1);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  std::vector<double> ours, theirs;
+  for (unsigned r = 0; r < a.reps; ++r) {
+    DeformationPRMstar prm(si);
+    prm.setProblemDefinition(pdef);
+    prm.setup();
+    prm.growRoadmap(a.clearMilestones);
+    const std::size_t edges = prm.edgeCount();
+    auto t0 = Clock::now();
+    prm.clear();
+    ours.push_back(since(t0));
+    og::PRMstar stock(si);
+    stock.setProblemDefinition(pdef);
+    stock.setup();
+    while (stock.milestoneCount() < a.clearMilestones) stock.growRoadmap(0.05);
+    const std::size_t stockMilestones = stock.milestoneCount(), stockEdges = stock.edgeCount();
+    t0 = Clock::now();
+    stock.clear();
+    theirs.push_back(since(t0));
+    if (r == 0)
+      std::printf("roadmaps: ours %u milestones / %zu edges, PRMstar %zu / %zu\n",
+                  a.clearMilestones, edges, stockMilestones, stockEdges);
+  }
+  std::printf("%-28s %12s\n", "planner", "median ms");
+  std::printf("%-28s %12.3f\n", "ours: DeformationPRMstar", 1e3 * median(ours));
+  std::printf("%-28s %12.3f\n", "peer: og::PRMstar", 1e3 * median(theirs));
+  std::printf("ratio ours / PRMstar: %.3f (%u reps)\n", median(ours) / median(theirs), a.reps);
+}
+
 void figuresOneTwo(const Args& a, const Scene& scene, bool one, bool two) {
   SetupOptions o;
   o.view = PlanningView::Aware;
@@ -417,6 +462,8 @@ int main(int argc, char** argv) {
                  "max_nearest_neighbors of the figure 3 roadmap (0: PRM* rule)")
       ->capture_default_str();
   app.add_option("--figures", a.figures, "figures to run")->capture_default_str();
+  app.add_option("--clear-milestones", a.clearMilestones, "roadmap size of figure 4")
+      ->capture_default_str();
   app.add_option("--alpha", a.alpha, "alpha of the figure 2 queries")->capture_default_str();
   app.add_option("--seed", a.seed, "OMPL random seed")->capture_default_str();
   app.add_flag("--quick", a.quick, "smaller runs: 5 queries, 3 reps, 30 milestones online");
@@ -443,6 +490,8 @@ int main(int argc, char** argv) {
   if (run(1) || run(2)) figuresOneTwo(a, scene, run(1), run(2));
   std::fflush(stdout);
   if (run(3)) figureGpVsOnline(a, scene);
+  std::fflush(stdout);
+  if (run(4)) figureClear(a);
   std::printf("\ntotal %.1f s\n", since(t0));
   return 0;
 }

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "FirstSolution.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/Scene.h"
 #include "ompl_deform/planning/SceneSetup.h"
-#include "FirstSolution.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -111,16 +111,16 @@ TEST(Baselines, AlphaZeroIsTheIgnoringPlannersCost) {
   auto* prm = dynamic_cast<DeformationPRMstar*>(s->simpleSetup()->getPlanner().get());
   ASSERT_NE(prm, nullptr);
   prm->growRoadmap(400);
-  ASSERT_TRUE(exact(
-      s->simpleSetup()->solve(planning_test::firstSolution(s->simpleSetup()->getProblemDefinition(), 2.0))));
+  ASSERT_TRUE(exact(s->simpleSetup()->solve(
+      planning_test::firstSolution(s->simpleSetup()->getProblemDefinition(), 2.0))));
   const double aware =
       pathLength(*s->simpleSetup()->getSpaceInformation(), s->simpleSetup()->getSolutionPath());
 
   prm->clearQuery();
   s->simpleSetup()->getProblemDefinition()->clearSolutionPaths();
   prm->setAlpha(0);
-  ASSERT_TRUE(exact(
-      s->simpleSetup()->solve(planning_test::firstSolution(s->simpleSetup()->getProblemDefinition(), 2.0))));
+  ASSERT_TRUE(exact(s->simpleSetup()->solve(
+      planning_test::firstSolution(s->simpleSetup()->getProblemDefinition(), 2.0))));
   const auto& si = s->simpleSetup()->getSpaceInformation();
   const double travel = pathLength(*si, s->simpleSetup()->getSolutionPath());
 

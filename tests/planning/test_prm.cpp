@@ -15,10 +15,10 @@
 #include <random>
 #include <tuple>
 
+#include "FirstSolution.h"
 #include "PrmTestWorld.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/PlanningError.h"
-#include "FirstSolution.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -528,8 +528,7 @@ TEST(DeformationPRMstar, ParametersByName) {
   World w = makeWorld(0.5);
   auto planner = std::make_shared<DeformationPRMstar>(w.si);
   planner->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
-  for (const char* name :
-       {"alpha", "risk_factor", "max_nearest_neighbors", "threads"})
+  for (const char* name : {"alpha", "risk_factor", "max_nearest_neighbors", "threads"})
     EXPECT_TRUE(planner->params().hasParam(name)) << name;
   EXPECT_TRUE(planner->params().setParam("alpha", "0.25"));
   EXPECT_EQ(w.objective->alpha(), 0.25);

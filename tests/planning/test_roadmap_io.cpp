@@ -13,11 +13,11 @@
 #include <sstream>
 #include <tuple>
 
+#include "FirstSolution.h"
 #include "PrmTestWorld.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/RoadmapFile.h"
-#include "FirstSolution.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

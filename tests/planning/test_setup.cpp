@@ -19,12 +19,12 @@
 
 #include <unistd.h>
 
+#include "FirstSolution.h"
 #include "ompl_deform/planning/CollisionWorld.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/PathEvaluator.h"
 #include "ompl_deform/planning/Scene.h"
 #include "ompl_deform/planning/SceneSetup.h"
-#include "FirstSolution.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -243,8 +243,8 @@ TEST(SceneSetup, ReloadedRoadmapGivesIdenticalSolutions) {
           .string();
   Planned a = corridorPrm(400);
   a.prm->saveRoadmap(file);
-  ASSERT_EQ(a.setup->simpleSetup()->solve(planning_test::firstSolution(
-                a.setup->simpleSetup()->getProblemDefinition(), 2.0)),
+  ASSERT_EQ(a.setup->simpleSetup()->solve(
+                planning_test::firstSolution(a.setup->simpleSetup()->getProblemDefinition(), 2.0)),
             ob::PlannerStatus::EXACT_SOLUTION);
   const auto pathA = states(*a.setup, a.setup->simpleSetup()->getSolutionPath());
   const double costA = a.prm->lastSolutionCost();
@@ -257,8 +257,8 @@ TEST(SceneSetup, ReloadedRoadmapGivesIdenticalSolutions) {
   b.prm->loadRoadmap(file);
   std::filesystem::remove(file);
   EXPECT_EQ(b.prm->milestoneCount(), a.prm->milestoneCount() - 2);
-  ASSERT_EQ(b.setup->simpleSetup()->solve(planning_test::firstSolution(
-                b.setup->simpleSetup()->getProblemDefinition(), 2.0)),
+  ASSERT_EQ(b.setup->simpleSetup()->solve(
+                planning_test::firstSolution(b.setup->simpleSetup()->getProblemDefinition(), 2.0)),
             ob::PlannerStatus::EXACT_SOLUTION);
   const auto pathB = states(*b.setup, b.setup->simpleSetup()->getSolutionPath());
   EXPECT_DOUBLE_EQ(b.prm->lastSolutionCost(), costA);
@@ -274,8 +274,8 @@ TEST(SceneSetup, PathEvaluatorMatchesObjectiveSegmentCosts) {
   const auto& obj = p.setup->deformationObjective();
   for (std::size_t i = 0; i < obj->objects().size(); ++i) obj->setObjectWeight(i, 1.0);
   p.prm->recostAllEdges();
-  ASSERT_EQ(p.setup->simpleSetup()->solve(planning_test::firstSolution(
-                p.setup->simpleSetup()->getProblemDefinition(), 2.0)),
+  ASSERT_EQ(p.setup->simpleSetup()->solve(
+                planning_test::firstSolution(p.setup->simpleSetup()->getProblemDefinition(), 2.0)),
             ob::PlannerStatus::EXACT_SOLUTION);
   og::PathGeometric straight(p.setup->simpleSetup()->getSpaceInformation(),
                              p.setup->space().start().get(), p.setup->space().goal().get());

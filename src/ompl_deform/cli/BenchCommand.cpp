@@ -135,6 +135,17 @@ void runBench(const BenchArgs& a) {
     ot::Benchmark::Request req(c.timeLimit, c.memLimit, c.runCount);
     req.displayProgress = true;
     req.simplify = false;
+    // BIT*'s progress properties read planner state without synchronisation while Benchmark's
+    // progress thread polls them (ompl/ompl#673): a polling interval longer than the run means
+    // no poll happens.
+    const bool racy = std::any_of(c.planners.begin(), c.planners.end(), [](const auto& p) {
+      return p.name == "bitstar" || p.name == "abitstar";
+    });
+    if (racy) {
+      req.timeBetweenUpdates = 2 * c.timeLimit + 60;
+      std::cerr << "bench: progress properties are not collected for this config (BIT*'s "
+                   "progress properties race with Benchmark's progress thread)\n";
+    }
     std::cerr << "bench: " << c.name << ", view " << viewName << ": " << c.planners.size()
               << " planner(s) x " << c.runCount << " run(s), " << c.timeLimit << " s each\n";
     b.benchmark(req);

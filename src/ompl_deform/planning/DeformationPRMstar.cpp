@@ -136,9 +136,10 @@ void DeformationPRMstar::clearQuery() {
   // Not ob::Planner::clearQuery(): in OMPL 1.5 it calls clear(), dropping the roadmap.
   pis_.clear();
   if (pdef_) pis_.use(pdef_);
+  // The problem definition's solutions stay; solve() removes them if they were ranked under
+  // other parameters (solvedPdef_ and solvedKey_ are kept for that).
   bestCost_ = ob::Cost(std::numeric_limits<double>::infinity());
   bestCostProgress_ = bestCost_.value();
-  solvedPdef_ = nullptr;
   if (startM_.empty() && goalM_.empty()) return;
   bool removed = true;
   for (std::size_t v : startM_) removed = nn_->remove(v) && removed;
@@ -302,8 +303,7 @@ void DeformationPRMstar::syncObjective() {
     dobj_ = d;
     costedDeformation_ = kind;
     if (!adopt && !edges_.empty()) {
-      OMPL_INFORM("%s: objective changed, re-costing %zu edges", getName().c_str(),
-                  edges_.size());
+      OMPL_INFORM("%s: objective changed, re-costing %zu edges", getName().c_str(), edges_.size());
       markAllUncosted();
     }
     key_ = currentKey();
@@ -329,8 +329,8 @@ void DeformationPRMstar::syncObjective() {
 
 double DeformationPRMstar::combined(const ArcCosts& c) const {
   if (!dobj_) return c.travel;
-  return dobj_->combine(DeformationCostObjective::riskAdjusted(c.mean, c.stddev, dobj_->riskFactor()),
-                        c.travel);
+  return dobj_->combine(
+      DeformationCostObjective::riskAdjusted(c.mean, c.stddev, dobj_->riskFactor()), c.travel);
 }
 
 void DeformationPRMstar::recombine() {
@@ -830,10 +830,11 @@ void DeformationPRMstar::loadRoadmap(const std::string& path) {
   for (const EdgeRecord& e : edges_) unite(e.from, e.to);
   lastLoadDropped_ = {f.vertices.size() - milestones_.size(), f.edges.size() - edges_.size()};
   if (lastLoadDropped_.first > 0 || lastLoadDropped_.second > 0)
-    OMPL_WARN("%s: %s: dropped %zu of %zu milestones and %zu of %zu edges that are invalid in "
-              "this scene",
-              getName().c_str(), path.c_str(), lastLoadDropped_.first, f.vertices.size(),
-              lastLoadDropped_.second, f.edges.size());
+    OMPL_WARN(
+        "%s: %s: dropped %zu of %zu milestones and %zu of %zu edges that are invalid in "
+        "this scene",
+        getName().c_str(), path.c_str(), lastLoadDropped_.first, f.vertices.size(),
+        lastLoadDropped_.second, f.edges.size());
   costedWith_.reset();
   dobj_ = nullptr;
   key_ = CostKey();

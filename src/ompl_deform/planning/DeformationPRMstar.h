@@ -235,7 +235,7 @@ class DeformationPRMstar : public ompl::base::Planner {
 
   ompl::base::OptimizationObjectivePtr defaultObjective_;
   ompl::base::OptimizationObjectivePtr costedWith_;  // objective the cached costs belong to
-  CostKey key_;                                       // parameters of the cached weights
+  CostKey key_;                                      // parameters of the cached weights
   bool costedDeformation_ = true;  // cached costs are deformation parts (file kind)
   bool adoptCosts_ = false;        // loaded costs: adopt the next objective of the same kind
   DeformationCostObjective* dobj_ = nullptr;        // costedWith_ as deformation objective
@@ -247,10 +247,10 @@ class DeformationPRMstar : public ompl::base::Planner {
   std::size_t edgeCostBatch_ = 0;
   std::pair<std::size_t, std::size_t> lastLoadDropped_{0, 0};
 
-  ompl::base::Cost bestCost_;                     // best solution of the current query
+  ompl::base::Cost bestCost_;                                  // best solution of the current query
   const ompl::base::ProblemDefinition* solvedPdef_ = nullptr;  // pdef of bestCost_
-  CostKey solvedKey_;                             // parameters bestCost_ was ranked under
-  std::atomic<std::size_t> iterations_{0};        // progress properties
+  CostKey solvedKey_;                       // parameters bestCost_ was ranked under
+  std::atomic<std::size_t> iterations_{0};  // progress properties
   std::atomic<double> bestCostProgress_;
 };
 
