@@ -311,3 +311,64 @@ TEST(RoadmapFile, BothDirectionsRoundTrip) {
   }
   std::remove(file.c_str());
 }
+
+// A roadmap saved before a new wall closed the wide gap is re-validated on load: the milestones
+// and edges the wall invalidates are dropped, and queries go around it (analytic check at 1 mm).
+TEST(RoadmapFile, LoadedRoadmapIsRevalidatedAgainstTheScene) {
+  World open = makeWorld(0.0);
+  auto a = planner(open);
+  a->growRoadmap(600);
+  const std::string file = tempFile("revalidate.roadmap");
+  a->saveRoadmap(file);
+
+  World closed = makeWorld(0.0, {{4.6, 0, 5.4, 2}, {4.6, 3, 5.4, 10}});  // the wide gap walled
+  closed.space->setName(open.space->getName());
+  auto b = planner(closed);
+  b->loadRoadmap(file);
+  std::remove(file.c_str());
+  const auto [droppedMilestones, droppedEdges] = b->lastLoadDropped();
+  EXPECT_GT(droppedEdges, 0u);
+  EXPECT_EQ(b->milestoneCount() + droppedMilestones, a->milestoneCount());
+  auto blocked = [&](const ob::State* s, const ob::State* t) {
+    for (int i = 0; i <= 10000; ++i) {
+      const double f = i / 10000.0;
+      if (!closed.checker->free(x(s) + f * (x(t) - x(s)), y(s) + f * (y(t) - y(s)))) return true;
+    }
+    return false;
+  };
+  for (const auto& e : b->edgeCosts())
+    ASSERT_FALSE(blocked(b->milestoneState(e.u), b->milestoneState(e.v)))
+        << "edge " << e.u << "-" << e.v << " crosses the new wall";
+  auto pdef = makeQuery(closed, 1, 7, 9, 7);
+  b->setProblemDefinition(pdef);
+  ASSERT_EQ(b->solve(planning_test::firstSolution(pdef, 5)), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  for (std::size_t i = 1; i < path.getStateCount(); ++i)
+    EXPECT_FALSE(blocked(path.getState(i - 1), path.getState(i)));
+}
+
+// Non-finite coordinates are corruption (an error naming the file); states outside the space's
+// bounds are dropped like invalid ones, and queries on the rest work (no use of freed states).
+TEST(RoadmapFile, NonFiniteAndOutOfBoundsMilestones) {
+  World w = makeWorld(0.5);
+  auto a = planner(w);
+  a->growRoadmap(200);
+  const std::string file = tempFile("nonfinite.roadmap");
+  a->saveRoadmap(file);
+  ompl_deform::planning::RoadmapFile f = ompl_deform::planning::RoadmapFile::read(file);
+  f.vertices[3][0] = std::nan("");
+  f.write(file);
+  auto b = planner(w);
+  b->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
+  expectRejected(*b, file, "non-finite");
+  f.vertices[3][0] = 20.0;  // outside [0, 10]
+  f.write(file);
+  b->loadRoadmap(file);
+  std::remove(file.c_str());
+  EXPECT_EQ(b->lastLoadDropped().first, 1u);
+  for (int q = 0; q < 3; ++q) {
+    auto pdef = makeQuery(w, 1, 1 + q, 9, 9 - q);
+    b->setProblemDefinition(pdef);
+    EXPECT_EQ(b->solve(planning_test::firstSolution(pdef, 5)), ob::PlannerStatus::EXACT_SOLUTION);
+  }
+}

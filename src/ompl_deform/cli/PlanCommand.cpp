@@ -106,10 +106,14 @@ void runPlan(const PlanArgs& a) {
                        ompl::base::timedPlannerTerminationCondition(a.time),
                        ompl::base::exactSolnPlannerTerminationCondition(ss.getProblemDefinition())))
                  : ss.solve(a.time);
-    if (a.simplify > 0 && ss.haveExactSolutionPath()) setup->simplifySolution(a.simplify);
+    const bool simplified = a.simplify > 0 && ss.haveExactSolutionPath();
+    if (simplified) setup->simplifySolution(a.simplify);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    PlanRow row = evaluatePlan(*setup, v.label, o.alpha, status, seconds, !a.noSimulate);
+    // The row describes the path in the problem definition: the planner's, or its
+    // simplification, which the label then says.
+    PlanRow row = evaluatePlan(*setup, simplified ? v.label + " simplified" : v.label, o.alpha,
+                               status, seconds, !a.noSimulate);
     std::cerr << " " << row.status << " in " << std::fixed << std::setprecision(2) << seconds
               << " s\n";
     for (std::size_t i = 0; i < setup->predictors().size(); ++i)

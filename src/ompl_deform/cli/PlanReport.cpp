@@ -2,6 +2,7 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -81,7 +82,9 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmapEdges(
 }
 
 void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool simulated) {
-  out << std::left << std::setw(22) << "view" << std::right << std::setw(10) << "solved"
+  int width = 22;
+  for (const auto& r : rows) width = std::max(width, static_cast<int>(r.label.size()) + 2);
+  out << std::left << std::setw(width) << "view" << std::right << std::setw(10) << "solved"
       << std::setw(10) << "time s" << std::setw(11) << "length m" << std::setw(15) << "C_def pred J"
       << std::setw(11) << "+- 1 sd";
   if (simulated) out << std::setw(14) << "C_def sim J";
@@ -89,7 +92,7 @@ void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool si
       << "\n";
   out << std::fixed;
   for (const auto& r : rows) {
-    out << std::left << std::setw(22) << r.label << std::right << std::setw(10)
+    out << std::left << std::setw(width) << r.label << std::right << std::setw(10)
         << (r.solved ? "yes" : "no") << std::setw(10) << std::setprecision(2) << r.seconds;
     if (!r.solved) {
       out << std::setw(11) << "-" << std::setw(15) << "-" << std::setw(11) << "-";
