@@ -76,6 +76,16 @@ double crossing(const og::PathGeometric& path) {
   return std::nan("");
 }
 
+// A SimpleSetup with a DeformationPRMstar whose roadmap has \p milestones milestones.
+std::shared_ptr<DeformationPRMstar> builtPlanner(const World& w, og::SimpleSetup& ss,
+                                                 unsigned milestones) {
+  auto planner = std::make_shared<DeformationPRMstar>(w.si);
+  ss.setPlanner(planner);
+  ss.setup();
+  planner->growRoadmap(milestones);
+  return planner;
+}
+
 }  // namespace
 
 // The README's use: a fresh DeformationPRMstar in a plain SimpleSetup, solve(1.0), alpha 0.99:
@@ -101,10 +111,7 @@ TEST(ObjectiveHonoured, RequeryAfterChangesReturnsTheNewOptimum) {
   for (int variant = 0; variant < 3; ++variant) {
     World w = makeWorld(0.0);
     og::SimpleSetup ss = plainSetup(w);
-    auto planner = std::make_shared<DeformationPRMstar>(w.si);
-    ss.setPlanner(planner);
-    ss.setup();
-    planner->growRoadmap(600);
+    auto planner = builtPlanner(w, ss, 600);
     const auto pdef = ss.getProblemDefinition();
     ASSERT_EQ(ss.solve(planning_test::firstSolution(pdef, 5)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_GT(crossing(ss.getSolutionPath()), 6);  // alpha 0: straight through the gap
@@ -126,10 +133,7 @@ TEST(ObjectiveHonoured, RequeryAfterChangesReturnsTheNewOptimum) {
 TEST(ObjectiveHonoured, RequeryAfterWeightOrPoseChange) {
   World w = makeWorld(0.99);
   og::SimpleSetup ss = plainSetup(w);
-  auto planner = std::make_shared<DeformationPRMstar>(w.si);
-  ss.setPlanner(planner);
-  ss.setup();
-  planner->growRoadmap(600);
+  auto planner = builtPlanner(w, ss, 600);
   const auto pdef = ss.getProblemDefinition();
   ASSERT_EQ(ss.solve(planning_test::firstSolution(pdef, 5)), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_LT(crossing(ss.getSolutionPath()), 3.01);
@@ -147,10 +151,7 @@ TEST(ObjectiveHonoured, RequeryAfterWeightOrPoseChange) {
 TEST(ObjectiveHonoured, ChangedStartIsANewQuery) {
   World w = makeWorld(0.5);
   og::SimpleSetup ss = plainSetup(w);
-  auto planner = std::make_shared<DeformationPRMstar>(w.si);
-  ss.setPlanner(planner);
-  ss.setup();
-  planner->growRoadmap(400);
+  auto planner = builtPlanner(w, ss, 400);
   ASSERT_EQ(ss.solve(planning_test::firstSolution(ss.getProblemDefinition(), 5)),
             ob::PlannerStatus::EXACT_SOLUTION);
   ob::ScopedState<> s(w.space), g(w.space);

@@ -159,73 +159,78 @@ struct Seed {
 
 }  // namespace
 
-// Path length on circles and map queries: mean final cost within 5 % of og::PRMstar's with the
-// same time limit, and no solve() over its limit.
-TEST(PlannerContract, PathLengthCostsMatchPrmStar) {
-  const double limit = 0.3;
+// Ours and og::PRMstar on the same queries (\p perWorld per world, seed \p seed) with objectives
+// from \p makeObjective; \p check(world, ours) runs on each of our solved setups. Returns the
+// summed final costs of the queries both solved, and checks every solve() against its limit.
+struct Comparison {
   double ours = 0, theirs = 0, worstOver = -1;
   int queries = 0;
+};
+template <typename MakeObjective, typename Check>
+Comparison compareWithPrmStar(int perWorld, unsigned seed, double limit,
+                              MakeObjective makeObjective, Check check) {
+  Comparison c;
   for (const World& w : {circlesWorld(), mapWorld()}) {
-    const auto pts = randomFree(w, 20, 11);
-    for (int q = 0; q < 10; ++q) {
+    const auto pts = randomFree(w, 2 * perWorld, seed);
+    for (int q = 0; q < perWorld; ++q) {
       const auto s = pts[2 * q], g = pts[2 * q + 1];
-      auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(w.si);
+      const ob::OptimizationObjectivePtr opt = makeObjective(w.si);
       og::SimpleSetup a = makeSetup(w, opt, s, g), b = makeSetup(w, opt, s, g);
       a.setPlanner(std::make_shared<DeformationPRMstar>(w.si));
       b.setPlanner(std::make_shared<og::PRMstar>(w.si));
       const Outcome oa = run(a, limit), ob_ = run(b, limit);
-      worstOver = std::max({worstOver, oa.seconds - limit});
+      c.worstOver = std::max(c.worstOver, oa.seconds - limit);
       EXPECT_LE(oa.seconds, limitBound(limit)) << w.name << " query " << q;
       if (!oa.solved || !ob_.solved) continue;
-      ours += oa.cost;
-      theirs += ob_.cost;
-      ++queries;
+      check(w, a, oa);
+      c.ours += oa.cost;
+      c.theirs += ob_.cost;
+      ++c.queries;
     }
   }
-  std::cout << "[ figures  ] path length over " << queries << " queries: ours / PRMstar "
-            << ours / theirs << ", worst time over the limit " << worstOver << " s\n";
-  ASSERT_GE(queries, 18);
-  EXPECT_LE(ours / theirs, 1.05);
+  return c;
+}
+
+// Path length on circles and map queries: mean final cost within 5 % of og::PRMstar's with the
+// same time limit, and no solve() over its limit.
+TEST(PlannerContract, PathLengthCostsMatchPrmStar) {
+  const Comparison c = compareWithPrmStar(
+      10, 11, 0.3,
+      [](const ob::SpaceInformationPtr& si) {
+        return std::make_shared<ob::PathLengthOptimizationObjective>(si);
+      },
+      [](const World&, const og::SimpleSetup&, const Outcome&) {});
+  std::cout << "[ figures  ] path length over " << c.queries << " queries: ours / PRMstar "
+            << c.ours / c.theirs << ", worst time over the limit " << c.worstOver << " s\n";
+  ASSERT_GE(c.queries, 18);
+  EXPECT_LE(c.ours / c.theirs, 1.05);
 }
 
 // Max-min clearance (a minimax objective: costs combine by the worse, larger is better): the
 // mean clearance of the returned paths within 5 % of og::PRMstar's.
 TEST(PlannerContract, MaxMinClearanceMatchesPrmStar) {
-  const double limit = 0.3;
-  double ours = 0, theirs = 0;
-  int queries = 0;
-  for (const World& w : {circlesWorld(), mapWorld()}) {
-    const auto pts = randomFree(w, 8, 23);
-    for (int q = 0; q < 4; ++q) {
-      const auto s = pts[2 * q], g = pts[2 * q + 1];
-      auto opt = std::make_shared<ob::MaximizeMinClearanceObjective>(w.si);
-      og::SimpleSetup a = makeSetup(w, opt, s, g), b = makeSetup(w, opt, s, g);
-      a.setPlanner(std::make_shared<DeformationPRMstar>(w.si));
-      b.setPlanner(std::make_shared<og::PRMstar>(w.si));
-      const Outcome oa = run(a, limit), ob_ = run(b, limit);
-      EXPECT_LE(oa.seconds, limitBound(limit)) << w.name << " query " << q;
-      if (!oa.solved || !ob_.solved) continue;
-      // The reported cost is the clearance of the path the planner returned (independent check
-      // at 1 mm along it).
-      og::PathGeometric path = a.getSolutionPath();
-      path.interpolate(static_cast<unsigned>(path.length() / 0.001) + 2);
-      double truth = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        truth = std::min(truth, w.checker->clearance(path.getState(i)));
-      // MinimaxObjective samples a motion once per valid segment: the reported clearance is
-      // at most one segment length above the true one, never below it.
-      const double segment = w.si->getStateSpace()->getLongestValidSegmentLength();
-      EXPECT_GE(oa.cost, truth - 1e-9) << w.name << " query " << q;
-      EXPECT_LE(oa.cost, truth + segment) << w.name << " query " << q;
-      ours += oa.cost;
-      theirs += ob_.cost;
-      ++queries;
-    }
-  }
-  std::cout << "[ figures  ] mean max-min clearance over " << queries << " queries: ours "
-            << ours / queries << ", PRMstar " << theirs / queries << "\n";
-  ASSERT_GE(queries, 6);
-  EXPECT_GE(ours / theirs, 0.95);
+  const Comparison c = compareWithPrmStar(
+      4, 23, 0.3,
+      [](const ob::SpaceInformationPtr& si) {
+        return std::make_shared<ob::MaximizeMinClearanceObjective>(si);
+      },
+      [](const World& w, const og::SimpleSetup& ss, const Outcome& o) {
+        // The reported cost is the clearance of the path the planner returned (independent
+        // check at 1 mm along it). MinimaxObjective samples a motion once per valid segment:
+        // the reported clearance is at most one segment length above the true one.
+        og::PathGeometric path = ss.getSolutionPath();
+        path.interpolate(static_cast<unsigned>(path.length() / 0.001) + 2);
+        double truth = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+          truth = std::min(truth, w.checker->clearance(path.getState(i)));
+        const double segment = w.si->getStateSpace()->getLongestValidSegmentLength();
+        EXPECT_GE(o.cost, truth - 1e-9) << w.name;
+        EXPECT_LE(o.cost, truth + segment) << w.name;
+      });
+  std::cout << "[ figures  ] mean max-min clearance over " << c.queries << " queries: ours "
+            << c.ours / c.queries << ", PRMstar " << c.theirs / c.queries << "\n";
+  ASSERT_GE(c.queries, 6);
+  EXPECT_GE(c.ours / c.theirs, 0.95);
 }
 
 // A cost threshold of infinity: solve() stops at the first solution, far inside its limit.
