@@ -15,7 +15,7 @@ planning_test(test_planning_geometry test_state_geometry.cpp)
 planning_test(test_planning_scene test_scene.cpp test_collision.cpp test_validity.cpp)
 planning_test(test_planning_objective test_cost_functions.cpp test_objective.cpp
   test_path_simulation.cpp)
-planning_test(test_planning_prm test_prm.cpp test_roadmap_io.cpp)
+planning_test(test_planning_prm test_prm.cpp test_roadmap_io.cpp test_parallel_for.cpp)
 planning_test(test_planning_setup test_setup.cpp test_baselines.cpp)
 planning_test(test_planning_bench test_benchmark_config.cpp)
 planning_test(test_planning_contract test_planner_contract.cpp test_objective_honoured.cpp)

@@ -20,10 +20,13 @@ std::size_t parallelFor(std::size_t count, unsigned threads,
   std::atomic<bool> halted{false};
   std::exception_ptr error;
   std::mutex errorMutex;
+  // Only the calling thread evaluates stop (a termination condition need not be thread safe);
+  // the workers see its verdict through halted.
+  const std::thread::id caller = std::this_thread::get_id();
   auto run = [&] {
     try {
-      while (!halted.load(std::memory_order_relaxed)) {
-        if (stop && stop()) {
+      while (!halted.load()) {
+        if (stop && std::this_thread::get_id() == caller && stop()) {
           halted = true;
           break;
         }
