@@ -76,11 +76,13 @@ ob::PlannerStatus query(ob::Planner& planner, const ob::ProblemDefinitionPtr& pd
                         double timeLimit, double& seconds) {
   planner.clearQuery();
   pdef->clearSolutionPaths();
+  // Ours answers on the multi-query fast path (the first solution of a built roadmap is its
+  // optimum); the peer's objective has a threshold of infinity, so it stops there too.
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(timeLimit);
+  if (dynamic_cast<DeformationPRMstar*>(&planner))
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::exactSolnPlannerTerminationCondition(pdef));
   const auto t0 = Clock::now();
-  // The multi-query fast path: the first solution of a built roadmap is its optimum.
-  const ob::PlannerStatus s = planner.solve(
-      ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(timeLimit),
-                                        ob::exactSolnPlannerTerminationCondition(pdef)));
+  const ob::PlannerStatus s = planner.solve(ptc);
   seconds = since(t0);
   return s;
 }
