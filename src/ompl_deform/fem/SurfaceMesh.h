@@ -88,6 +88,11 @@ class SurfaceMesh {
   /** \brief Axis-aligned ellipsoid with semi-axes \p radii: an icosphere scaled per axis. */
   static SurfaceMesh ellipsoid(const Eigen::Vector3d& radii, int subdivisions,
                                const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
+  /** \brief Closest point to \p p on triangle (\p a, \p b, \p c) (Ericson, Real-Time
+      Collision Detection, 5.1.5); not finite for a degenerate triangle whose closest point is
+      inside. */
+  static Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                           const Eigen::Vector3d& b, const Eigen::Vector3d& c);
   /** \brief Axis-aligned box of extent \p size (12 triangles, outward oriented). */
   static SurfaceMesh box(const Eigen::Vector3d& size,
                          const Eigen::Vector3d& center = Eigen::Vector3d::Zero());

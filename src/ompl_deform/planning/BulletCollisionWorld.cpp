@@ -13,6 +13,7 @@
 #include <mutex>
 #include <vector>
 
+#include "ompl_deform/planning/ConvexSeparation.h"
 #include "ompl_deform/planning/PlanningError.h"
 
 namespace ompl_deform::planning {
@@ -41,14 +42,17 @@ struct ContactCallback : btCollisionWorld::ContactResultCallback {
   }
 };
 
-/** GJK/EPA distance between two convex shapes; negative when they overlap. btGjkEpaSolver2
-    converges to 1e-4 relative accuracy; btGjkPairDetector (with its default simplex solver)
-    stops up to ~1e-3 m early on curved shapes, so it only serves overlapping pairs. */
-double convexDistance(const btConvexShape* a, const btTransform& ta, const btConvexShape* b,
-                      const btTransform& tb) {
+Eigen::Vector3d toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+/** Direction from convex shape a to convex shape b of their closest points by GJK
+    (btGjkEpaSolver2, or btGjkPairDetector where the former reports an overlap below its 1e-4 m
+    resolution); the centres' direction if neither answers. Only a direction: the distance is
+    the support gap along it (ConvexSeparation), a lower bound whatever GJK's accuracy. */
+Eigen::Vector3d gjkDirection(const btConvexShape* a, const btTransform& ta, const btConvexShape* b,
+                             const btTransform& tb) {
   btGjkEpaSolver2::sResults res;
   if (btGjkEpaSolver2::Distance(a, ta, b, tb, tb.getOrigin() - ta.getOrigin(), res))
-    return static_cast<double>(res.distance - a->getMargin() - b->getMargin());  // w/o margins
+    return -toEigen(ta.getBasis() * res.normal);  // res.normal: from b to a, in a's frame
   btVoronoiSimplexSolver simplex;
   btGjkEpaPenetrationDepthSolver epa;
   btGjkPairDetector gjk(a, b, &simplex, &epa);
@@ -57,18 +61,27 @@ double convexDistance(const btConvexShape* a, const btTransform& ta, const btCon
   input.m_transformB = tb;
   btPointCollector out;
   gjk.getClosestPoints(input, out, nullptr);
-  return out.m_hasResult ? std::min(0.0, static_cast<double>(out.m_distance)) : 0.0;
+  if (out.m_hasResult) return -toEigen(out.m_normalOnBInWorld);
+  return toEigen(tb.getOrigin() - ta.getOrigin());
 }
 
-/** Smallest robot-triangle distance over the triangles a BVH query reports. */
+/** Smallest robot-triangle distance bound over the triangles a BVH query reports (all in the
+    mesh frame). */
 struct TriangleDistance : btTriangleCallback {
   const btConvexShape* robot = nullptr;
-  btTransform robotInMesh;  // robot pose in the mesh frame
+  const CollisionWorld::RobotShape* shape = nullptr;
+  const RigidObstacle* mesh = nullptr;
+  btTransform robotInMesh;                                      // robot pose in the mesh frame
+  Eigen::Isometry3d robotPose = Eigen::Isometry3d::Identity();  // the same in double
   double best = std::numeric_limits<double>::infinity();
-  void processTriangle(btVector3* t, int, int) override {
+  void processTriangle(btVector3* t, int, int index) override {
     btTriangleShape tri(t[0], t[1], t[2]);
     tri.setMargin(0);
-    best = std::min(best, convexDistance(robot, robotInMesh, &tri, btTransform::getIdentity()));
+    const Eigen::Vector3d hint = gjkDirection(robot, robotInMesh, &tri, btTransform::getIdentity());
+    const Eigen::Vector3i& v = mesh->triangles[index];
+    best = std::min(
+        best, ConvexSeparation::triangleBound(*shape, robotPose, mesh->vertices[v[0]],
+                                              mesh->vertices[v[1]], mesh->vertices[v[2]], hint));
   }
 };
 
@@ -171,21 +184,20 @@ struct BulletCollisionWorld::Impl {
   }
 };
 
-BulletCollisionWorld::BulletCollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
-  const RobotShape r = robotShape(scene);
+BulletCollisionWorld::BulletCollisionWorld(const Scene& scene)
+    : CollisionWorld(robotShape(scene)), impl_(std::make_unique<Impl>()) {
+  const RobotShape& r = robot();
+  impl_->robotRadius = boundingRadius(r);
   switch (r.kind) {
     case RobotShape::Kind::Sphere:
       impl_->robot = std::make_unique<btSphereShape>(r.radius);
-      impl_->robotRadius = r.radius;
       break;
     case RobotShape::Kind::Cylinder:
       impl_->robot =
           std::make_unique<btCylinderShapeZ>(btVector3(r.radius, r.radius, 0.5 * r.height));
-      impl_->robotRadius = std::hypot(r.radius, 0.5 * r.height);
       break;
     case RobotShape::Kind::Box:
       impl_->robot = std::make_unique<btBoxShape>(toBt(0.5 * r.size));
-      impl_->robotRadius = 0.5 * r.size.norm();
       break;
   }
   if (r.kind != RobotShape::Kind::Sphere) impl_->robot->setMargin(0);  // keeps outer extents
@@ -244,12 +256,13 @@ double BulletCollisionWorld::clearance(const Eigen::Isometry3d& robotPose) const
   const btTransform tr = toBt(robotPose);
   const Eigen::Vector3d c = robotPose.translation();
   double best = std::numeric_limits<double>::infinity();
-  // Convex obstacles first: their distances bound the triangle search below.
+  // Convex obstacles first: their bounds limit the triangle search below.
   for (const auto& o : impl_->obstacles)
-    if (o.shape->isConvex())
-      best = std::min(
-          best, convexDistance(impl_->robot.get(), tr,
-                               static_cast<const btConvexShape*>(o.shape.get()), o.transform));
+    if (o.shape->isConvex()) {
+      const Eigen::Vector3d n = gjkDirection(
+          impl_->robot.get(), tr, static_cast<const btConvexShape*>(o.shape.get()), o.transform);
+      best = std::min(best, ConvexSeparation::obstacleBound(robot(), robotPose, *o.source, n));
+    }
   for (const auto& o : impl_->obstacles) {
     if (o.shape->isConvex()) continue;
     const Eigen::Vector3d local = o.pose.inverse() * c;
@@ -264,13 +277,16 @@ double BulletCollisionWorld::clearance(const Eigen::Isometry3d& robotPose) const
     if (o.localBox.exteriorDistance(local) > reach) continue;
     TriangleDistance cb;
     cb.robot = impl_->robot.get();
+    cb.shape = &robot();
+    cb.mesh = o.source;
     cb.robotInMesh = o.transform.inverse() * tr;
+    cb.robotPose = o.pose.inverse() * robotPose;
     const btVector3 lo = toBt(local - Eigen::Vector3d::Constant(reach));
     const btVector3 hi = toBt(local + Eigen::Vector3d::Constant(reach));
     static_cast<const btBvhTriangleMeshShape*>(o.shape.get())->processAllTriangles(&cb, lo, hi);
     best = std::min(best, cb.best);
   }
-  // Not colliding: report a positive distance even where GJK rounds to <= 0.
+  // Not colliding: report a positive distance even where the bound is <= 0.
   return std::max(best, std::numeric_limits<double>::min());
 }
 

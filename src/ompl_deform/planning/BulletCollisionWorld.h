@@ -11,11 +11,15 @@ namespace ompl_deform::planning {
     meshes as btBvhTriangleMeshShape (static triangle surfaces: correct for open and closed
     meshes; the solid inside of a closed mesh is added by a winding-number test of the robot
     centre, see CollisionWorld). Collisions: btCollisionWorld::contactTest with contacts of
-    negative distance; clearance: btGjkEpaSolver2::Distance (GJK) against each convex obstacle
-    and each mesh triangle near the robot (found with the mesh's BVH).
+    negative distance; clearance: the support gap (ConvexSeparation, in double precision) along
+    the closest-point direction of btGjkEpaSolver2::Distance (GJK) against each convex obstacle
+    and each mesh triangle near the robot (found with the mesh's BVH). Bullet's GJK alone only
+    bounds the distance from above (single precision, with 1e-4 accuracy and
+    duplicate-support tolerances), so the gap makes clearance a lower
+    bound of the distance that is exact up to the direction's error.
 
-    Bullet is built in single precision: answers are exact up to about 1e-5 m for scenes of
-    a few metres. */
+    Bullet is built in single precision: collision answers are exact up to about 1e-5 m for
+    scenes of a few metres. */
 class BulletCollisionWorld : public CollisionWorld {
  public:
   /** \brief World of the rigid obstacles of \p scene (deformables ignored). */

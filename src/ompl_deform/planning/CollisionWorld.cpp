@@ -38,6 +38,18 @@ CollisionWorld::RobotShape CollisionWorld::robotShape(const Scene& scene) {
   return shape;
 }
 
+double CollisionWorld::boundingRadius(const RobotShape& shape) {
+  switch (shape.kind) {
+    case RobotShape::Kind::Sphere:
+      return shape.radius;
+    case RobotShape::Kind::Cylinder:
+      return std::hypot(shape.radius, 0.5 * shape.height);
+    case RobotShape::Kind::Box:
+      return 0.5 * shape.size.norm();
+  }
+  return 0;
+}
+
 void CollisionWorld::checkObstacle(const RigidObstacle& o) {
   const auto bad = [&](const std::string& what) {
     throw PlanningError("collision world: obstacle '" + o.name + "': " + what);

@@ -15,7 +15,13 @@ namespace ompl_deform::planning {
     triangle surfaces; a closed mesh (every edge shared by two triangles) is treated as a
     solid, so a robot entirely inside it collides, an open mesh only collides with the
     surface. Implementations are immutable after construction and inCollision() and
-    clearance() are thread safe. */
+    clearance() are thread safe.
+
+    clearance() is a certified lower bound of the true distance (up to double rounding): the
+    backends' GJK distances only bound the distance from above until they converge, so both
+    backends return the gap between the robot and each obstacle (or mesh triangle) along a
+    separating direction, evaluated in double precision with the exact support functions of the
+    shapes (ConvexSeparation). ClearanceMotionValidator relies on this bound. */
 class CollisionWorld {
  public:
   /** \brief The robot's collision shape, centred at the robot pose. */
@@ -37,12 +43,16 @@ class CollisionWorld {
   static constexpr double kPointRadius = 1e-4;
 
   virtual ~CollisionWorld() = default;
+  /** \brief The robot's collision shape. */
+  const RobotShape& robot() const { return robot_; }
   /** \brief True if the robot at world pose \p robotPose touches a rigid obstacle. Thread
       safe. */
   virtual bool inCollision(const Eigen::Isometry3d& robotPose) const = 0;
-  /** \brief Distance in m from the robot at \p robotPose to the nearest rigid obstacle:
-      positive exactly when inCollision() is false, <= 0 (minus a penetration depth where
-      the backend knows it) when it is true, +infinity without obstacles. Thread safe. */
+  /** \brief Distance in m from the robot at \p robotPose to the nearest rigid obstacle, never
+      more than the true distance (see the class comment): positive exactly when inCollision()
+      is false (the smallest positive double where the bound rounds to <= 0), <= 0 (minus a
+      penetration depth where the backend knows it) when it is true, +infinity without
+      obstacles. Thread safe. */
   virtual double clearance(const Eigen::Isometry3d& robotPose) const = 0;
   /** \brief Backend name ("bullet", "fcl"). */
   virtual std::string name() const = 0;
@@ -51,6 +61,8 @@ class CollisionWorld {
       RobotSpec::height (radius kPointRadius for a point), dimension 3 -> sphere (point: radius
       kPointRadius) or box (rigid body). Throws PlanningError for an invalid robot. */
   static RobotShape robotShape(const Scene& scene);
+  /** \brief Radius of the smallest sphere about the pose's origin that holds \p shape. */
+  static double boundingRadius(const RobotShape& shape);
   /** \brief Throw PlanningError naming \p o if its data are invalid (non-positive sizes,
       non-finite values, mesh indices out of range, empty mesh). */
   static void checkObstacle(const RigidObstacle& o);
@@ -63,6 +75,13 @@ class CollisionWorld {
   static bool meshContains(const RigidObstacle& o, const Eigen::Vector3d& local);
   /** \brief Names of the backends, default first: {"bullet", "fcl"}. */
   static std::vector<std::string> backends();
+
+ protected:
+  /** \brief World of a robot of shape \p robot. */
+  explicit CollisionWorld(const RobotShape& robot) : robot_(robot) {}
+
+ private:
+  RobotShape robot_;
 };
 
 /** \brief Shared pointer to an immutable collision world. */

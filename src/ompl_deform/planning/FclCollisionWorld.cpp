@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "ompl_deform/planning/ConvexSeparation.h"
 #include "ompl_deform/planning/PlanningError.h"
 
 namespace ompl_deform::planning {
@@ -20,6 +21,7 @@ struct FclCollisionWorld::Impl {
   std::vector<RigidObstacle> shapes;  // copies (meshes are used by the inside test)
   std::vector<Obstacle> obstacles;
   std::shared_ptr<fcl::CollisionGeometryd> robot;
+  double robotRadius = 0;  // bounding radius of the robot shape about its centre
 
   fcl::CollisionObjectd robotAt(const Eigen::Isometry3d& pose) const {
     return fcl::CollisionObjectd(robot, fcl::Transform3d(pose.matrix()));
@@ -66,9 +68,9 @@ std::shared_ptr<fcl::CollisionGeometryd> geometry(const RigidObstacle& o) {
 
 }  // namespace
 
-FclCollisionWorld::FclCollisionWorld(const Scene& scene) {
+FclCollisionWorld::FclCollisionWorld(const Scene& scene) : CollisionWorld(robotShape(scene)) {
   auto impl = std::make_unique<Impl>();
-  const RobotShape r = robotShape(scene);
+  const RobotShape& r = robot();
   switch (r.kind) {
     case RobotShape::Kind::Sphere:
       impl->robot = std::make_shared<fcl::Sphered>(r.radius);
@@ -81,6 +83,7 @@ FclCollisionWorld::FclCollisionWorld(const Scene& scene) {
       break;
   }
   impl->robot->computeLocalAABB();
+  impl->robotRadius = boundingRadius(r);
   impl->shapes = scene.obstacles;
   for (const auto& o : impl->shapes) {
     checkObstacle(o);
@@ -124,9 +127,33 @@ double FclCollisionWorld::clearance(const Eigen::Isometry3d& robotPose) const {
     if (gap.norm() >= best) continue;
     fcl::DistanceRequestd request;
     request.gjk_solver_type = fcl::GST_INDEP;
+    request.enable_nearest_points = true;
     fcl::DistanceResultd result;
     const double d = fcl::distance(&robot, o.object.get(), request, result);
-    best = std::min(best, d);
+    // Closest-point direction (any direction gives a lower bound; the centres' if FCL failed).
+    const Eigen::Vector3d hint =
+        d > 0 ? Eigen::Vector3d(result.nearest_points[1] - result.nearest_points[0])
+              : Eigen::Vector3d(o.pose.translation() - c);
+    if (o.source->kind != ShapeKind::Mesh) {
+      best = std::min(best,
+                      ConvexSeparation::obstacleBound(this->robot(), robotPose, *o.source, hint));
+      continue;
+    }
+    // Meshes: a bound per triangle; triangles whose bounding box is farther from the centre
+    // than the best so far plus the robot's bounding radius are skipped.
+    const Eigen::Isometry3d inMesh = o.pose.inverse() * robotPose;
+    const Eigen::Vector3d localHint = o.pose.linear().transpose() * hint;
+    const Eigen::Vector3d local = inMesh.translation();
+    const auto& verts = o.source->vertices;
+    for (const auto& t : o.source->triangles) {
+      const Eigen::Vector3d &p0 = verts[t[0]], &p1 = verts[t[1]], &p2 = verts[t[2]];
+      const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2), hi = p0.cwiseMax(p1).cwiseMax(p2);
+      const double far =
+          (lo - local).cwiseMax(local - hi).cwiseMax(0.0).norm() - impl_->robotRadius;
+      if (far >= best) continue;
+      best = std::min(best, std::max(far, ConvexSeparation::triangleBound(this->robot(), inMesh, p0,
+                                                                          p1, p2, localHint)));
+    }
   }
   // Not colliding: report a positive distance even where the solver rounds to <= 0.
   return std::max(best, std::numeric_limits<double>::min());

@@ -8,7 +8,12 @@ namespace ompl_deform::planning {
 
 /** \brief Collision world on FCL 0.7: boxes, spheres and cylinders as fcl::Boxd, Sphered and
     Cylinderd, meshes as fcl::BVHModel<OBBRSSd>; fcl::collide for collisions and fcl::distance
-    (GJK solver GST_INDEP) for clearance, one obstacle at a time after an AABB test.
+    (GJK solver GST_INDEP) for clearance, one obstacle at a time after an AABB test. As GJK
+    only bounds the distance from above, clearance is the support gap (ConvexSeparation) along
+    FCL's closest-point direction; for meshes the gap is taken per triangle (along FCL's
+    direction, the centre's direction to the triangle and its normal; a linear scan over the
+    triangles near enough to matter), a lower bound that is exact for sphere robots and may
+    be pessimistic for box and cylinder robots in concave mesh corners.
 
     Thread safety: the obstacle objects are built once and only read; each query makes its own
     robot fcl::CollisionObjectd (sharing the immutable robot geometry), requests and results. */
