@@ -4,6 +4,7 @@
 
 #include "ompl_deform/cost/DataSetGenerator.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/planning/ClearanceMotionValidator.h"
 #include "ompl_deform/planning/DeformableStateValidityChecker.h"
 #include "ompl_deform/planning/PlannerFactory.h"
 #include "ompl_deform/planning/PlanningError.h"
@@ -65,6 +66,8 @@ SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
   setup_->setStateValidityChecker(
       std::make_shared<DeformableStateValidityChecker>(si, world_, space_->geometry()));
   si->setStateValidityCheckingResolution(options_.validityResolution);
+  si->setMotionValidator(
+      std::make_shared<ClearanceMotionValidator>(si, world_, space_->geometry()));
 
   for (const auto& d : scene_.deformables) {
     if (d.modelFile.empty()) continue;

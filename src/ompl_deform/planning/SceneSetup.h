@@ -40,7 +40,9 @@ struct SetupOptions {
   double alpha = 0.5;
   /** \brief k of mean + k stddev (Aware). */
   double riskFactor = 0;
-  /** \brief OMPL state validity checking resolution, as a fraction of the space's extent. */
+  /** \brief OMPL state validity checking resolution, as a fraction of the space's extent
+      (OMPL subdivides paths with it, e.g. PathGeometric::interpolate; motions are checked by
+      a ClearanceMotionValidator, which needs no resolution). */
   double validityResolution = 0.005;
   /** \brief Contact simulation settings of the Online view and of simulated path costs. */
   cost::ContactSettings contact;
@@ -48,8 +50,9 @@ struct SetupOptions {
 
 /** \brief Builds an OMPL SimpleSetup for a scene and a view: the robot's state space with the
     scene's bounds, a DeformableStateValidityChecker over the rigid obstacles (plus, for the
-    Rigid view, the deformables as meshes), the objective (DeformationCostObjective with GP
-    costs for Aware, simulated costs for Online; path length for Ignore and Rigid), start and
+    Rigid view, the deformables as meshes) with a ClearanceMotionValidator over the same
+    obstacles (no motion penetrates them at any resolution), the objective (DeformationCostObjective
+   with GP costs for Aware, simulated costs for Online; path length for Ignore and Rigid), start and
     goal. It also keeps the GP predictors and the contact simulators of all deformables, so that
     every plan, from any view, can be costed as predicted and as simulated (evaluator()). */
 class SceneSetup {
