@@ -7,12 +7,15 @@
 #include <random>
 #include <thread>
 
+#include "AnalyticGeometry.h"
 #include "ompl_deform/fem/SurfaceMesh.h"
 #include "ompl_deform/planning/CollisionWorld.h"
 #include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/Scene.h"
 
 using namespace ompl_deform::planning;
+using analytic::boxBoxSeparation;
+using analytic::boxDistance;
 
 namespace {
 
@@ -31,12 +34,6 @@ Eigen::Isometry3d pose(const Eigen::Vector3d& t,
   T.translation() = t;
   T.linear() = R;
   return T;
-}
-
-/** Signed distance from local point \p p to the box of half extents \p h. */
-double boxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& h) {
-  const Eigen::Vector3d q = p.cwiseAbs() - h;
-  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
 }
 
 /** Signed distance from local point \p p to the z cylinder of radius \p r, half height \p hh. */
@@ -171,30 +168,6 @@ Eigen::Vector3d uniform(std::mt19937& rng, double lo, double hi) {
 Eigen::Matrix3d randomRotation(std::mt19937& rng) {
   std::normal_distribution<double> g;
   return Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
-}
-
-/** SAT separation of two boxes (half extents, poses): > 0 separated by at least that. */
-double boxBoxSeparation(const Eigen::Vector3d& ha, const Eigen::Isometry3d& A,
-                        const Eigen::Vector3d& hb, const Eigen::Isometry3d& B) {
-  std::vector<Eigen::Vector3d> axes;
-  for (int i = 0; i < 3; ++i) axes.push_back(A.linear().col(i));
-  for (int i = 0; i < 3; ++i) axes.push_back(B.linear().col(i));
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const Eigen::Vector3d c = A.linear().col(i).cross(B.linear().col(j));
-      if (c.norm() > 1e-6) axes.push_back(c.normalized());
-    }
-  const Eigen::Vector3d d = B.translation() - A.translation();
-  double sep = -1e9;
-  for (const auto& L : axes) {
-    double ra = 0, rb = 0;
-    for (int i = 0; i < 3; ++i) {
-      ra += ha[i] * std::abs(A.linear().col(i).dot(L));
-      rb += hb[i] * std::abs(B.linear().col(i).dot(L));
-    }
-    sep = std::max(sep, std::abs(d.dot(L)) - ra - rb);
-  }
-  return sep;
 }
 
 }  // namespace
