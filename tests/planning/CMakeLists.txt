@@ -19,3 +19,4 @@ planning_test(test_planning_prm test_prm.cpp test_roadmap_io.cpp test_parallel_f
 planning_test(test_planning_setup test_setup.cpp test_baselines.cpp)
 planning_test(test_planning_bench test_benchmark_config.cpp)
 planning_test(test_planning_contract test_planner_contract.cpp test_objective_honoured.cpp)
+planning_test(test_planning_motion test_motion_validation.cpp)
