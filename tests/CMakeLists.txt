@@ -7,7 +7,10 @@ function(ompl_deform_add_test name module)
   target_compile_definitions(${name} PRIVATE
     OMPL_DEFORM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${module} DISCOVERY_TIMEOUT 60)
+  # OMPL_DEFORM_TEST_PROPERTIES: extra test properties of this executable's tests (e.g.
+  # RUN_SERIAL for tests that check time limits).
+  gtest_discover_tests(${name} PROPERTIES LABELS ${module} DISCOVERY_TIMEOUT 60
+    ${OMPL_DEFORM_TEST_PROPERTIES})
 endfunction()
 add_subdirectory(fem)
 if(NOT OMPL_DEFORM_FEM_ONLY)

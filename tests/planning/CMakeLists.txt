@@ -18,5 +18,8 @@ planning_test(test_planning_objective test_cost_functions.cpp test_objective.cpp
 planning_test(test_planning_prm test_prm.cpp test_roadmap_io.cpp test_parallel_for.cpp)
 planning_test(test_planning_setup test_setup.cpp test_baselines.cpp)
 planning_test(test_planning_bench test_benchmark_config.cpp)
+# These check solve()'s time limits: nothing else may run beside them.
+set(OMPL_DEFORM_TEST_PROPERTIES RUN_SERIAL TRUE)
 planning_test(test_planning_contract test_planner_contract.cpp test_objective_honoured.cpp)
+unset(OMPL_DEFORM_TEST_PROPERTIES)
 planning_test(test_planning_motion test_motion_validation.cpp)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -24,8 +25,16 @@ TEST(ParallelFor, EveryItemOnceOnAnyThreadCount) {
 TEST(ParallelFor, StopIsEvaluatedByTheCallerAndEndsTheWork) {
   const std::thread::id caller = std::this_thread::get_id();
   std::atomic<int> done{0}, foreign{0};
+  // Each item takes 20 us, so the other worker cannot finish all of them (2 s) while the
+  // caller waits to be scheduled.
+  auto item = [&](std::size_t) {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(20)) {
+    }
+    ++done;
+  };
   const std::size_t started = parallelFor(
-      100000, 2, [&](std::size_t) { ++done; },
+      100000, 2, item,
       [&] {
         if (std::this_thread::get_id() != caller) ++foreign;
         return done.load() >= 100;

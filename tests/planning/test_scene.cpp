@@ -202,6 +202,8 @@ TEST(Scene, EveryErrorNamesFileLineAndKey) {
       {2, "bounds: {min: [0, 0], max: [0, 3]}", 2, "'bounds.max'"},
       {2, "bounds: {min: [0, 0, 0], max: [4, 3]}", 2, "'bounds.min'"},
       {2, "bounds: {min: [0, .nan], max: [4, 3]}", 2, "'bounds.min'"},
+      {2, "bounds: {min: [0, 0], max: [1e160, 3]}", 2, "'bounds.max'"},
+      {2, "bounds: {min: [-2e6, 0], max: [4, 3]}", 2, "'bounds.min'"},
       {2, "bounds: {min: [0, 0], max: [4, 3], mid: [1, 1]}", 2, "'bounds.mid'"},
       {3, "plane_height: [1]", 3, "'plane_height'"},
       {4, "extrusion_height: 0", 4, "'extrusion_height'"},

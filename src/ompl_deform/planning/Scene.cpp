@@ -178,6 +178,16 @@ void readBounds(const Reader& r, const YAML::Node& node, Scene& s) {
           << "xyz"[i] << " (min " << lo[i] << " >= max " << hi[i] << ")";
       r.fail(maxNode, "bounds.max", msg.str());
     }
+    // Distances of larger scenes overflow (1e160 squared is infinite) and any robot scene is
+    // far smaller.
+    for (const double v : {lo[i], hi[i]})
+      if (!(std::abs(v) <= Scene::kMaxCoordinate)) {
+        std::ostringstream msg;
+        msg << "axis " << "xyz"[i] << ": " << v << " is beyond +-" << Scene::kMaxCoordinate
+            << " m";
+        r.fail(v == lo[i] ? r.required(node, "min", "bounds") : maxNode,
+               v == lo[i] ? "bounds.min" : "bounds.max", msg.str());
+      }
     s.boundsMin[i] = lo[i];
     s.boundsMax[i] = hi[i];
   }

@@ -73,6 +73,8 @@ struct DeformableInstance {
 /** \brief A planning problem with deformable objects, read from a YAML scene file (format:
     docs/scene-format.md). A plain value type. */
 struct Scene {
+  /** \brief Largest |coordinate| in m of the bounds (1e6: larger scenes overflow distances). */
+  static constexpr double kMaxCoordinate = 1e6;
   /** \brief File the scene was read from ("" if built in code); relative paths in it are
       resolved against its folder. */
   std::string source;
