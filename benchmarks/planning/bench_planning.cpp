@@ -313,7 +313,7 @@ void figureGpVsOnline(const Args& a, const Scene& scene) {
       const auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
       const PathCost c = eval.evaluate(*path);
       r.predicted = c.predicted.mean;
-      r.wholePath = c.simulatedCost;
+      r.wholePath = c.simulatedWholePath;
       r.segmentSum = simulatedSegmentSum(gp, *path, r.detail);
       r.travel = c.travelLength;
       r.length = c.workspaceLength;

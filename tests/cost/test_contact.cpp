@@ -1,6 +1,7 @@
 // Robot-object contact simulation: zero cost on a miss, monotonic in depth and stiffness,
 // symmetric, convergent in the step length; spatial hash and push-out against brute force;
-// polyline paths: a two-point path is simulate() exactly, corners carry the object's state.
+// polyline paths: a two-point path is simulate() exactly, corners carry the object's state,
+// stepPoints() gives the robot position of every step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -219,6 +220,29 @@ TEST(ContactPath, CollinearMidpointChangesNothing) {
   const double straight = sim.simulate(a, b).cost, split = sim.simulatePath({a, m, b}).cost;
   ASSERT_GT(straight, 0);
   EXPECT_NEAR(split, straight, 1e-6 * straight);
+}
+
+TEST(ContactPath, StepPointsAreTheConfigurationsOfTheSteps) {
+  const ContactSimulator sim = curtainSim();
+  // 1.4 m at 1 cm: 140 equal steps along the polyline, the last at its end.
+  const auto at = sim.stepPoints(kCornerPath);
+  const auto path = sim.simulatePath(kCornerPath);
+  ASSERT_EQ(at.size(), path.arcLength.size());
+  ASSERT_EQ(at.size(), 140u);
+  for (size_t k = 0; k < at.size(); ++k) {
+    const double t = path.arcLength[k];  // arc length after step k
+    const Eigen::Vector3d expected =
+        t <= 0.6 ? Eigen::Vector3d(0, -0.5 + t, 0) : Eigen::Vector3d(t - 0.6, 0.1, 0);
+    EXPECT_LT((at[k] - expected).norm(), 1e-12) << "step " << k;
+  }
+  // A straight line: a + (b - a) k / n, with a step count rounded up.
+  const Eigen::Vector3d a(0.1, -0.6, 0), b(-0.05, 0.6, 0);
+  const auto line = sim.stepPoints({a, b});
+  const size_t n = static_cast<size_t>(std::ceil((b - a).norm() / 0.01));
+  ASSERT_EQ(line.size(), n);
+  EXPECT_LT((line.back() - b).norm(), 1e-15);
+  EXPECT_LT((line[0] - (a + (b - a) / static_cast<double>(n))).norm(), 1e-15);
+  EXPECT_THROW(sim.stepPoints({a}), std::invalid_argument);
 }
 
 TEST(SpatialHash, BoxQueriesMatchBruteForce) {

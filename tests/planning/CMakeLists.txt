@@ -18,3 +18,4 @@ planning_test(test_planning_objective test_cost_functions.cpp test_objective.cpp
 planning_test(test_planning_prm test_prm.cpp test_roadmap_io.cpp)
 planning_test(test_planning_setup test_setup.cpp test_baselines.cpp)
 planning_test(test_planning_bench test_benchmark_config.cpp)
+planning_test(test_planning_agreement test_path_cost_agreement.cpp)

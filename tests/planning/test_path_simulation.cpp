@@ -69,19 +69,28 @@ TEST(PathEvaluator, StraightPathSimulationMatchesTheSummedChordCost) {
   EXPECT_EQ(c.simulatedCost, o.simulatedCost);
   EXPECT_NEAR(c.workspaceLength, (world.back() - world.front()).norm(), 1e-9);
   EXPECT_EQ(c.travelLength, 1.8);
-  // Extended 0.23 m beyond the circle on both sides: the curtain still swings after the
-  // robot has left the circle, and the whole-path simulation counts that energy, which the
-  // data sets' chords (and so the GP) cut off at the exit.
+  EXPECT_NEAR(o.simulatedWholePath, o.simulatedCost, 1e-9 * o.simulatedCost);
+  // Extended 0.23 m beyond the circle on both sides: the curtain is still pushed and swings
+  // after the robot has left the circle. The simulated cost counts, as the chord does, only
+  // the steps inside the circle; the whole-path figure counts the rest too.
   const std::vector<Vec> longer = {Vec(0.05, -0.9, 0), Vec(-0.05, 0.9, 0)};
   const PathCost d = eval.evaluatePoints(transformed(T, longer), 1.8);
   std::printf(
       "straight crossing: chord (Eq. 6.2 sum) %.6g J, circle-clipped path %.6g J, "
-      "path 0.23 m beyond the circle %.6g J\n",
-      o.predicted.mean, o.simulatedCost, d.simulatedCost);
+      "path 0.23 m beyond the circle %.6g J inside it, %.6g J in all\n",
+      o.predicted.mean, o.simulatedCost, d.simulatedCost, d.simulatedWholePath);
   EXPECT_NEAR(d.predicted.mean, o.predicted.mean, 1e-9 * o.predicted.mean);
-  EXPECT_GT(d.simulatedCost, 0.97 * o.simulatedCost);
-  // The whole-path simulation is the object-frame simulation of the local polyline.
-  EXPECT_NEAR(d.simulatedCost, sim->simulator().simulatePath(longer).cost, 1e-6 * d.simulatedCost);
+  // The same motion on another grid of steps: within the 3 % by which the step length itself
+  // changes a cost (ContactSettings::stepLength).
+  EXPECT_NEAR(d.simulatedCost, o.predicted.mean, 0.03 * o.predicted.mean);
+  EXPECT_GT(d.simulatedWholePath, 1.2 * d.simulatedCost);
+  EXPECT_EQ(d.objects[0].simulatedWholePath, d.simulatedWholePath);
+  // The whole-path figure is the object-frame simulation of the local polyline.
+  EXPECT_NEAR(d.simulatedWholePath, sim->simulator().simulatePath(longer).cost,
+              1e-6 * d.simulatedWholePath);
+  double whole = 0;
+  EXPECT_EQ(eval.simulateObject(0, transformed(T, longer), &whole), d.simulatedCost);
+  EXPECT_EQ(whole, d.simulatedWholePath);
 }
 
 TEST(PathEvaluator, BreaksCostsDownPerObjectAndCarriesTheStateAcrossCorners) {
@@ -133,11 +142,30 @@ TEST(PathEvaluator, BreaksCostsDownPerObjectAndCarriesTheStateAcrossCorners) {
                                 Vec(0.8, 0.9, 0)};
   double restarted = 0;
   for (size_t i = 1; i < pts.size(); ++i) restarted += simulator.simulate(pts[i - 1], pts[i]).cost;
-  std::printf("corner path: predicted %.6g J (sd %.3g), simulated %.6g J, restarted %.6g J\n",
-              c.predicted.mean, std::sqrt(c.predicted.variance), c.simulatedCost, restarted);
-  EXPECT_NEAR(c.objects[0].simulatedCost, simulator.simulatePath(pts).cost,
-              1e-6 * c.objects[0].simulatedCost);
-  EXPECT_GT(std::abs(c.objects[0].simulatedCost - restarted), 0.05 * c.objects[0].simulatedCost);
+  std::printf(
+      "corner path: predicted %.6g J (sd %.3g), simulated %.6g J inside the circle, %.6g J in "
+      "all, restarted %.6g J\n",
+      c.predicted.mean, std::sqrt(c.predicted.variance), c.simulatedCost, c.simulatedWholePath,
+      restarted);
+  const double whole = c.objects[0].simulatedWholePath;
+  EXPECT_NEAR(whole, simulator.simulatePath(pts).cost, 1e-6 * whole);
+  EXPECT_GT(std::abs(whole - restarted), 0.05 * whole);
+  // The steps inside the circle count, those outside do not, the ones crossing it in part.
+  const auto at = simulator.stepPoints(pts);
+  const auto r = simulator.simulatePath(pts);
+  ASSERT_EQ(at.size(), r.cumulativeCost.size());
+  double inside = 0, crossing = 0;
+  for (size_t k = 0; k < at.size(); ++k) {
+    const double e = r.cumulativeCost[k] - (k > 0 ? r.cumulativeCost[k - 1] : 0.0);
+    const bool in0 = (k > 0 ? at[k - 1] : pts.front()).norm() <= simNear->radius();
+    const bool in1 = at[k].norm() <= simNear->radius();
+    if (in0 && in1) inside += e;
+    if (in0 != in1) crossing += e;
+  }
+  ASSERT_GT(crossing, 0);
+  EXPECT_GE(c.objects[0].simulatedCost, inside - 1e-9 * whole);
+  EXPECT_LE(c.objects[0].simulatedCost, inside + crossing + 1e-9 * whole);
+  EXPECT_LT(c.objects[0].simulatedCost, whole);
   EXPECT_THROW(eval.simulateObject(1, pts), std::invalid_argument);
 }
 

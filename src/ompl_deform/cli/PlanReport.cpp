@@ -93,7 +93,7 @@ void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool si
   out << std::left << std::setw(22) << "view" << std::right << std::setw(10) << "solved"
       << std::setw(10) << "time s" << std::setw(11) << "length m" << std::setw(15) << "C_def pred J"
       << std::setw(11) << "+- 1 sd";
-  if (simulated) out << std::setw(14) << "C_def sim J";
+  if (simulated) out << std::setw(14) << "C_def sim J" << std::setw(14) << "whole sim J";
   out << std::setw(12) << "objective"
       << "\n";
   out << std::fixed;
@@ -102,7 +102,7 @@ void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool si
         << (r.solved ? "yes" : "no") << std::setw(10) << std::setprecision(2) << r.seconds;
     if (!r.solved) {
       out << std::setw(11) << "-" << std::setw(15) << "-" << std::setw(11) << "-";
-      if (simulated) out << std::setw(14) << "-";
+      if (simulated) out << std::setw(14) << "-" << std::setw(14) << "-";
       out << std::setw(12) << "-"
           << "\n";
       continue;
@@ -110,10 +110,16 @@ void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool si
     out << std::setw(11) << std::setprecision(3) << r.cost.travelLength << std::setw(15)
         << std::setprecision(2) << r.cost.predicted.mean << std::setw(11)
         << std::sqrt(r.cost.predicted.variance);
-    if (simulated) out << std::setw(14) << r.cost.simulatedCost;
+    if (simulated)
+      out << std::setw(14) << r.cost.simulatedCost << std::setw(14) << r.cost.simulatedWholePath;
     out << std::setw(12) << std::setprecision(3) << r.objective << "\n";
   }
   out.unsetf(std::ios::fixed);
+  if (simulated)
+    out << "C_def sim: the path simulated continuously, energy counted while the robot is inside "
+           "an object's bounding circle (sphere) as the data sets count a chord's (what C_def "
+           "pred predicts); whole sim: all of it, also the object's motion after the robot has "
+           "left the circle.\n";
 }
 
 void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows) {

@@ -56,7 +56,8 @@ double weightedObjective(const planning::PathCost& cost, const planning::Scene& 
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmapEdges(
     const ompl::base::Planner& planner, const planning::StateGeometry& geometry);
 
-/** \brief The table of \p rows (with the simulated column if \p simulated). */
+/** \brief The table of \p rows (with the simulated columns and their legend if \p simulated:
+    PathCost::simulatedCost and PathCost::simulatedWholePath). */
 void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool simulated);
 
 /** \brief Write the paths as CSV (view,index,x,y,z), atomically. */

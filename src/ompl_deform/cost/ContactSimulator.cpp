@@ -118,7 +118,44 @@ class Polyline {
   std::vector<double> cum_;  // arc length at each vertex
 };
 
+// The path cut into steps of equal arc length as the simulation does.
+struct Steps {
+  Steps(const std::vector<Eigen::Vector3d>& points, double stepLength) : path(points) {
+    steps = std::max(1, static_cast<int>(std::ceil(path.length() / stepLength - 1e-9)));
+    step = path.length() / steps;
+  }
+  // Robot position after k steps; a straight path keeps simulate()'s arithmetic exactly.
+  Eigen::Vector3d point(const std::vector<Eigen::Vector3d>& points, int k) const {
+    if (path.straight())
+      return points.front() + (points.back() - points.front()) * (static_cast<double>(k) / steps);
+    return k >= steps ? points.back() : path.at(step * k);
+  }
+  Polyline path;
+  int steps = 1;
+  double step = 0;
+};
+
+void checkPath(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 2)
+    throw std::invalid_argument("ContactSimulator::simulatePath: need >= 2 points, got " +
+                                std::to_string(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite())
+      throw std::invalid_argument("ContactSimulator::simulatePath: point " + std::to_string(i) +
+                                  " is not finite");
+}
+
 }  // namespace
+
+std::vector<Eigen::Vector3d> ContactSimulator::stepPoints(
+    const std::vector<Eigen::Vector3d>& points) const {
+  checkPath(points);
+  const Steps s(points, settings_.stepLength);
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(s.steps);
+  for (int k = 1; k <= s.steps; ++k) out.push_back(s.point(points, k));
+  return out;
+}
 
 bool ContactSimulator::mayTouchPath(const std::vector<Eigen::Vector3d>& points, std::size_t segment,
                                     const Eigen::Vector3d& from) const {
@@ -137,38 +174,26 @@ TrajectoryResult ContactSimulator::simulate(const Eigen::Vector3d& a, const Eige
 
 TrajectoryResult ContactSimulator::simulatePath(const std::vector<Eigen::Vector3d>& points,
                                                 std::vector<Eigen::VectorXd>* frames) const {
-  if (points.size() < 2)
-    throw std::invalid_argument("ContactSimulator::simulatePath: need >= 2 points, got " +
-                                std::to_string(points.size()));
-  for (size_t i = 0; i < points.size(); ++i)
-    if (!points[i].allFinite())
-      throw std::invalid_argument("ContactSimulator::simulatePath: point " + std::to_string(i) +
-                                  " is not finite");
+  checkPath(points);
   return run(points, frames);
 }
 
 TrajectoryResult ContactSimulator::run(const std::vector<Eigen::Vector3d>& points,
                                        std::vector<Eigen::VectorXd>* frames) const {
-  const Polyline path(points);
+  const Steps cut(points, settings_.stepLength);
+  const Polyline& path = cut.path;
   const bool straight = path.straight();
   const Eigen::Vector3d& a = points.front();
-  const Eigen::Vector3d& b = points.back();
   TrajectoryResult r;
-  const double length = path.length();
-  const int steps = std::max(1, static_cast<int>(std::ceil(length / settings_.stepLength - 1e-9)));
-  const double step = length / steps;
+  const int steps = cut.steps;
+  const double step = cut.step;
   const double scale = step / settings_.referenceStep;
   r.arcLength.resize(steps);
   r.cumulativeCost.assign(steps, 0.0);
   for (int k = 0; k < steps; ++k) r.arcLength[k] = step * (k + 1);
   if (!mayTouchPath(points, 0, a)) return r;
 
-  // Robot position after step k + f (f in [0, 1]); a straight path keeps simulate()'s
-  // arithmetic exactly.
-  auto stepPoint = [&](int k) -> Eigen::Vector3d {
-    if (straight) return a + (b - a) * (static_cast<double>(k) / steps);
-    return k >= steps ? b : path.at(step * k);
-  };
+  auto stepPoint = [&](int k) { return cut.point(points, k); };
 
   const int substeps = std::max(
       1, static_cast<int>(std::ceil(step / (settings_.speed * settings_.maxTimeStep) - 1e-9)));

@@ -114,6 +114,10 @@ class ContactSimulator {
       std::invalid_argument for fewer than 2 points or non-finite points. */
   TrajectoryResult simulatePath(const std::vector<Eigen::Vector3d>& points,
                                 std::vector<Eigen::VectorXd>* frames = nullptr) const;
+  /** \brief Robot position after each step of simulatePath(\p points) (object frame, one per
+      entry of TrajectoryResult::arcLength): the configurations whose elastic energies the cost
+      sums. Throws std::invalid_argument as simulatePath(). */
+  std::vector<Eigen::Vector3d> stepPoints(const std::vector<Eigen::Vector3d>& points) const;
   /** \brief The object. */
   const DeformableObject& object() const { return *object_; }
   /** \brief The robot. */

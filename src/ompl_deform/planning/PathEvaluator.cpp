@@ -1,9 +1,30 @@
 #include "ompl_deform/planning/PathEvaluator.h"
 
 #include <ompl/base/SpaceInformation.h>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace ompl_deform::planning {
+
+namespace {
+
+// Fraction of the segment a -> b inside the ball of radius r about the origin.
+double fractionInside(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
+  const Eigen::Vector3d d = b - a;
+  const double dd = d.squaredNorm();
+  const double slack = 1e-9 * r;  // a chord's end points lie on the circle up to rounding
+  if (!(dd > 0)) return a.norm() <= r + slack ? 1.0 : 0.0;
+  // |a + t d| = r + slack: t = (-ad +- sqrt(ad^2 - dd (aa - R^2))) / dd.
+  const double ad = a.dot(d), rr = (r + slack) * (r + slack);
+  const double disc = ad * ad - dd * (a.squaredNorm() - rr);
+  if (disc <= 0) return 0.0;
+  const double root = std::sqrt(disc);
+  const double t0 = std::max(0.0, (-ad - root) / dd), t1 = std::min(1.0, (-ad + root) / dd);
+  return std::max(0.0, t1 - t0);
+}
+
+}  // namespace
 
 PathEvaluator::PathEvaluator(StateGeometryPtr geometry,
                              std::vector<DeformationCostFunctionPtr> objects,
@@ -39,8 +60,9 @@ PathCost PathEvaluator::evaluate(const std::vector<const ompl::base::State*>& st
   return evaluatePoints(points, travel);
 }
 
-double PathEvaluator::simulateObject(std::size_t index,
-                                     const std::vector<Eigen::Vector3d>& points) const {
+double PathEvaluator::simulateObject(std::size_t index, const std::vector<Eigen::Vector3d>& points,
+                                     double* wholePath) const {
+  if (wholePath) *wholePath = 0;
   const SimulatedDeformationCostPtr& sim = simulators_.empty() ? nullptr : simulators_.at(index);
   if (!sim)
     throw std::invalid_argument("PathEvaluator: object '" + objects_.at(index)->name() +
@@ -56,7 +78,20 @@ double PathEvaluator::simulateObject(std::size_t index,
     if (local.empty() || q != local.back()) local.push_back(q);
   }
   if (local.size() < 2) return 0;
-  return sim->simulator().simulatePath(local).cost;
+  const cost::ContactSimulator& simulator = sim->simulator();
+  const cost::TrajectoryResult r = simulator.simulatePath(local);
+  if (wholePath) *wholePath = r.cost;
+  // A chord's steps all lie inside the circle (sphere): weight each step's energy by the
+  // fraction of the step inside it (the points are in the object frame, z = 0 in 2D).
+  const std::vector<Eigen::Vector3d> at = simulator.stepPoints(local);
+  double inside = 0, previous = 0;
+  for (std::size_t k = 0; k < r.cumulativeCost.size(); ++k) {
+    const double energy = r.cumulativeCost[k] - previous;
+    previous = r.cumulativeCost[k];
+    if (energy != 0)
+      inside += energy * fractionInside(k > 0 ? at[k - 1] : local.front(), at[k], sim->radius());
+  }
+  return inside;
 }
 
 PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& points,
@@ -81,8 +116,9 @@ PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& point
     c.predicted.variance += o.predicted.variance;
     if (!simulators_.empty() && simulators_[k]) {
       o.simulated = true;
-      o.simulatedCost = simulateObject(k, points);
+      o.simulatedCost = simulateObject(k, points, &o.simulatedWholePath);
       c.simulatedCost += o.simulatedCost;
+      c.simulatedWholePath += o.simulatedWholePath;
     } else {
       c.simulated = false;
     }

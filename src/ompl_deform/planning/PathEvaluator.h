@@ -24,9 +24,17 @@ struct ObjectPathCost {
   int segmentsAffected = 0;
   /** \brief True if the object had a simulator. */
   bool simulated = false;
-  /** \brief Cost of the whole path simulated continuously (ContactSimulator::simulatePath);
-      0 unless simulated. */
+  /** \brief Deformation cost of the whole path simulated continuously
+      (ContactSimulator::simulatePath, the object's state carried across segments), counted as
+      the data sets count a chord's cost (docs/dataset-format.md): only while the robot is
+      inside the object's bounding circle (dimension 2) or sphere (3), each step's normalised
+      elastic energy weighted by the fraction of the step inside it (1 for all steps of a
+      chord). So it measures what predicted predicts; 0 unless simulated. */
   double simulatedCost = 0;
+  /** \brief The same simulation counted over all steps: also the energy after the robot has
+      left the bounding circle while the object is still pushed or swings back. 0 unless
+      simulated. */
+  double simulatedWholePath = 0;
 };
 
 /** \brief Costs of a path: travel, deformation as predicted and as simulated. */
@@ -39,8 +47,11 @@ struct PathCost {
   gp::Prediction predicted;
   /** \brief True if every object was simulated. */
   bool simulated = false;
-  /** \brief Sum over the simulated objects of ObjectPathCost::simulatedCost. */
+  /** \brief Sum over the simulated objects of ObjectPathCost::simulatedCost (energy inside the
+      bounding circles, what predicted predicts). */
   double simulatedCost = 0;
+  /** \brief Sum over the simulated objects of ObjectPathCost::simulatedWholePath. */
+  double simulatedWholePath = 0;
   /** \brief Per-object breakdown, in the order of the evaluator's objects. */
   std::vector<ObjectPathCost> objects;
   /** \brief alpha * predicted.mean + (1 - alpha) * travelLength (Eq. 6.1 summed over the
@@ -57,7 +68,9 @@ struct PathCost {
 /** \brief Reports a plan's cost as predicted (the planner's cost functions summed over the
     path's straight segments, Eq. 6.2) and as measured by simulating each object along the
     whole path continuously (cost::ContactSimulator::simulatePath in the object's frame, the
-    object's state carried from segment to segment), with a per-object breakdown.
+    object's state carried from segment to segment), with a per-object breakdown. The
+    simulated cost counts the energy while the robot is inside the object's bounding circle or
+    sphere, as a data set's chord does; the whole-path figure is reported beside it.
 
     The simulation of object i uses simulators[i] (its pose and simulator); for dimension 2
     objects the path's points are projected onto the object frame's z = 0 plane, where the 2D
@@ -80,9 +93,12 @@ class PathEvaluator {
   /** \brief Costs of the world polyline \p points; \p travelLength is taken as given (pass
       the workspace length for point robots). */
   PathCost evaluatePoints(const std::vector<Eigen::Vector3d>& points, double travelLength) const;
-  /** \brief Simulated cost of object \p index along the world polyline \p points (throws
-      std::invalid_argument if it has no simulator). */
-  double simulateObject(std::size_t index, const std::vector<Eigen::Vector3d>& points) const;
+  /** \brief Simulated cost of object \p index along the world polyline \p points, counted
+      inside its bounding circle or sphere (ObjectPathCost::simulatedCost); \p wholePath, if
+      given, receives the sum over all steps (throws std::invalid_argument if the object has
+      no simulator). */
+  double simulateObject(std::size_t index, const std::vector<Eigen::Vector3d>& points,
+                        double* wholePath = nullptr) const;
 
   /** \brief The predictors. */
   const std::vector<DeformationCostFunctionPtr>& objects() const { return objects_; }
