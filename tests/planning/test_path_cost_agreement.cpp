@@ -1,8 +1,8 @@
 // Predicted and simulated deformation of a path describe the same thing: PathEvaluator counts
 // the whole-path simulation as the data sets count a chord (energy while the robot is inside
 // the object's bounding circle), checked on seeded random crossings of the curtain corridor with
-// the shipped curtain model. A slower test (about 40 CPU-s: 20 paths, 2 curtains, simulated
-// twice).
+// the shipped curtain model. A slower test: 20 paths, 2 curtains, each simulated continuously
+// and as chords (about 15 CPU-s; 40 s on a loaded 2-core machine).
 #include <gtest/gtest.h>
 
 #include <algorithm>
