@@ -124,14 +124,11 @@ TEST(ClearanceBound, BackendsNeverExceedTheAnalyticDistance) {
         worstUnder = std::max(worstUnder, truth - got);
       }
       // Sound: never above the truth (up to double rounding). Tight: exact for points, spheres
-      // and the planar disc; box robots lose up to a few mm where a vertex meets an edge
-      // (the GJK direction's error), with FCL up to 3 cm near meshes (per-triangle bounds).
+      // and the planar disc; box robots may lose a little where a vertex meets an edge (the
+      // bound follows the GJK direction there).
       const bool box = c.scene.robot.kind == RobotKind::RigidBody;
       EXPECT_LE(worstOver, 1e-9) << c.name << " " << backend;
-      EXPECT_LE(worstUnder, !box                  ? 1e-9
-                            : backend == "bullet" ? 5e-3
-                                                  : 4e-2)
-          << c.name << " " << backend;
+      EXPECT_LE(worstUnder, box ? 1e-4 : 1e-9) << c.name << " " << backend;
       EXPECT_GE(compared, 500) << c.name << " " << backend;
       EXPECT_GE(near, 20) << c.name << " " << backend;
       std::printf("%-15s %-6s compared %4d (near %3d): clearance - truth in [%.2e, %.2e]\n",

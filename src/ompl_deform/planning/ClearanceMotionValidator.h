@@ -21,7 +21,9 @@ namespace ompl_deform::planning {
     and orientations along the shortest arc at constant rate, so both move linearly in t).
     Rotations that leave the shape unchanged (any rotation of a sphere, yaw of the planar
     cylinder) do not count. Between two walked states the robot can close at most c of its
-    clearance, so no point of the motion penetrates an obstacle. A motion is refused when a
+    clearance, so no point of the motion penetrates an obstacle. (OMPL's SO(3) interpolation
+    keeps the first orientation for rotations below about 1e-4 rad; the walk then subtracts
+    the pose error this causes from each clearance.) A motion is refused when a
     walked state's clearance is at most minClearance() or after maxSteps() states.
 
     States are otherwise checked by the space information's validity checker: s2 must be

@@ -32,6 +32,31 @@ struct FclCollisionWorld::Impl {
     const Eigen::Vector3d local = o.pose.inverse() * c;
     return o.localBox.contains(local) && CollisionWorld::meshContains(*o.source, local);
   }
+  /** Direction from the robot at \p pose to triangle (a, b, c) by FCL's GJK (all in one frame;
+      zero where GJK fails). */
+  Eigen::Vector3d triangleDirection(const RobotShape& shape, const Eigen::Isometry3d& pose,
+                                    const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c) const {
+    const fcl::detail::GJKSolver_indep<double> solver;
+    const fcl::Transform3d tf(pose.matrix());
+    double d = -1;
+    Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
+    switch (shape.kind) {
+      case RobotShape::Kind::Sphere:
+        solver.shapeTriangleDistance(static_cast<const fcl::Sphered&>(*robot), tf, a, b, c, &d, &pa,
+                                     &pb);
+        break;
+      case RobotShape::Kind::Cylinder:
+        solver.shapeTriangleDistance(static_cast<const fcl::Cylinderd&>(*robot), tf, a, b, c, &d,
+                                     &pa, &pb);
+        break;
+      case RobotShape::Kind::Box:
+        solver.shapeTriangleDistance(static_cast<const fcl::Boxd&>(*robot), tf, a, b, c, &d, &pa,
+                                     &pb);
+        break;
+    }
+    return d > 0 ? Eigen::Vector3d(pb - pa) : Eigen::Vector3d::Zero();
+  }
   bool collides(const fcl::CollisionObjectd& robotObj, const Obstacle& o,
                 const Eigen::Vector3d& centre) const {
     if (!robotObj.getAABB().overlap(o.object->getAABB())) return false;
@@ -151,8 +176,16 @@ double FclCollisionWorld::clearance(const Eigen::Isometry3d& robotPose) const {
       const double far =
           (lo - local).cwiseMax(local - hi).cwiseMax(0.0).norm() - impl_->robotRadius;
       if (far >= best) continue;
-      best = std::min(best, std::max(far, ConvexSeparation::triangleBound(this->robot(), inMesh, p0,
-                                                                          p1, p2, localHint)));
+      double bound = ConvexSeparation::triangleBound(this->robot(), inMesh, p0, p1, p2, localHint);
+      if (bound < best) {  // refine along this triangle's own closest-point direction
+        // FCL 0.7 reports the closest points of some shape-triangle pairs in the robot's
+        // frame: both readings are tried (any direction gives a bound).
+        const Eigen::Vector3d dir = impl_->triangleDirection(this->robot(), inMesh, p0, p1, p2);
+        for (const Eigen::Vector3d& n : {dir, Eigen::Vector3d(inMesh.linear() * dir)})
+          bound = std::max(bound,
+                           ConvexSeparation::triangleBound(this->robot(), inMesh, p0, p1, p2, n));
+      }
+      best = std::min(best, std::max(far, bound));
     }
   }
   // Not colliding: report a positive distance even where the solver rounds to <= 0.

@@ -11,9 +11,9 @@ namespace ompl_deform::planning {
     (GJK solver GST_INDEP) for clearance, one obstacle at a time after an AABB test. As GJK
     only bounds the distance from above, clearance is the support gap (ConvexSeparation) along
     FCL's closest-point direction; for meshes the gap is taken per triangle (along FCL's
-    direction, the centre's direction to the triangle and its normal; a linear scan over the
-    triangles near enough to matter), a lower bound that is exact for sphere robots and may
-    be pessimistic for box and cylinder robots in concave mesh corners.
+    direction, the centre's direction to the triangle, its normal, the separating axes of a
+    box robot and the triangle's own GJK direction; a linear scan over the triangles whose
+    bounding boxes are near enough to matter).
 
     Thread safety: the obstacle objects are built once and only read; each query makes its own
     robot fcl::CollisionObjectd (sharing the immutable robot geometry), requests and results. */
