@@ -66,22 +66,31 @@ Eigen::Vector3d gjkDirection(const btConvexShape* a, const btTransform& ta, cons
 }
 
 /** Smallest robot-triangle distance bound over the triangles a BVH query reports (all in the
-    mesh frame). */
+    mesh frame). Triangles whose bounding box is farther from the robot centre than the robot's
+    bounding radius plus `skipBeyond` (an upper bound of the mesh's distance, or a bound already
+    found) cannot be the nearest and are skipped. */
 struct TriangleDistance : btTriangleCallback {
   const btConvexShape* robot = nullptr;
   const CollisionWorld::RobotShape* shape = nullptr;
   const RigidObstacle* mesh = nullptr;
+  double robotRadius = 0;
   btTransform robotInMesh;                                      // robot pose in the mesh frame
   Eigen::Isometry3d robotPose = Eigen::Isometry3d::Identity();  // the same in double
+  double skipBeyond = std::numeric_limits<double>::infinity();
   double best = std::numeric_limits<double>::infinity();
   void processTriangle(btVector3* t, int, int index) override {
+    const Eigen::Vector3i& v = mesh->triangles[index];
+    const Eigen::Vector3d &a = mesh->vertices[v[0]], &b = mesh->vertices[v[1]],
+                          &c = mesh->vertices[v[2]];
+    const Eigen::Vector3d p = robotPose.translation();
+    const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+    const double far = (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm() - robotRadius;
+    if (far > std::min(skipBeyond, best)) return;
     btTriangleShape tri(t[0], t[1], t[2]);
     tri.setMargin(0);
     const Eigen::Vector3d hint = gjkDirection(robot, robotInMesh, &tri, btTransform::getIdentity());
-    const Eigen::Vector3i& v = mesh->triangles[index];
     best = std::min(
-        best, ConvexSeparation::triangleBound(*shape, robotPose, mesh->vertices[v[0]],
-                                              mesh->vertices[v[1]], mesh->vertices[v[2]], hint));
+        best, std::max(far, ConvexSeparation::triangleBound(*shape, robotPose, a, b, c, hint)));
   }
 };
 
@@ -266,19 +275,18 @@ double BulletCollisionWorld::clearance(const Eigen::Isometry3d& robotPose) const
   for (const auto& o : impl_->obstacles) {
     if (o.shape->isConvex()) continue;
     const Eigen::Vector3d local = o.pose.inverse() * c;
-    // Any vertex bounds the distance from above (the robot contains its centre): take the
-    // nearest of a few, then only triangles within robotRadius + bound of the centre matter.
+    // Any vertex bounds the distance from above (the robot contains its centre): only
+    // triangles within robotRadius + bound of the centre matter.
     double bound = best;
-    const auto& verts = o.source->vertices;
-    const size_t stride = std::max<size_t>(1, verts.size() / 32);
-    for (size_t i = 0; i < verts.size(); i += stride)
-      bound = std::min(bound, (verts[i] - local).norm());
+    for (const auto& v : o.source->vertices) bound = std::min(bound, (v - local).norm());
     const double reach = impl_->robotRadius + bound;
     if (o.localBox.exteriorDistance(local) > reach) continue;
     TriangleDistance cb;
     cb.robot = impl_->robot.get();
     cb.shape = &robot();
     cb.mesh = o.source;
+    cb.robotRadius = impl_->robotRadius;
+    cb.skipBeyond = bound;
     cb.robotInMesh = o.transform.inverse() * tr;
     cb.robotPose = o.pose.inverse() * robotPose;
     const btVector3 lo = toBt(local - Eigen::Vector3d::Constant(reach));

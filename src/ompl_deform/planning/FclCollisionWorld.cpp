@@ -57,6 +57,34 @@ struct FclCollisionWorld::Impl {
     }
     return d > 0 ? Eigen::Vector3d(pb - pa) : Eigen::Vector3d::Zero();
   }
+  /** Lower \p best to a bound of the robot's distance from mesh obstacle \p o. Triangles
+      whose bounding box is farther from the centre than the robot's bounding radius plus the
+      best so far or plus an upper bound of the distance (any vertex's distance from the
+      centre, which the robot contains) are skipped. */
+  void meshBound(const Obstacle& o, const RobotShape& shape, const Eigen::Isometry3d& robotPose,
+                 double& best) const {
+    const Eigen::Isometry3d inMesh = o.pose.inverse() * robotPose;
+    const Eigen::Vector3d local = inMesh.translation();
+    const auto& verts = o.source->vertices;
+    double skipBeyond = std::numeric_limits<double>::infinity();
+    for (const auto& v : verts) skipBeyond = std::min(skipBeyond, (v - local).norm());
+    for (const auto& t : o.source->triangles) {
+      const Eigen::Vector3d &p0 = verts[t[0]], &p1 = verts[t[1]], &p2 = verts[t[2]];
+      const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2), hi = p0.cwiseMax(p1).cwiseMax(p2);
+      const double far = (lo - local).cwiseMax(local - hi).cwiseMax(0.0).norm() - robotRadius;
+      if (far > std::min(skipBeyond, best)) continue;
+      double bound =
+          ConvexSeparation::triangleBound(shape, inMesh, p0, p1, p2, Eigen::Vector3d::Zero());
+      if (bound < best) {  // refine along this triangle's closest-point direction by GJK
+        // FCL 0.7 reports the closest points of some shape-triangle pairs in the robot's
+        // frame: both readings are tried (any direction gives a bound).
+        const Eigen::Vector3d dir = triangleDirection(shape, inMesh, p0, p1, p2);
+        for (const Eigen::Vector3d& n : {dir, Eigen::Vector3d(inMesh.linear() * dir)})
+          bound = std::max(bound, ConvexSeparation::triangleBound(shape, inMesh, p0, p1, p2, n));
+      }
+      best = std::min(best, std::max(far, bound));
+    }
+  }
   bool collides(const fcl::CollisionObjectd& robotObj, const Obstacle& o,
                 const Eigen::Vector3d& centre) const {
     if (!robotObj.getAABB().overlap(o.object->getAABB())) return false;
@@ -150,6 +178,10 @@ double FclCollisionWorld::clearance(const Eigen::Isometry3d& robotPose) const {
     const Eigen::Vector3d gap =
         (a.min_ - b.max_).cwiseMax(b.min_ - a.max_).cwiseMax(Eigen::Vector3d::Zero());
     if (gap.norm() >= best) continue;
+    if (o.source->kind == ShapeKind::Mesh) {
+      impl_->meshBound(o, this->robot(), robotPose, best);
+      continue;
+    }
     fcl::DistanceRequestd request;
     request.gjk_solver_type = fcl::GST_INDEP;
     request.enable_nearest_points = true;
@@ -159,34 +191,8 @@ double FclCollisionWorld::clearance(const Eigen::Isometry3d& robotPose) const {
     const Eigen::Vector3d hint =
         d > 0 ? Eigen::Vector3d(result.nearest_points[1] - result.nearest_points[0])
               : Eigen::Vector3d(o.pose.translation() - c);
-    if (o.source->kind != ShapeKind::Mesh) {
-      best = std::min(best,
-                      ConvexSeparation::obstacleBound(this->robot(), robotPose, *o.source, hint));
-      continue;
-    }
-    // Meshes: a bound per triangle; triangles whose bounding box is farther from the centre
-    // than the best so far plus the robot's bounding radius are skipped.
-    const Eigen::Isometry3d inMesh = o.pose.inverse() * robotPose;
-    const Eigen::Vector3d localHint = o.pose.linear().transpose() * hint;
-    const Eigen::Vector3d local = inMesh.translation();
-    const auto& verts = o.source->vertices;
-    for (const auto& t : o.source->triangles) {
-      const Eigen::Vector3d &p0 = verts[t[0]], &p1 = verts[t[1]], &p2 = verts[t[2]];
-      const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2), hi = p0.cwiseMax(p1).cwiseMax(p2);
-      const double far =
-          (lo - local).cwiseMax(local - hi).cwiseMax(0.0).norm() - impl_->robotRadius;
-      if (far >= best) continue;
-      double bound = ConvexSeparation::triangleBound(this->robot(), inMesh, p0, p1, p2, localHint);
-      if (bound < best) {  // refine along this triangle's own closest-point direction
-        // FCL 0.7 reports the closest points of some shape-triangle pairs in the robot's
-        // frame: both readings are tried (any direction gives a bound).
-        const Eigen::Vector3d dir = impl_->triangleDirection(this->robot(), inMesh, p0, p1, p2);
-        for (const Eigen::Vector3d& n : {dir, Eigen::Vector3d(inMesh.linear() * dir)})
-          bound = std::max(bound,
-                           ConvexSeparation::triangleBound(this->robot(), inMesh, p0, p1, p2, n));
-      }
-      best = std::min(best, std::max(far, bound));
-    }
+    best =
+        std::min(best, ConvexSeparation::obstacleBound(this->robot(), robotPose, *o.source, hint));
   }
   // Not colliding: report a positive distance even where the solver rounds to <= 0.
   return std::max(best, std::numeric_limits<double>::min());
