@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include <ompl_deform/planning/ClearanceMotionValidator.h>
 #include <ompl_deform/planning/CollisionWorld.h>
 #include <ompl_deform/planning/DeformableStateValidityChecker.h>
 #include <ompl_deform/planning/DeformationCostObjective.h>
@@ -50,9 +51,14 @@ int main(int argc, char** argv) {
     space->setBounds(bounds);
     og::SimpleSetup ss(space);
     const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
-    ss.setStateValidityChecker(std::make_shared<odp::DeformableStateValidityChecker>(
-        si, odp::makeCollisionWorld(scene, "bullet"), scene.planeHeight));
+    const odp::CollisionWorldPtr world = odp::makeCollisionWorld(scene, "bullet");
+    auto checker =
+        std::make_shared<odp::DeformableStateValidityChecker>(si, world, scene.planeHeight);
+    ss.setStateValidityChecker(checker);
     si->setStateValidityCheckingResolution(0.005);
+    // Motions certified by the clearance: no corner cut between sampled states.
+    si->setMotionValidator(
+        std::make_shared<odp::ClearanceMotionValidator>(si, world, checker->geometry()));
 
     // Two curtains side by side in the opening (as demos/scenes/curtain_corridor_2d.yaml).
     std::vector<odp::DeformationCostFunctionPtr> curtains;
