@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "MotionTestScenes.h"
 #include "ompl_deform/planning/ClearanceMotionValidator.h"
@@ -356,4 +357,33 @@ TEST(ClearanceMotionValidator, PlannedPathsNeverPenetrateAtOneMillimetre) {
   EXPECT_GE(queries, 1000);
   EXPECT_GE(solved, 950);
   EXPECT_EQ(penetrating, 0);
+}
+
+TEST(ClearanceMotionValidator, ConcurrentChecksMatchSerialAnswers) {
+  for (const std::string& backend : CollisionWorld::backends()) {
+    World w(cases()[2].scene, backend);
+    std::mt19937 rng(29);
+    std::vector<ob::ScopedState<>> from, to;
+    for (int i = 0; i < 300; ++i) {
+      from.push_back(w.randomValid(rng));
+      to.push_back(w.randomValid(rng));
+    }
+    std::vector<int> serial(from.size()), parallel(from.size());
+    std::vector<double> serialLast(from.size()), parallelLast(from.size());
+    const auto check = [&](std::size_t i, std::vector<int>& ok, std::vector<double>& last) {
+      std::pair<ob::State*, double> lv(nullptr, 1.0);
+      ok[i] = w.clearance->checkMotion(from[i].get(), to[i].get(), lv);
+      last[i] = lv.second;
+    };
+    for (std::size_t i = 0; i < from.size(); ++i) check(i, serial, serialLast);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 3; ++t)
+      threads.emplace_back([&, t] {
+        for (std::size_t i = t; i < from.size(); i += 3) check(i, parallel, parallelLast);
+      });
+    for (auto& th : threads) th.join();
+    EXPECT_EQ(serial, parallel) << backend;
+    EXPECT_EQ(serialLast, parallelLast) << backend;
+    EXPECT_EQ(w.clearance->getCheckedMotionCount(), 2 * from.size()) << backend;
+  }
 }
