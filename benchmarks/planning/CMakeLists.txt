@@ -11,3 +11,6 @@ add_executable(path_cost_agreement path_cost_agreement.cpp)
 target_link_libraries(path_cost_agreement PRIVATE ompl_deform::planning)
 target_compile_definitions(path_cost_agreement PRIVATE
   OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE ompl_deform::planning)
+target_compile_definitions(bench_motion PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "MotionTestScenes.h"
 #include "ompl_deform/planning/ClearanceMotionValidator.h"
@@ -124,14 +125,11 @@ TEST(ClearanceBound, BackendsNeverExceedTheAnalyticDistance) {
         worstUnder = std::max(worstUnder, truth - got);
       }
       // Sound: never above the truth (up to double rounding). Tight: exact for points, spheres
-      // and the planar disc; box robots lose up to a few mm where a vertex meets an edge
-      // (the GJK direction's error), with FCL up to 3 cm near meshes (per-triangle bounds).
+      // and the planar disc; box robots may lose a little where a vertex meets an edge (the
+      // bound follows the GJK direction there).
       const bool box = c.scene.robot.kind == RobotKind::RigidBody;
       EXPECT_LE(worstOver, 1e-9) << c.name << " " << backend;
-      EXPECT_LE(worstUnder, !box                  ? 1e-9
-                            : backend == "bullet" ? 5e-3
-                                                  : 4e-2)
-          << c.name << " " << backend;
+      EXPECT_LE(worstUnder, box ? 1e-4 : 1e-9) << c.name << " " << backend;
       EXPECT_GE(compared, 500) << c.name << " " << backend;
       EXPECT_GE(near, 20) << c.name << " " << backend;
       std::printf("%-15s %-6s compared %4d (near %3d): clearance - truth in [%.2e, %.2e]\n",
@@ -359,4 +357,33 @@ TEST(ClearanceMotionValidator, PlannedPathsNeverPenetrateAtOneMillimetre) {
   EXPECT_GE(queries, 1000);
   EXPECT_GE(solved, 950);
   EXPECT_EQ(penetrating, 0);
+}
+
+TEST(ClearanceMotionValidator, ConcurrentChecksMatchSerialAnswers) {
+  for (const std::string& backend : CollisionWorld::backends()) {
+    World w(cases()[2].scene, backend);
+    std::mt19937 rng(29);
+    std::vector<ob::ScopedState<>> from, to;
+    for (int i = 0; i < 300; ++i) {
+      from.push_back(w.randomValid(rng));
+      to.push_back(w.randomValid(rng));
+    }
+    std::vector<int> serial(from.size()), parallel(from.size());
+    std::vector<double> serialLast(from.size()), parallelLast(from.size());
+    const auto check = [&](std::size_t i, std::vector<int>& ok, std::vector<double>& last) {
+      std::pair<ob::State*, double> lv(nullptr, 1.0);
+      ok[i] = w.clearance->checkMotion(from[i].get(), to[i].get(), lv);
+      last[i] = lv.second;
+    };
+    for (std::size_t i = 0; i < from.size(); ++i) check(i, serial, serialLast);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 3; ++t)
+      threads.emplace_back([&, t] {
+        for (std::size_t i = t; i < from.size(); i += 3) check(i, parallel, parallelLast);
+      });
+    for (auto& th : threads) th.join();
+    EXPECT_EQ(serial, parallel) << backend;
+    EXPECT_EQ(serialLast, parallelLast) << backend;
+    EXPECT_EQ(w.clearance->getCheckedMotionCount(), 2 * from.size()) << backend;
+  }
 }
