@@ -28,6 +28,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 # Libraries, lowest first; each module's CMakeLists defines ompl_deform_<module>.
+add_subdirectory(src/ompl_deform/io)
 add_subdirectory(src/ompl_deform/fem)
 if(NOT OMPL_DEFORM_FEM_ONLY)
   foreach(module cost gp planning cli)

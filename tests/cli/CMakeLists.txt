@@ -83,3 +83,13 @@ foreach(case "bad_key|unknown key \\[problem\\] colour"
       -DMODE=error -DCONFIG=bench_${name}.cfg "-DREGEX=${regex}" -P ${plan_bench_script})
   set_tests_properties(cli_bench_error_${name} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+# Inputs and outputs of every command (io_hardening.sh): non-regular outputs, outputs that are
+# inputs, output folders checked first, huge sparse inputs, run_count limit, unknown subcommands.
+foreach(case non_regular_outputs output_is_input output_folder huge_inputs bench_run_count
+             unknown_subcommand)
+  add_test(NAME cli_io_${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io_hardening.sh $<TARGET_FILE:ompl-deform>
+      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/io_${case} ${case})
+  set_tests_properties(cli_io_${case} PROPERTIES LABELS cli TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "all checks passed" FAIL_REGULAR_EXPRESSION "FAIL:")
+endforeach()

@@ -119,7 +119,7 @@ TEST(CostModel, ModelFileRejections) {
   std::string v7 = good;
   v7.replace(v7.find("\n") - 2, 3, " 7\n");
   writeAll(path, v7);
-  expectLoadError(path, "version 7, this build reads 1 to 3");
+  expectLoadError(path, "version 7, this build reads 1 to 4");
   writeAll(path, "ompl_deform_dataset 1\n{}\n");
   expectLoadError(path, "not an ompl_deform GP model");
   std::string flipped = good;

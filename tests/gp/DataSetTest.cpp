@@ -52,7 +52,7 @@ TEST(DataSet, SaveLoadRoundTripIsExact) {
     EXPECT_EQ(r.trajectoryIds, ds.trajectoryIds);
     EXPECT_EQ(r.checksum(), ds.checksum());
     const std::string text = readAll(path);
-    EXPECT_EQ(text.rfind("ompl_deform_dataset 1\n", 0), 0u);
+    EXPECT_EQ(text.rfind("ompl_deform_dataset 2\n", 0), 0u);
     EXPECT_NE(text.find("\"input_names\""), std::string::npos);
     std::remove(path.c_str());
   }
@@ -64,7 +64,7 @@ TEST(DataSet, LoadErrorsNameFileAndLine) {
   ds.save(path);
   const std::string good = readAll(path);
   writeAll(path, replaceLine(good, 0, "ompl_deform_dataset 7"));
-  expectError(path, ":1: data-set format version 7, this build reads 1");
+  expectError(path, ":1: data-set format version 7, this build reads 1 and 2");
   writeAll(path, replaceLine(good, 0, "something else"));
   expectError(path, ":1: not an ompl_deform data set");
   writeAll(path, good.substr(0, good.find("end\n")));

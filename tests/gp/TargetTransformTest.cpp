@@ -26,6 +26,7 @@ namespace {
 using ompl_deform::gp::test::readAll;
 using ompl_deform::gp::test::writeAll;
 
+using ompl_deform::gp::test::asVersion3;
 using ompl_deform::gp::test::expectLoadError;
 using ompl_deform::gp::test::replaced;
 
@@ -196,7 +197,7 @@ TEST(TargetTransform, ModelFileRoundTripIsBitwise) {
     const auto m = CostModel::fit(train, o);
     m->save(path);
     const std::string text = readAll(path);
-    EXPECT_EQ(text.rfind("ompl_deform_gp_model 3\n", 0), 0u);
+    EXPECT_EQ(text.rfind("ompl_deform_gp_model 4\n", 0), 0u);
     EXPECT_NE(text.find("\"target\":{\"back_transform\":\"" + o.backTransform + "\",\"scale\":"),
               std::string::npos);
     const auto r = CostModel::load(path, "synthetic");
@@ -227,7 +228,7 @@ TEST(TargetTransform, VersionOneFilesLoadAsTargetNone) {
   for (Strategy s : {Strategy::Full, Strategy::Decomposition}) {
     const auto m = CostModel::fit(train, options("none", s));
     m->save(path);
-    const std::string v3 = readAll(path);
+    const std::string v3 = asVersion3(readAll(path));
     // 2D models use the endpoint features, which versions 1 and 2 implied.
     const std::string v2 =
         replaced(replaced(v3, "ompl_deform_gp_model 3\n", "ompl_deform_gp_model 2\n"),
@@ -249,8 +250,8 @@ TEST(TargetTransform, VersionOneFilesLoadAsTargetNone) {
     // Version 2 without the field, future versions and bad target fields are rejected.
     writeAll(path, replaced(v1, "ompl_deform_gp_model 1\n", "ompl_deform_gp_model 2\n"));
     expectLoadError(path, "header field 'target' is missing");
-    writeAll(path, replaced(v3, "ompl_deform_gp_model 3\n", "ompl_deform_gp_model 4\n"));
-    expectLoadError(path, "model format version 4, this build reads 1 to 3");
+    writeAll(path, replaced(v3, "ompl_deform_gp_model 3\n", "ompl_deform_gp_model 5\n"));
+    expectLoadError(path, "model format version 5, this build reads 1 to 4");
     writeAll(path, replaced(v2, "\"transform\":\"none\"", "\"transform\":\"sqrt\""));
     expectLoadError(path, "header field 'target': option 'target' must be 'none' or 'log'");
     writeAll(path, replaced(v2, "\"scale\":1.0,", ""));

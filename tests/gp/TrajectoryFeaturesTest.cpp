@@ -17,6 +17,7 @@ namespace {
 
 using namespace ompl_deform;
 using namespace ompl_deform::gp;
+using test::asVersion3;
 using test::expectLoadError;
 using test::readAll;
 using test::replaced;
@@ -151,8 +152,7 @@ TEST(TrajectoryFeatures, ModelFilesRecordTheFeatures) {
   const auto m = CostModel::fit(train, o);
   ASSERT_EQ(m->features(), FeatureKind::Chord);
   m->save(path);
-  const std::string v3 = readAll(path);
-  EXPECT_EQ(v3.rfind("ompl_deform_gp_model 3\n", 0), 0u);
+  const std::string v3 = asVersion3(readAll(path));  // field edits need no header checksum
   const auto r = CostModel::load(path);
   EXPECT_EQ(r->features(), FeatureKind::Chord);
   for (int t = 0; t < q.size(); ++t) {

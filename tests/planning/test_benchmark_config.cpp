@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -96,4 +98,39 @@ TEST(BenchmarkConfig, ErrorsNameTheKey) {
             std::string::npos);
   // A duplicated key is an error, not a silent override.
   EXPECT_NE(loadError(head + "prmstar =\n"), "");
+  // run_count beyond the limit is an error (1e20 used to wrap to 0, "as many as possible").
+  for (const char* n : {"1e20", "4294967296", "1000001"})
+    EXPECT_NE(loadError(head + "[benchmark]\nrun_count = " + n + "\n")
+                  .find("[benchmark] run_count: " + std::string(n) +
+                        " runs is more than the limit of 1000000"),
+              std::string::npos)
+        << n;
+  EXPECT_EQ(loadError(head + "[benchmark]\nrun_count = 1000000\n"), "");
+}
+
+TEST(BenchmarkConfig, NonRegularAndHugeConfigsAreRefused) {
+  const std::string path = writeConfig("huge.cfg", "[problem]\n");
+  ASSERT_EQ(::truncate(path.c_str(), 1ll << 31), 0);
+  try {
+    BenchmarkConfig::load(path);
+    ADD_FAILURE() << "huge config accepted";
+  } catch (const PlanningError& e) {
+    EXPECT_NE(std::string(e.what()).find("benchmark config is 2147483648 bytes, larger than"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove(path);
+  const std::string fifo =
+      (fs::temp_directory_path() / "ompl_deform_bench_cfg" / "fifo.cfg").string();
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    BenchmarkConfig::load(fifo);  // would block reading
+    ADD_FAILURE() << "FIFO accepted";
+  } catch (const PlanningError& e) {
+    EXPECT_NE(std::string(e.what()).find("benchmark config is not a regular file"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove(fifo);
 }

@@ -73,9 +73,9 @@ std::shared_ptr<DeformationPRMstar> planner(const World& w) {
   return p;
 }
 
-// \p body with its checksum line, computed here independently of RoadmapFile (FNV-1a).
-std::string withChecksum(const std::string& body) {
-  std::uint64_t h = 1469598103934665603ull;
+// \p body with its checksum line, computed here independently of RoadmapFile: standard FNV-1a
+// (version 3), or from the legacy start value 1469598103934665603 (version 2 files).
+std::string withChecksum(const std::string& body, std::uint64_t h = 14695981039346656037ull) {
   for (unsigned char c : body) {
     h ^= c;
     h *= 1099511628211ull;
@@ -84,6 +84,8 @@ std::string withChecksum(const std::string& body) {
   std::snprintf(buf, sizeof buf, "checksum %016llx\n", static_cast<unsigned long long>(h));
   return body + buf;
 }
+
+constexpr std::uint64_t kLegacyBasis = 1469598103934665603ull;
 
 }  // namespace
 
@@ -163,23 +165,25 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
 
   const std::string foreign = tempFile("foreign.roadmap");
   spit(foreign, "hello\nchecksum 0000000000000000\n");
-  expectRejected(*b, foreign, "corrupt");
+  expectRejected(*b, foreign, ":1: not a roadmap file");
   expectRejected(*b, tempFile("missing.roadmap"), "cannot open");
 
   // A well-formed file (valid checksum) of another format version or with a bad edge.
   const std::string version = tempFile("version.roadmap");
-  spit(version, withChecksum("ompl_deform_roadmap 3\n"));
-  expectRejected(*b, version, "version 3");
+  spit(version, withChecksum("ompl_deform_roadmap 4\n"));
+  expectRejected(*b, version, "version 4");
   const std::string badEdge = tempFile("badedge.roadmap");
   spit(badEdge, withChecksum("ompl_deform_roadmap 2\nspace 2 2 " + w.space->getName() +
-                             "\ncosts deformation\nobjects 0\nvertices 1\nedges 1\n"
-                             "v 0x1p+0 0x1p+0\ne 0 3 0x1p+0 0 0 0x1p+0 0 0\n"));
+                                 "\ncosts deformation\nobjects 0\nvertices 1\nedges 1\n"
+                                 "v 0x1p+0 0x1p+0\ne 0 3 0x1p+0 0 0 0x1p+0 0 0\n",
+                             kLegacyBasis));
   expectRejected(*b, badEdge, ":8:");
   // A version 2 edge line with only one direction's costs.
   const std::string oneWay = tempFile("oneway.roadmap");
   spit(oneWay, withChecksum("ompl_deform_roadmap 2\nspace 2 2 " + w.space->getName() +
-                            "\ncosts deformation\nobjects 0\nvertices 2\nedges 1\n"
-                            "v 0x1p+0 0x1p+0\nv 0x1p+1 0x1p+0\ne 0 1 0x1p+0 0 0\n"));
+                                "\ncosts deformation\nobjects 0\nvertices 2\nedges 1\n"
+                                "v 0x1p+0 0x1p+0\nv 0x1p+1 0x1p+0\ne 0 1 0x1p+0 0 0\n",
+                            kLegacyBasis));
   expectRejected(*b, oneWay, ":9: missing reverse travel cost");
 
   // Another state space (R^3) is rejected naming both spaces.
@@ -309,4 +313,41 @@ TEST(RoadmapFile, BothDirectionsRoundTrip) {
     EXPECT_EQ(a->lastSolutionCost(), b->lastSolutionCost());
   }
   std::remove(file.c_str());
+}
+
+// Version 3 carries the standard FNV-1a over the bytes before the checksum line; version 2
+// files (legacy start value) still load; counts the file cannot hold fail before allocation.
+TEST(RoadmapFile, Version3ChecksumVersion2StillReadAndCountsChecked) {
+  World w = makeWorld(0.5);
+  auto a = planner(w);
+  a->growRoadmap(60);
+  const std::string file = tempFile("v3.roadmap");
+  a->saveRoadmap(file);
+  const std::string text = slurp(file);
+  ASSERT_EQ(text.rfind("ompl_deform_roadmap 3\n", 0), 0u);
+  const std::string body = text.substr(0, text.rfind("checksum "));
+  EXPECT_EQ(text, withChecksum(body));
+  // The same roadmap as the previous release wrote it.
+  const std::string old = tempFile("v2.roadmap");
+  spit(old, withChecksum("ompl_deform_roadmap 2" + body.substr(body.find('\n')), kLegacyBasis));
+  auto b = planner(w);
+  b->loadRoadmap(old);
+  EXPECT_EQ(b->milestoneCount(), a->milestoneCount());
+  EXPECT_EQ(b->edgeCount(), a->edgeCount());
+  // A version 3 body with the legacy checksum is corrupt.
+  spit(old, withChecksum(body, kLegacyBasis));
+  expectRejected(*b, old, "corrupt roadmap file (checksum");
+  // Intact files whose counts exceed what their size can hold.
+  const std::string head =
+      "ompl_deform_roadmap 3\nspace 2 2 " + w.space->getName() + "\ncosts deformation\nobjects ";
+  spit(old, withChecksum(head + "0\nvertices 1000000000000\nedges 0\n"));
+  expectRejected(*b, old, ":6: vertex count 1000000000000 or edge count 0 exceeds what the");
+  spit(old, withChecksum(head + "0\nvertices 0\nedges 18446744073709551615\n"));
+  expectRejected(*b, old, ":6: vertex count 0 or edge count 18446744073709551615 exceeds");
+  spit(old, withChecksum(head + "100000000\nvertices 0\nedges 0\n"));
+  expectRejected(*b, old, ":4: object count 100000000 exceeds what the file can hold");
+  spit(old, withChecksum("ompl_deform_roadmap 3\nspace 2 1000000000000 x\n"));
+  expectRejected(*b, old, ":2: reals per state 1000000000000 exceed the file size");
+  std::remove(file.c_str());
+  std::remove(old.c_str());
 }

@@ -431,4 +431,30 @@ TEST(Scene, CostWeightIsReadAndChecked) {
   const std::string msg = errorOf(text(kScene2d, 12, line12 + "-1}"), src);
   EXPECT_NE(msg.find(src + ":12"), std::string::npos) << msg;
   EXPECT_NE(msg.find("cost_weight"), std::string::npos) << msg;
+  // Weights that would overflow the objective are refused; the cap itself is accepted.
+  for (const char* w : {"1e308}", "1e7}"}) {
+    const std::string big = errorOf(text(kScene2d, 12, line12 + w), src);
+    EXPECT_NE(big.find(src + ":12"), std::string::npos) << big;
+    EXPECT_NE(big.find("cost_weight' must be in [0, 1000000]"), std::string::npos) << big;
+  }
+  EXPECT_DOUBLE_EQ(Scene::parse(text(kScene2d, 12, line12 + "1e6}"), src).deformables[0].costWeight,
+                   1e6);
+}
+
+// A scene file is read only up to the config size cap (a huge file fails without being read).
+TEST(Scene, HugeSceneFilesFailFromTheirSize) {
+  const fs::path dir = sceneDir("huge");
+  const std::string path = (dir / "scene.yaml").string();
+  std::ofstream(path) << "dimension: 2\n";
+  ASSERT_EQ(::truncate(path.c_str(), 1ll << 31), 0);  // sparse: no disk used
+  try {
+    Scene::load(path);
+    ADD_FAILURE() << "a 2 GiB scene file was accepted";
+  } catch (const PlanningError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": scene file is 2147483648 bytes, larger than "
+                                                "the limit of 16777216 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove(path);
 }

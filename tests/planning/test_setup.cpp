@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <random>
 #include <string>
@@ -22,6 +24,7 @@
 #include "ompl_deform/planning/CollisionWorld.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/PathEvaluator.h"
+#include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/Scene.h"
 #include "ompl_deform/planning/SceneSetup.h"
 
@@ -304,4 +307,36 @@ TEST(SceneSetup, RoadmapLoadsIntoAnotherSetupOfTheSameScene) {
   EXPECT_NO_THROW(b.prm->loadRoadmap(file));
   std::filesystem::remove(file);
   EXPECT_EQ(b.prm->milestoneCount(), a.prm->milestoneCount());
+}
+
+// A 3D model on a 2D scene's deformable (and a 2D model in a 3D scene) is refused when the
+// scene is set up, naming the scene, the deformable and both dimensions.
+TEST(SceneSetup, ModelOfTheOtherDimensionIsRefused) {
+  const std::string demos = std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/";
+  struct Case {
+    std::string scene, from, to, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"scenes/curtain_corridor_2d.yaml", "../models/curtain_2d.gpm",
+            "../models/foam_cube_3d.gpm", "is a dim 3 model, the scene has dimension 2"},
+           {"scenes/foam_cube_table_3d.yaml", "../models/foam_cube_3d.gpm",
+            "../models/curtain_2d.gpm", "is a dim 2 model, the scene has dimension 3"}}) {
+    std::ifstream in(demos + c.scene);
+    std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    yaml.replace(yaml.find(c.from), c.from.size(), c.to);
+    // Parsed as if it sat beside the demo scene, so that relative paths resolve the same.
+    const Scene scene = Scene::parse(yaml, demos + c.scene);
+    for (PlanningView view : {PlanningView::Aware, PlanningView::Ignore}) {
+      SetupOptions o;
+      o.view = view;
+      try {
+        SceneSetup setup(scene, o);
+        ADD_FAILURE() << c.scene << ": mismatched model accepted";
+      } catch (const ompl_deform::planning::PlanningError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find(demos + c.scene + ": deformable '"), std::string::npos) << msg;
+        EXPECT_NE(msg.find(c.message), std::string::npos) << msg;
+      }
+    }
+  }
 }

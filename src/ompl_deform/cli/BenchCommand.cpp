@@ -12,6 +12,8 @@
 
 #include "ompl_deform/cli/Commands.h"
 #include "ompl_deform/cli/PlanReport.h"
+#include "ompl_deform/cost/AtomicFile.h"
+#include "ompl_deform/io/OutputFile.h"
 #include "ompl_deform/planning/BenchmarkConfig.h"
 #include "ompl_deform/planning/PlannerFactory.h"
 #include "ompl_deform/planning/SceneSetup.h"
@@ -88,6 +90,10 @@ void runBench(const BenchArgs& a) {
   if (!a.output.empty()) c.output = a.output;
   if (a.noSimulate) c.simulate = false;
   const planning::Scene scene = planning::Scene::load(c.scene);
+  std::vector<io::OutputFile::Named> logs;
+  for (const std::string& viewName : c.views)
+    logs.emplace_back("log of view " + viewName, c.output + "." + viewName + ".log");
+  io::OutputFile::checkAll(logs, sceneInputs(scene, {{"config", a.config}, {"scene", c.scene}}));
   for (const std::string& viewName : c.views) {
     planning::SetupOptions o;
     o.view = planning::viewFromName(viewName);
@@ -124,7 +130,11 @@ void runBench(const BenchArgs& a) {
               << " planner(s) x " << c.runCount << " run(s), " << c.timeLimit << " s each\n";
     b.benchmark(req);
     const std::string log = c.output + "." + viewName + ".log";
-    if (!b.saveResultsToFile(log.c_str())) throw std::runtime_error(log + ": cannot write");
+    // OMPL's saveResultsToFile falls back to another file name when the path fails; write the
+    // log atomically to exactly this path instead.
+    std::ostringstream text;
+    if (!b.saveResultsToStream(text)) throw std::runtime_error(log + ": cannot format the results");
+    cost::writeFileAtomically(log, [&](std::ostream& out) { out << text.str(); });
     std::cout << "view " << viewName << ": wrote " << log << "\n";
     printSummary(b.getRecordedExperimentData(), c.simulate && canEvaluate);
   }

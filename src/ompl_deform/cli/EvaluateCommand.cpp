@@ -19,6 +19,7 @@
 #include "ompl_deform/gp/HyperparameterTrainer.h"
 #include "ompl_deform/gp/Metrics.h"
 #include "ompl_deform/gp/TrajectoryFeatures.h"
+#include "ompl_deform/io/OutputFile.h"
 
 namespace ompl_deform::cli {
 namespace {
@@ -291,13 +292,12 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
   std::mt19937_64 rng(a.seed + 4);
   const cost::DataSet test = d.subset(sample(folds[0], a.maxTest, rng));
   const cost::DataSet testGpo = d.subset(sample(folds[0], a.gpoMaxTest, rng));
-  auto write = [&](std::ofstream& out, const std::string& x, const std::string& l, const Run& r) {
+  auto write = [&](std::ostream& out, const std::string& x, const std::string& l, const Run& r) {
     out << x << "," << l << "," << r.scores.mae << "," << r.scores.smse << "," << r.scores.msll
         << "," << r.trainS << "," << r.predictUs << "\n";
   };
   if (!a.curveSize.empty()) {
-    std::ofstream out(a.curveSize);
-    if (!out) throw std::runtime_error(a.curveSize + ": cannot open for writing");
+    std::ostringstream out;
     out << "training_samples,strategy,mae,smse,msll,train_seconds,predict_us\n";
     std::vector<int> sizes;
     for (int n : {100, 250, 500, 1000, 2000, 5000, 10000, 20000})
@@ -317,13 +317,12 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
                 runOne(train, s == Strategy::LocalOptimisation ? testGpo : test, k, s, 10, &h, a));
         }
       }
-      out.flush();
     }
+    cost::writeFileAtomically(a.curveSize, [&](std::ostream& f) { f << out.str(); });
     std::cout << "wrote " << a.curveSize << "\n";
   }
   if (!a.curveNeighbors.empty()) {
-    std::ofstream out(a.curveNeighbors);
-    if (!out) throw std::runtime_error(a.curveNeighbors + ": cannot open for writing");
+    std::ostringstream out;
     out << "neighbors,strategy,mae,smse,msll,train_seconds,predict_us\n";
     const int n = d.info.dim == 2 ? 1000 : 2000;  // thesis 5.5.3
     const cost::DataSet train = d.subset(sample(trainAll, n, rng));
@@ -338,6 +337,7 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
                 runOne(train, s == Strategy::LocalOptimisation ? testGpo : test, k, s, m, &h, a));
       }
     }
+    cost::writeFileAtomically(a.curveNeighbors, [&](std::ostream& f) { f << out.str(); });
     std::cout << "wrote " << a.curveNeighbors << "\n";
   }
 }
@@ -384,8 +384,7 @@ void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
   Eigen::VectorXd mean, var;
   model->predictBatch(q, mean, var, 0);
   const double mx = std::max(mean.maxCoeff(), 1e-300);
-  std::ofstream out(a.svg);
-  if (!out) throw std::runtime_error(a.svg + ": cannot open for writing");
+  std::ostringstream out;
   const int px = 4, off = 60, w = g * px;
   out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w + off + 110 << "' height='"
       << w + off + 40 << "' font-family='sans-serif' font-size='12'>\n"
@@ -405,10 +404,16 @@ void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
   out << "<text x='" << off + w + 45 << "' y='40'>" << mx << " J</text>\n"
       << "<text x='" << off + w + 45 << "' y='" << 30 + w / 2 << "'>" << mx / 4 << " J</text>\n"
       << "<text x='" << off + w + 45 << "' y='" << 30 + w << "'>0 J</text>\n</svg>\n";
+  cost::writeFileAtomically(a.svg, [&](std::ostream& f) { f << out.str(); });
   std::cout << "wrote " << a.svg << "\n";
 }
 
 void runEvaluate(const EvalArgs& a) {
+  io::OutputFile::checkAll({{"--predictions", a.predictions},
+                            {"--curve-size", a.curveSize},
+                            {"--curve-neighbors", a.curveNeighbors},
+                            {"--svg", a.svg}},
+                           {{"--data", a.data}});
   const cost::DataSet d = cost::DataSet::load(a.data);
   const int m = a.neighbors > 0 ? a.neighbors : (d.info.dim == 2 ? 25 : 50);
   if (a.folds >= 2) crossValidate(d, a, m);
@@ -437,7 +442,8 @@ void addEvaluateCommand(CLI::App& app) {
   c->add_option("--strategies", a->strategies, "Strategies to compare")
       ->delimiter(',')
       ->capture_default_str();
-  c->add_option("--neighbors", a->neighbors, "M for GPD/GPO (default 25 in 2D, 50 in 3D)");
+  c->add_option("--neighbors", a->neighbors, "M for GPD/GPO (default 25 in 2D, 50 in 3D)")
+      ->check(CLI::Range(0, gp::CostModel::kMaxNeighbors));
   c->add_option("--idw-neighbors", a->idwNeighbors, "M for IDW")->capture_default_str();
   c->add_option("--max-train", a->maxTrain, "Rows for hyperparameter training")
       ->capture_default_str();

@@ -17,6 +17,7 @@
 #include "ompl_deform/cli/ProgressBar.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/io/OutputFile.h"
 
 #ifdef OMPL_DEFORM_WITH_MPI
 #include <mpi.h>
@@ -133,8 +134,25 @@ void describe(const DataSetGenerator& gen, const cost::DeformableObject& obj, st
             << std::flush;
 }
 
+/* The files generate reads: a mesh --object (both files of a TetGen pair) and shard files. */
+std::vector<io::OutputFile::Named> inputsOf(const GenerateOptions& o) {
+  std::vector<io::OutputFile::Named> in;
+  if (!o.object.empty() && !cost::ObjectLibrary::has(o.object)) {
+    in.emplace_back("--object", o.object);
+    const std::filesystem::path p(o.object);
+    if (p.extension() == ".node" || p.extension() == ".ele")
+      in.emplace_back("--object",
+                      std::filesystem::path(p)
+                          .replace_extension(p.extension() == ".node" ? ".ele" : ".node")
+                          .string());
+  }
+  for (const auto& f : o.shardFiles) in.emplace_back("shard file", f);
+  return in;
+}
+
 void runMerge(const GenerateOptions& o) {
   if (o.shardFiles.empty()) optionError("--merge", "needs the shard files after OUT");
+  io::OutputFile::checkAll({{"--merge", o.merge}}, inputsOf(o));
   std::vector<std::pair<std::string, DataSet>> shards;
   for (const auto& f : o.shardFiles) shards.emplace_back(f, DataSet::load(f));
   const DataSet merged = DataSetGenerator::merge(shards);
@@ -180,6 +198,7 @@ void runMpi(const GenerateOptions& o, const MpiSession& mpi) {
   try {
     if (!o.shard.empty()) optionError("--shard", "cannot be combined with mpirun (ranks shard)");
     auto s = makeSettings(o);
+    io::OutputFile::checkAll({{"--out", o.out}, {"--out (checkpoint)", checkpoint}}, inputsOf(o));
     const auto obj = loadObject(o);
     s.shardIndex = mpi.rank;
     s.shardCount = mpi.size;
@@ -302,6 +321,9 @@ void runGenerate(const GenerateOptions& o) {
 #endif
   if (o.object.empty()) optionError("--object", "is required");
   const auto settings = makeSettings(o);  // option errors before the object is built
+  io::OutputFile::checkAll(
+      {{"--out", o.out}, {"--out (checkpoint)", DataSetGenerator::checkpointPath(o.out)}},
+      inputsOf(o));
   const auto obj = loadObject(o);
   const auto t0 = std::chrono::steady_clock::now();
   DataSetGenerator gen(obj, settings);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "ompl_deform/cost/AtomicFile.h"
+#include "ompl_deform/cost/ObjectLibrary.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -124,6 +125,17 @@ void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows) {
         out << '"' << r.label << "\"," << i << ',' << r.points[i].x() << ',' << r.points[i].y()
             << ',' << r.points[i].z() << "\n";
   });
+}
+
+std::vector<io::OutputFile::Named> sceneInputs(const planning::Scene& scene,
+                                               std::vector<io::OutputFile::Named> extra) {
+  for (const auto& d : scene.deformables) {
+    const std::string what = "deformable '" + d.name + "'";
+    if (!d.modelFile.empty()) extra.emplace_back(what + " model", scene.resolve(d.modelFile));
+    if (!d.object.empty() && !cost::ObjectLibrary::has(d.object))
+      extra.emplace_back(what + " object", scene.resolve(d.object));
+  }
+  return extra;
 }
 
 }  // namespace ompl_deform::cli

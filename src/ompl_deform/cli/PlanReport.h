@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "ompl_deform/io/OutputFile.h"
 #include "ompl_deform/planning/SceneSetup.h"
 
 namespace ompl_deform::cli {
@@ -61,5 +62,10 @@ void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool si
 
 /** \brief Write the paths as CSV (view,index,x,y,z), atomically. */
 void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows);
+
+/** \brief \p extra plus the files \p scene reads (each deformable's model file and mesh
+    object, resolved against the scene's folder): the inputs an output must not be. */
+std::vector<io::OutputFile::Named> sceneInputs(const planning::Scene& scene,
+                                               std::vector<io::OutputFile::Named> extra);
 
 }  // namespace ompl_deform::cli

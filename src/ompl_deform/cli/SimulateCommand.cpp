@@ -14,6 +14,8 @@
 #include "ompl_deform/fem/StaticSolver.h"
 #include "ompl_deform/fem/TetGenReader.h"
 #include "ompl_deform/fem/VtkWriter.h"
+#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/io/OutputFile.h"
 
 namespace ompl_deform::cli {
 namespace {
@@ -22,6 +24,7 @@ using fem::TetMesh;
 
 struct Scene {
   std::shared_ptr<TetMesh> mesh;
+  std::string meshFile;  // mesh.file resolved, empty for box and object meshes
   fem::Material material;
   bool materialGiven = false;
   std::vector<int> fixed;
@@ -59,6 +62,7 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m, 
   if (m["file"]) {
     std::string path = get<std::string>(file, m["file"], "mesh.file");
     if (std::filesystem::path(path).is_relative()) path = (dir / path).string();
+    scene.meshFile = path;
     const std::string ext = std::filesystem::path(path).extension().string();
     if (ext == ".msh") return std::make_shared<TetMesh>(fem::GmshReader::read(path));
     if (ext == ".node" || ext == ".ele")
@@ -143,7 +147,7 @@ std::vector<int> select(const std::string& file, const YAML::Node& s, const TetM
 Scene readScene(const std::string& file) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
+    root = YAML::Load(io::InputFile::readAll(file, io::InputFile::kMaxConfigBytes, "scene file"));
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(file + ": cannot open scene file");
   } catch (const YAML::ParserException& e) {
@@ -222,7 +226,17 @@ std::string framePath(const std::string& out, int k) {
 }
 
 void runSimulate(const std::string& sceneFile, const std::string& out) {
+  io::OutputFile::checkAll({{"--out", out}}, {{"scene", sceneFile}});
   const Scene s = readScene(sceneFile);
+  if (!s.meshFile.empty()) {
+    std::vector<io::OutputFile::Named> meshes{{"mesh.file", s.meshFile}};
+    std::filesystem::path other(s.meshFile);  // the other file of a TetGen pair
+    if (other.extension() == ".node" || other.extension() == ".ele")
+      meshes.emplace_back(
+          "mesh.file",
+          other.replace_extension(other.extension() == ".node" ? ".ele" : ".node").string());
+    io::OutputFile::checkAll({{"--out", out}}, meshes);
+  }
   auto model = std::make_shared<fem::FemModel>(s.mesh, s.material, s.formulation);
   std::cout << "mesh: " << s.mesh->numNodes() << " nodes, " << s.mesh->numTets() << " tets, "
             << s.fixed.size() << " fixed nodes; E = " << s.material.youngsModulus

@@ -9,6 +9,7 @@
 #include "ompl_deform/cost/DataSet.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/TrajectoryFeatures.h"
+#include "ompl_deform/io/OutputFile.h"
 
 namespace ompl_deform::cli {
 namespace {
@@ -24,6 +25,7 @@ struct TrainArgs {
 
 void runTrain(const TrainArgs& a) {
   using Clock = std::chrono::steady_clock;
+  io::OutputFile::checkAll({{"--out", a.out}}, {{"--data", a.data}});
   const auto t0 = Clock::now();
   const cost::DataSet data = cost::DataSet::load(a.data);
   const double loadS = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -101,7 +103,8 @@ void addTrainCommand(CLI::App& app) {
                 "gpd (local GPs), gpo (locally optimised), gpf (full), idw")
       ->check(CLI::IsMember({"gpd", "gpo", "gpf", "idw"}));
   c->add_option("--neighbors", a->neighbors,
-                "M nearest neighbours (default 25 in 2D, 50 in 3D, 10 for idw)");
+                "M nearest neighbours (default 25 in 2D, 50 in 3D, 10 for idw)")
+      ->check(CLI::Range(0, gp::CostModel::kMaxNeighbors));
   c->add_option("--target", a->target,
                 "Output warp of the GP strategies: none (GPs on the costs), log (GPs on "
                 "z = log(1 + y / c); helps with heavy-tailed costs; not for idw) or auto (log "

@@ -1,6 +1,7 @@
 // ompl-deform: one command-line tool whose subcommands expose every capability.
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "ompl_deform/cli/Commands.h"
 
@@ -16,6 +17,20 @@ int main(int argc, char** argv) {
   ompl_deform::cli::addEvaluateCommand(app);
   ompl_deform::cli::addPlanCommand(app);
   ompl_deform::cli::addBenchCommand(app);
+  // CLI11 would show the main help for `ompl-deform estimate --help` and exit 0.
+  const auto subcommands = app.get_subcommands([](const CLI::App*) { return true; });
+  auto known = [&](const std::string& name) {
+    for (const CLI::App* sub : subcommands)
+      if (sub->check_name(name)) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::string names;
+    for (const CLI::App* sub : subcommands) names += (names.empty() ? "" : ", ") + sub->get_name();
+    std::cerr << "ompl-deform: error: unknown subcommand '" << argv[1]
+              << "' (expected one of: " << names << "; see ompl-deform --help)\n";
+    return static_cast<int>(CLI::ExitCodes::ExtrasError);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,7 +2,9 @@
 
 #include "ompl_deform/cost/AtomicFile.h"
 #include "ompl_deform/cost/Checksum.h"
+#include "ompl_deform/io/InputFile.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -45,12 +47,13 @@ std::string rowsText(const DataSet& ds) {
   return out;
 }
 
-std::string fnv1a(const std::string& text) {
-  const std::uint64_t h = fnv1a64(text.data(), text.size());
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+std::string fnv1a(const std::string& text) { return toHex(fnv1a64(text.data(), text.size())); }
+
+std::uint64_t fnv1a64Legacy(const std::string& text) {
+  return fnv1a64(text.data(), text.size(), kLegacyFnvBasis);
 }
+
+constexpr int kLegacyVersion = 1;
 
 [[noreturn]] void fail(const std::string& path, int line, const std::string& what) {
   std::ostringstream os;
@@ -77,6 +80,24 @@ bool parseDouble(const char*& p, double& v) {
   if (end == p || errno == ERANGE) return false;
   p = end;
   return true;
+}
+
+/* Why the inputs \p x (named \p names) of a row lie outside the parametrisation, or "": theta
+   in [0, 2 pi], phi in [-pi/2, pi/2], 0 <= l <= 2 r (the longest chord). */
+std::string rangeError(const std::vector<std::string>& names, const double* x, int d, double r) {
+  for (int j = 0; j < d; ++j) {
+    const char kind = names[j][0];  // t(heta), p(hi) or l
+    const bool ok = kind == 't'   ? (x[j] >= 0 && x[j] <= 2 * M_PI)
+                    : kind == 'p' ? std::abs(x[j]) <= M_PI / 2
+                                  : (x[j] >= 0 && x[j] <= 2 * r * (1 + 1e-9));
+    if (!ok)
+      return names[j] + " = " + std::to_string(x[j]) + " is outside " +
+             (kind == 't' ? std::string("[0, 2 pi]")
+              : kind == 'p'
+                  ? std::string("[-pi/2, pi/2]")
+                  : "[0, 2 radius] (the longest chord, radius " + std::to_string(r) + " m)");
+  }
+  return "";
 }
 
 std::string countColumns(const std::string& line) {
@@ -161,26 +182,38 @@ void DataSet::save(const std::string& path) const {
 }
 
 DataSet DataSet::load(const std::string& path) {
+  const std::uint64_t fileSize =
+      io::InputFile::checkedSize(path, io::InputFile::kMaxDataBytes, "data set");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, 0, "cannot open data set");
   std::string line;
   int lineNo = 0;
+  std::uint64_t consumed = 0;  // bytes read so far
+  io::InputFile::Line got = io::InputFile::Line::Ok;
+  auto read = [&] {
+    got = io::InputFile::getLine(in, line);
+    if (got == io::InputFile::Line::TooLong)
+      fail(path, lineNo + 1,
+           "line longer than " + std::to_string(io::InputFile::kMaxLineBytes) + " bytes");
+    if (got == io::InputFile::Line::Ok) consumed += line.size() + 1;
+    return got == io::InputFile::Line::Ok;
+  };
   auto next = [&](const char* what) {
-    if (!std::getline(in, line)) fail(path, lineNo + 1, std::string("truncated: missing ") + what);
+    if (!read()) fail(path, lineNo + 1, std::string("truncated: missing ") + what);
     ++lineNo;
   };
-  next("magic line 'ompl_deform_dataset 1'");
+  next("magic line 'ompl_deform_dataset 2'");
+  int version = -1;
   {
     std::istringstream ls(line);
     std::string magic;
-    int version = -1;
     ls >> magic >> version;
     if (magic != kMagic)
-      fail(path, 1, "not an ompl_deform data set (expected 'ompl_deform_dataset 1')");
-    if (version != kFormatVersion)
+      fail(path, 1, "not an ompl_deform data set (expected 'ompl_deform_dataset 2')");
+    if (version != kFormatVersion && version != kLegacyVersion)
       fail(path, 1,
            "data-set format version " + std::to_string(version) + ", this build reads " +
-               std::to_string(kFormatVersion));
+               std::to_string(kLegacyVersion) + " and " + std::to_string(kFormatVersion));
   }
   next("JSON header line");
   nlohmann::json h;
@@ -203,6 +236,8 @@ DataSet DataSet::load(const std::string& path) {
   if (h.contains("simulation")) ds.info.simulation = h["simulation"];
   if (ds.info.dim != 2 && ds.info.dim != 3)
     fail(path, 2, "header field 'dim' must be 2 or 3, is " + std::to_string(ds.info.dim));
+  if (!(ds.info.radius > 0) || !std::isfinite(ds.info.radius))
+    fail(path, 2, "header field 'radius' must be a finite number > 0, is " + h["radius"].dump());
   const auto names = field<std::vector<std::string>>(h, "input_names", path);
   if (names != inputNames(ds.info.dim))
     fail(path, 2, "header field 'input_names' does not match dim " + std::to_string(ds.info.dim));
@@ -217,11 +252,21 @@ DataSet DataSet::load(const std::string& path) {
     if (key != "rows" || n < 0) fail(path, 3, "expected 'rows N', found '" + line + "'");
   }
   const int d = ds.inputDim();
-  ds.inputs.resize(n, d);
-  ds.costs.resize(n);
-  ds.trajectoryIds.resize(n);
+  // A row is at least d + 2 one-digit numbers with their separators: refuse a count the file
+  // cannot hold before allocating anything for it.
+  if (!io::InputFile::fits(static_cast<std::uint64_t>(n), 2 * (d + 2), fileSize - consumed))
+    fail(path, 3,
+         "header says " + std::to_string(n) + " rows, but the " +
+             std::to_string(fileSize - consumed) + " bytes after it hold at most " +
+             std::to_string((fileSize - consumed) / (2 * (d + 2))));
+  const std::size_t initial = static_cast<std::size_t>(std::min<long long>(n, 1 << 16));
+  std::vector<double> x, y;
+  x.reserve(initial * d);
+  y.reserve(initial);
+  ds.trajectoryIds.reserve(initial);
+  std::uint64_t hash = kFnv1a64Basis;  // version 2: over the row bytes exactly as written
   for (long long i = 0; i < n; ++i) {
-    if (!std::getline(in, line))
+    if (!read())
       fail(path, lineNo + 1,
            "truncated: header says " + std::to_string(n) + " rows, found " + std::to_string(i) +
                " (no 'end' line)");
@@ -229,6 +274,8 @@ DataSet DataSet::load(const std::string& path) {
     if (line == "end")
       fail(path, lineNo,
            "'end' after " + std::to_string(i) + " rows, header says " + std::to_string(n));
+    hash = fnv1a64(line.data(), line.size(), hash);
+    hash = fnv1a64("\n", 1, hash);
     const char* p = line.c_str();
     char* endp = nullptr;
     errno = 0;
@@ -237,8 +284,8 @@ DataSet DataSet::load(const std::string& path) {
     p = endp;
     double v[16];
     int cols = 0;
-    double x;
-    while (cols < d + 2 && parseDouble(p, x)) v[cols++] = x;
+    double value;
+    while (cols < d + 2 && parseDouble(p, value)) v[cols++] = value;
     while (*p == ' ' || *p == '\t' || *p == '\r') ++p;
     if (cols != d + 1 || *p != '\0')
       fail(path, lineNo,
@@ -247,14 +294,22 @@ DataSet DataSet::load(const std::string& path) {
     for (int j = 0; j <= d; ++j)
       if (!std::isfinite(v[j])) fail(path, lineNo, "row holds a NaN or infinite value");
     if (v[d] < 0) fail(path, lineNo, "negative cost");
-    ds.trajectoryIds[i] = id;
-    for (int j = 0; j < d; ++j) ds.inputs(i, j) = v[j];
-    ds.costs[i] = v[d];
+    const std::string range = rangeError(names, v, d, ds.info.radius);
+    if (!range.empty()) fail(path, lineNo, range);
+    ds.trajectoryIds.push_back(id);
+    x.insert(x.end(), v, v + d);
+    y.push_back(v[d]);
   }
-  if (!std::getline(in, line) || (line != "end" && line != "end\r"))
+  if (!read() || (line != "end" && line != "end\r"))
     fail(path, lineNo + 1,
          "truncated or malformed: expected 'end' after " + std::to_string(n) + " rows");
-  const std::string actual = ds.checksum();
+  ds.inputs =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          x.data(), static_cast<Eigen::Index>(n), d);
+  ds.costs = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(n));
+  // Version 1 files hashed the reader's own %.17g rendering from a non-standard start value.
+  const std::string actual =
+      version == kLegacyVersion ? toHex(fnv1a64Legacy(rowsText(ds))) : toHex(hash);
   if (actual != expectedSum)
     fail(path, 2, "checksum mismatch: header says " + expectedSum + ", rows give " + actual);
   return ds;

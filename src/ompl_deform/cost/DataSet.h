@@ -44,8 +44,9 @@ struct DataSetInfo {
     cross-validation can keep all rows of one trajectory in the same fold. */
 class DataSet {
  public:
-  /** \brief Current file format version written by save(). */
-  static constexpr int kFormatVersion = 1;
+  /** \brief Current file format version written by save() (2: standard FNV-1a over the row
+      bytes as written; version 1 files are still read). */
+  static constexpr int kFormatVersion = 2;
 
   /** \brief Description of the data set. */
   DataSetInfo info;
@@ -64,11 +65,13 @@ class DataSet {
   void validate(const std::string& source = "data set") const;
   /** \brief Write atomically (temporary file, then rename): never leaves half a file. */
   void save(const std::string& path) const;
-  /** \brief Load and check magic, version, row count, end marker and values; errors name the
-      file and line. */
+  /** \brief Load and check magic, version, row count, end marker and values (radius > 0,
+      theta in [0, 2 pi], phi in [-pi/2, pi/2], 0 <= l <= 2 radius, cost >= 0); the row count
+      is checked against the file size before anything is allocated, lines are bounded
+      (io::InputFile). Errors name the file and line. */
   static DataSet load(const std::string& path);
-  /** \brief FNV-1a 64-bit checksum of the canonical row text, as hex; stored in the file and
-      recorded by GP models that were trained on it. */
+  /** \brief Standard FNV-1a 64-bit checksum of the canonical row text (the bytes save()
+      writes), as hex; stored in the file and recorded by GP models that were trained on it. */
   std::string checksum() const;
   /** \brief The rows \p rows (indices into this set, in that order) with this set's info;
       throws std::out_of_range for an index outside [0, size()). */

@@ -1,5 +1,8 @@
 #include "ompl_deform/cost/GenerationCheckpoint.h"
 
+#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/io/OutputFile.h"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -42,10 +45,9 @@ std::vector<TrajectoryRecord> GenerationCheckpoint::open() {
   if (file_) throw std::logic_error(path_ + ": checkpoint is already open");
   std::vector<TrajectoryRecord> records;
   std::string text;
-  {
-    std::ifstream in(path_, std::ios::binary);
-    if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  io::OutputFile::checkTarget(path_);  // a FIFO or device would block or be replaced
+  if (std::ifstream(path_, std::ios::binary))
+    text = io::InputFile::readAll(path_, io::InputFile::kMaxDataBytes, "checkpoint");
   const std::string head = firstLine() + "\n" + header_ + "\n";
   if (text.empty()) {
     file_ = std::fopen(path_.c_str(), "wb");

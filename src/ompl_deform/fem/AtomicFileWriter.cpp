@@ -6,10 +6,15 @@
 #include <locale>
 
 #include "ompl_deform/fem/FemError.h"
+#include "ompl_deform/io/OutputFile.h"
 
 namespace ompl_deform::fem {
 
 AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path), tmp_(path + ".tmp") {
+  asFemError([&] {
+    io::OutputFile::checkTarget(path_);
+    io::OutputFile::checkTarget(tmp_);
+  });
   out_.imbue(std::locale::classic());
   out_.open(tmp_, std::ios::out | std::ios::trunc | std::ios::binary);
   if (!out_)
@@ -38,6 +43,12 @@ void AtomicFileWriter::close() {
 
 void AtomicFileWriter::commit() {
   close();
+  try {
+    asFemError([&] { io::OutputFile::checkTarget(path_); });  // replaced while we wrote?
+  } catch (...) {
+    std::remove(tmp_.c_str());
+    throw;
+  }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     int err = errno;
     std::remove(tmp_.c_str());

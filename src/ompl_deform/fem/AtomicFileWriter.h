@@ -6,10 +6,13 @@ namespace ompl_deform::fem {
 
 /** \brief Writes a file atomically: output goes to "<path>.tmp", which commit() renames to
     \p path. If commit() is never reached (an exception, a failed stream) the temporary file is
-    removed, so no half-written file is left and an existing file at \p path is untouched. */
+    removed, so no half-written file is left and an existing file at \p path is untouched.
+    An existing target that is not a regular file (device, FIFO, directory, also through a
+    symlink) is refused (io::OutputFile::checkTarget) when opening and again before the rename. */
 class AtomicFileWriter {
  public:
-  /** \brief Open "<path>.tmp" for writing (classic locale); throws FemError naming \p path. */
+  /** \brief Open "<path>.tmp" for writing (classic locale); throws FemError naming \p path,
+      also if \p path exists and is not a regular file. */
   explicit AtomicFileWriter(const std::string& path);
   /** \brief Remove the temporary file unless commit() succeeded. */
   ~AtomicFileWriter();

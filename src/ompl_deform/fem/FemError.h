@@ -2,6 +2,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "ompl_deform/io/IoError.h"
+
 namespace ompl_deform::fem {
 
 /** \brief Error raised for invalid meshes, materials, files or unsolvable problems.
@@ -11,5 +13,16 @@ class FemError : public std::runtime_error {
   /** \brief Construct with a human-readable message. */
   explicit FemError(const std::string& what) : std::runtime_error(what) {}
 };
+
+/** \brief Call \p f, turning an io::IoError (a path check) into a FemError with the same
+    message, so that fem functions throw only FemError. */
+template <class F>
+auto asFemError(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const io::IoError& e) {
+    throw FemError(e.what());
+  }
+}
 
 }  // namespace ompl_deform::fem

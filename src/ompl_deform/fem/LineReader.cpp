@@ -7,10 +7,13 @@
 #include <sstream>
 
 #include "ompl_deform/fem/FemError.h"
+#include "ompl_deform/io/InputFile.h"
 
 namespace ompl_deform::fem {
 
 LineReader::LineReader(const std::string& path, char comment) : path_(path), comment_(comment) {
+  asFemError(
+      [&] { return io::InputFile::checkedSize(path, io::InputFile::kMaxMeshBytes, "file"); });
   in_.open(path, std::ios::in | std::ios::binary);
   if (!in_) throw FemError(path + ": cannot open file: " + std::strerror(errno));
 }
@@ -18,11 +21,14 @@ LineReader::LineReader(const std::string& path, char comment) : path_(path), com
 bool LineReader::next() {
   tokens_.clear();
   while (tokens_.empty()) {
-    if (!std::getline(in_, text_)) {
+    const io::InputFile::Line got = io::InputFile::getLine(in_, text_);
+    if (got == io::InputFile::Line::End) {
       if (in_.bad()) fail(std::string("read error: ") + std::strerror(errno));
       return false;
     }
     ++line_;
+    if (got == io::InputFile::Line::TooLong)
+      fail("line longer than " + std::to_string(io::InputFile::kMaxLineBytes) + " bytes");
     std::size_t end = text_.size();
     if (comment_ != '\0') {
       std::size_t c = text_.find(comment_);

@@ -14,7 +14,9 @@ namespace ompl_deform::fem {
 class LineReader {
  public:
   /** \brief Open \p path; \p comment starts a comment that runs to the end of the line ('\0'
-      disables comments). Throws FemError if the file cannot be opened. */
+      disables comments). Throws FemError if the file cannot be opened, is not a regular file
+      or exceeds io::InputFile::kMaxMeshBytes; lines longer than io::InputFile::kMaxLineBytes fail.
+   */
   LineReader(const std::string& path, char comment);
 
   /** \brief Advance to the next line holding at least one token; false at end of file. */

@@ -14,7 +14,9 @@
 #include <map>
 #include <sstream>
 
+#include "ompl_deform/fem/AtomicFileWriter.h"
 #include "ompl_deform/fem/FemError.h"
+#include "ompl_deform/io/InputFile.h"
 
 namespace ompl_deform::fem {
 
@@ -60,14 +62,6 @@ std::string lowerExtension(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FemError(path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 /** Merges bitwise-equal coordinates into one vertex (STL stores every triangle corner). */
@@ -291,7 +285,9 @@ SurfaceMesh SurfaceMesh::read(const std::string& path) {
 }
 
 SurfaceMesh SurfaceMesh::readObj(const std::string& path) {
-  std::ifstream in(path);
+  asFemError(
+      [&] { return io::InputFile::checkedSize(path, io::InputFile::kMaxMeshBytes, "OBJ file"); });
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw FemError(path + ": cannot open file");
   return parseObj(in, path);
 }
@@ -305,8 +301,13 @@ SurfaceMesh SurfaceMesh::parseObj(std::istream& in, const std::string& source) {
   std::vector<std::pair<long, int>> pending;  // (1-based index, line)
   std::string line;
   int lineNo = 0;
-  while (std::getline(in, line)) {
+  for (;;) {
+    const io::InputFile::Line got = io::InputFile::getLine(in, line);
+    if (got == io::InputFile::Line::End) break;
     ++lineNo;
+    if (got == io::InputFile::Line::TooLong)
+      throw FemError(where(source, lineNo) + "line longer than " +
+                     std::to_string(io::InputFile::kMaxLineBytes) + " bytes");
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     const auto w = splitWords(line);
@@ -368,7 +369,25 @@ SurfaceMesh SurfaceMesh::parseObj(std::istream& in, const std::string& source) {
 }
 
 SurfaceMesh SurfaceMesh::readStl(const std::string& path) {
-  const std::string data = readWholeFile(path);
+  const std::uint64_t size = asFemError(
+      [&] { return io::InputFile::checkedSize(path, io::InputFile::kMaxMeshBytes, "STL file"); });
+  if (size == 0) throw FemError(path + ": STL file is empty");
+  {
+    // Fail before reading the whole file when it is neither ASCII nor a consistent binary STL.
+    std::ifstream in(path, std::ios::binary);
+    char head[84] = {};
+    in.read(head, sizeof head);
+    const std::string start(head, static_cast<std::size_t>(in.gcount()));
+    const auto first = start.find_first_not_of(" \t\r\n");
+    const bool ascii = first != std::string::npos && start.compare(first, 5, "solid") == 0;
+    const std::uint64_t count = readU32LE(reinterpret_cast<const unsigned char*>(head + 80));
+    if (!ascii && size >= 84 && 84 + 50 * count != size)
+      throw FemError(path + ": binary STL declares " + std::to_string(count) + " triangles (" +
+                     std::to_string(84 + 50 * count) + " bytes) but the file has " +
+                     std::to_string(size) + " bytes (truncated or corrupt)");
+  }
+  const std::string data = asFemError(
+      [&] { return io::InputFile::readAll(path, io::InputFile::kMaxMeshBytes, "STL file"); });
   if (data.empty()) throw FemError(path + ": STL file is empty");
   if (data.size() >= 84) {
     const std::uint64_t count = readU32LE(reinterpret_cast<const unsigned char*>(data.data()) + 80);
@@ -377,29 +396,24 @@ SurfaceMesh SurfaceMesh::readStl(const std::string& path) {
   const auto first = data.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && data.compare(first, 5, "solid") == 0)
     return parseStlAscii(data, path);
-  if (data.size() < 84)
-    throw FemError(path + ": STL file of " + std::to_string(data.size()) +
-                   " bytes is neither ASCII (no 'solid') nor a complete binary header");
-  const std::uint64_t count = readU32LE(reinterpret_cast<const unsigned char*>(data.data()) + 80);
-  throw FemError(path + ": binary STL declares " + std::to_string(count) + " triangles (" +
-                 std::to_string(84 + 50 * count) + " bytes) but the file has " +
-                 std::to_string(data.size()) + " bytes (truncated or corrupt)");
+  throw FemError(path + ": STL file of " + std::to_string(data.size()) +
+                 " bytes is neither ASCII (no 'solid') nor a consistent binary STL");
 }
 
 void SurfaceMesh::writeObj(const std::string& path) const {
-  std::ofstream out(path);
-  if (!out) throw FemError(path + ": cannot write file");
+  AtomicFileWriter file(path);
+  std::ostream& out = file.stream();
   out.precision(17);
   out << "# " << source_ << "\n";
   for (const auto& p : vertices_) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   for (const auto& t : triangles_)
     out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
-  if (!out) throw FemError(path + ": write failed");
+  file.commit();
 }
 
 void SurfaceMesh::writeStlBinary(const std::string& path) const {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw FemError(path + ": cannot write file");
+  AtomicFileWriter file(path);
+  std::ostream& out = file.stream();
   char header[80] = {};
   std::strncpy(header, "binary STL written by ompl_deform", sizeof header - 1);
   out.write(header, 80);
@@ -412,7 +426,7 @@ void SurfaceMesh::writeStlBinary(const std::string& path) const {
       for (int k = 0; k < 3; ++k) writeFloatLE(out, static_cast<float>((*p)[k]));
     out.write("\0\0", 2);
   }
-  if (!out) throw FemError(path + ": write failed");
+  file.commit();
 }
 
 SurfaceMesh SurfaceMesh::icosphere(double radius, int subdivisions, const Eigen::Vector3d& center) {

@@ -59,14 +59,19 @@ KernelPtr makeKernel(const std::string& name, int dim) {
 
 CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& opt) {
   data.validate("data set '" + data.info.object + "'");
-  if (opt.neighbors < 1) throw GpError("option 'neighbors' must be >= 1");
+  if (opt.neighbors < 1 || opt.neighbors > kMaxNeighbors)
+    throw GpError("option 'neighbors' must be in [1, " + std::to_string(kMaxNeighbors) + "], is " +
+                  std::to_string(opt.neighbors));
+  if (!(data.info.radius > 0) || !std::isfinite(data.info.radius))
+    throw GpError("data set '" + data.info.object + "': radius must be a finite number > 0, is " +
+                  std::to_string(data.info.radius));
   CostModelPtr m(new CostModel());
   m->strategy_ = opt.strategy;
   m->kernelOption_ = opt.kernel;
   m->object_ = data.info.object;
   m->checksum_ = data.checksum();
   m->dim_ = data.info.dim;
-  m->radius_ = data.info.radius > 0 ? data.info.radius : 1.0;
+  m->radius_ = data.info.radius;
   m->neighbors_ = opt.neighbors;
   m->localIterations_ = opt.localIterations;
   m->kernel_ = makeKernel(opt.kernel, m->dim_);

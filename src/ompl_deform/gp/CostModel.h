@@ -83,6 +83,10 @@ using CostModelPtr = std::shared_ptr<CostModel>;
     with features "endpoints". */
 class CostModel {
  public:
+  /** \brief Largest M (neighbors) accepted by fit() and in a model file. */
+  static constexpr int kMaxNeighbors = 1000;
+  /** \brief Largest GPO iteration count accepted in a model file. */
+  static constexpr int kMaxLocalIterations = 10000;
   /** \brief Train on \p data (zero-cost rows left out unless told otherwise). */
   static CostModelPtr fit(const cost::DataSet& data, const CostModelOptions& options);
   /** \brief Features \p options give for data of dimension \p dim ("auto" resolved); throws

@@ -5,23 +5,29 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "ompl_deform/cost/AtomicFile.h"
+#include "ompl_deform/cost/Checksum.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/GpError.h"
+#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/io/IoError.h"
 
 namespace ompl_deform::gp {
 namespace {
 
 const char* const kMagic = "ompl_deform_gp_model";
 // Version 2 added the header field 'target', version 3 'features'; version 1 files are read as
-// target "none", versions 1 and 2 as features "endpoints".
-constexpr int kVersion = 3;
+// target "none", versions 1 and 2 as features "endpoints". Version 4 added line 3
+// `header_checksum` and made both checksums the standard bytewise FNV-1a.
+constexpr int kVersion = 4;
 constexpr int kOldestVersion = 1;
+constexpr int kFirstStandardChecksumVersion = 4;
 
-/* FNV-1a over 64-bit words (8x faster than bytewise on multi-megabyte payloads). */
-std::uint64_t payloadHash(const double* v, std::size_t n, std::uint64_t h) {
+/* Versions 1-3: FNV-1a over 64-bit words from the legacy start value. */
+std::uint64_t legacyPayloadHash(const double* v, std::size_t n, std::uint64_t h) {
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t w;
     std::memcpy(&w, v + i, 8);
@@ -31,10 +37,14 @@ std::uint64_t payloadHash(const double* v, std::size_t n, std::uint64_t h) {
   return h;
 }
 
-std::string hexHash(std::uint64_t h) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+/* Payload checksum of a file of \p version over \p n doubles, continuing from \p h. */
+std::uint64_t payloadHash(int version, const double* v, std::size_t n, std::uint64_t h) {
+  if (version < kFirstStandardChecksumVersion) return legacyPayloadHash(v, n, h);
+  return cost::fnv1a64(reinterpret_cast<const char*>(v), n * sizeof(double), h);
+}
+
+std::uint64_t payloadHashStart(int version) {
+  return version < kFirstStandardChecksumVersion ? cost::kLegacyFnvBasis : cost::kFnv1a64Basis;
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
@@ -77,15 +87,18 @@ void CostModel::save(const std::string& path) const {
   h["has_cholesky"] = static_cast<bool>(full_);
   h["byte_order"] = "little";
   h["payload_doubles"] = payload.size();
-  h["payload_checksum"] =
-      hexHash(payloadHash(payload.data(), payload.size(), 1469598103934665603ull));
+  h["payload_checksum"] = cost::toHex(
+      payloadHash(kVersion, payload.data(), payload.size(), payloadHashStart(kVersion)));
   h["training"] = {{"initial_lml", train_.initialLml},
                    {"final_lml", train_.finalLml},
                    {"evaluations", train_.evaluations},
                    {"seconds", train_.seconds}};
   try {
+    const std::string head =
+        std::string(kMagic) + " " + std::to_string(kVersion) + "\n" + h.dump() + "\n";
     cost::writeFileAtomically(path, [&](std::ostream& out) {
-      out << kMagic << " " << kVersion << "\n" << h.dump() << "\n";
+      out << head << "header_checksum " << cost::toHex(cost::fnv1a64(head.data(), head.size()))
+          << "\n";
       out.write(reinterpret_cast<const char*>(payload.data()),
                 static_cast<std::streamsize>(payload.size() * sizeof(double)));
       out << "\nend\n";
@@ -96,10 +109,25 @@ void CostModel::save(const std::string& path) const {
 }
 
 CostModelPtr CostModel::load(const std::string& path, const std::string& expectedObject) {
+  std::uint64_t fileSize = 0;
+  try {
+    fileSize = io::InputFile::checkedSize(path, io::InputFile::kMaxDataBytes, "model file");
+  } catch (const io::IoError& e) {
+    throw GpError(e.what());
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open model file");
-  std::string line;
-  if (!std::getline(in, line)) fail(path, "empty file, not a GP model");
+  std::string line, head;
+  auto getLine = [&](int lineNo) {
+    const auto got = io::InputFile::getLine(in, line);
+    if (got == io::InputFile::Line::TooLong)
+      fail(path, "line " + std::to_string(lineNo) + " is longer than " +
+                     std::to_string(io::InputFile::kMaxLineBytes) + " bytes (not a GP model?)");
+    if (got == io::InputFile::Line::End) return false;
+    head += line + "\n";
+    return true;
+  };
+  if (!getLine(1)) fail(path, "empty file, not a GP model");
   int version = -1;
   {
     char magic[64] = {0};
@@ -110,10 +138,22 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
       fail(path, "line 1: model format version " + std::to_string(version) + ", this build reads " +
                      std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
   }
-  if (!std::getline(in, line)) fail(path, "truncated: missing JSON header (line 2)");
+  if (!getLine(2)) fail(path, "truncated: missing JSON header (line 2)");
+  const std::string headerLine = line;
+  if (version >= kFirstStandardChecksumVersion) {
+    // Line 3 checks lines 1 and 2 before any header field is used.
+    const std::string expected = cost::toHex(cost::fnv1a64(head.data(), head.size()));
+    if (!getLine(3)) fail(path, "truncated: missing 'header_checksum' (line 3)");
+    if (line.rfind("header_checksum ", 0) != 0)
+      fail(path, "line 3: expected 'header_checksum <16 hex digits>'");
+    if (line.substr(16) != expected)
+      fail(path, "header checksum mismatch (lines 1-2 corrupt): line 3 says " + line.substr(16) +
+                     ", the header gives " + expected);
+  }
+  const std::uint64_t remaining = fileSize - std::min<std::uint64_t>(fileSize, head.size());
   nlohmann::json h;
   try {
-    h = nlohmann::json::parse(line);
+    h = nlohmann::json::parse(headerLine);
   } catch (const nlohmann::json::exception& e) {
     fail(path, std::string("line 2: header is not valid JSON (truncated?): ") + e.what());
   }
@@ -137,7 +177,16 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     m->kernelOption_ = need("kernel_option").get<std::string>();
     m->kernel_ = Kernel::fromJson(need("kernel"));
     m->logNoise_ = need("log_noise").get<double>();
-    m->neighbors_ = need("neighbors").get<int>();
+    if (!std::isfinite(m->logNoise_)) fail(path, "header field 'log_noise' must be finite");
+    // An integer field in [lo, hi] (1e9, -1 or 2.5 name the field instead of failing later).
+    auto integer = [&](const char* f, int lo, int hi) {
+      const nlohmann::json& v = need(f);
+      if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+        fail(path, std::string("header field '") + f + "' must be an integer in [" +
+                       std::to_string(lo) + ", " + std::to_string(hi) + "], is " + v.dump());
+      return v.get<int>();
+    };
+    m->neighbors_ = integer("neighbors", 1, kMaxNeighbors);
     if (version >= 2) {
       const nlohmann::json& t = need("target");
       auto field = [&](const char* f) -> const nlohmann::json& {
@@ -167,12 +216,20 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
       if (m->featureKind_ == FeatureKind::Chord && needsEndpoints(m->strategy_, m->kernelOption_))
         fail(path, "header field 'features' must be 'endpoints' for an idw or se_geodesic model");
     }
-    m->localIterations_ = need("local_iterations").get<int>();
+    m->localIterations_ = integer("local_iterations", 0, kMaxLocalIterations);
     m->mean_ = need("training_mean").get<double>();
     m->var_ = need("training_variance").get<double>();
-    const int n = need("rows").get<int>();
-    if (need("input_dim").get<int>() != m->inputDim() || n < 1)
+    if (!std::isfinite(m->mean_) || !std::isfinite(m->var_) || m->var_ < 0)
+      fail(path,
+           "header fields 'training_mean'/'training_variance' must be finite, the "
+           "variance >= 0");
+    const int n = integer("rows", 1, std::numeric_limits<int>::max());
+    if (need("input_dim").get<int>() != m->inputDim())
       fail(path, "header fields 'rows'/'input_dim' are inconsistent with 'dim'");
+    // The payload must fit in the file before anything is allocated for it.
+    if (!io::InputFile::fits(static_cast<std::uint64_t>(n), 8 * (m->inputDim() + 1), remaining))
+      fail(path, "header field 'rows' = " + std::to_string(n) + " needs more than the " +
+                     std::to_string(remaining) + " payload bytes in the file");
     if (need("byte_order").get<std::string>() != "little")
       fail(path, "header field 'byte_order' must be 'little'");
     hasFactor = need("has_cholesky").get<bool>();
@@ -180,6 +237,9 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     const std::size_t expected =
         static_cast<std::size_t>(n) * (m->inputDim() + 1 + (hasFactor ? n + 1 : 0));
     if (count != expected) fail(path, "header field 'payload_doubles' does not match 'rows'");
+    if (!io::InputFile::fits(count, sizeof(double), remaining))
+      fail(path, "truncated: header field 'payload_doubles' = " + std::to_string(count) +
+                     " needs more than the " + std::to_string(remaining) + " bytes in the file");
     sum = need("payload_checksum").get<std::string>();
     m->inputs_.resize(n, m->inputDim());
     m->costs_.resize(n);
@@ -215,7 +275,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     segs.emplace_back(lower.data(), lower.size());
     segs.emplace_back(alpha.data(), alpha.size());
   }
-  std::uint64_t hash = 1469598103934665603ull;
+  std::uint64_t hash = payloadHashStart(version);
   std::size_t got = 0;
   for (const auto& [ptr, len] : segs) {
     in.read(reinterpret_cast<char*>(ptr), static_cast<std::streamsize>(len * sizeof(double)));
@@ -223,11 +283,13 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     if (static_cast<std::size_t>(in.gcount()) != len * sizeof(double))
       fail(path, "truncated: payload has " + std::to_string(got) + " of " +
                      std::to_string(count * sizeof(double)) + " bytes");
-    hash = payloadHash(ptr, len, hash);
+    hash = payloadHash(version, ptr, len, hash);
   }
-  std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  char tailBytes[8] = {};
+  in.read(tailBytes, sizeof tailBytes);  // "\nend\n" and nothing after it
+  const std::string tail(tailBytes, static_cast<std::size_t>(in.gcount()));
   if (tail != "\nend\n") fail(path, "truncated or corrupt: missing 'end' marker after payload");
-  if (hexHash(hash) != sum) fail(path, "payload checksum mismatch (file corrupt)");
+  if (cost::toHex(hash) != sum) fail(path, "payload checksum mismatch (file corrupt)");
   m->inputs_ = inputs;
   if (!m->inputs_.allFinite() || !m->costs_.allFinite()) fail(path, "non-finite training data");
   if ((m->costs_.array() < 0).any()) fail(path, "negative training cost");

@@ -86,6 +86,9 @@ KernelPtr Kernel::fromJson(const nlohmann::json& j) {
   };
   try {
     const std::string name = need("name").get<std::string>();
+    const nlohmann::json& dim = need("feature_dim");
+    if (!dim.is_number_integer() || dim.get<long long>() < 1 || dim.get<long long>() > 64)
+      throw GpError("kernel: field 'feature_dim' must be an integer in [1, 64], is " + dim.dump());
     KernelPtr k;
     if (name == "trajectory_se")
       k = std::make_shared<TrajectorySeKernel>(need("feature_dim").get<int>() == 5 ? 2 : 3,

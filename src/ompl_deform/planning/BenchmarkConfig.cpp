@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/io/IoError.h"
 #include "ompl_deform/planning/PlanningError.h"
 
 namespace pt = boost::property_tree;
@@ -42,7 +44,11 @@ double number(const std::string& file, const std::string& key, const std::string
 BenchmarkConfig BenchmarkConfig::load(const std::string& path) {
   pt::ptree tree;
   try {
-    pt::read_ini(path, tree);
+    std::istringstream text(
+        io::InputFile::readAll(path, io::InputFile::kMaxConfigBytes, "benchmark config"));
+    pt::read_ini(text, tree);
+  } catch (const io::IoError& e) {
+    throw PlanningError(e.what());
   } catch (const pt::ini_parser_error& e) {
     throw PlanningError(path + ":" + std::to_string(e.line()) + ": " + e.message());
   }
@@ -100,6 +106,9 @@ BenchmarkConfig BenchmarkConfig::load(const std::string& path) {
         } else if (key == "run_count") {
           const double n = number(path, where, v, 1);
           if (n != std::floor(n)) throw PlanningError(path + ": " + where + ": not an integer");
+          if (n > kMaxRunCount)
+            throw PlanningError(path + ": " + where + ": " + v +
+                                " runs is more than the limit of " + std::to_string(kMaxRunCount));
           c.runCount = static_cast<unsigned>(n);
         } else if (key == "output") {
           c.output = fs::path(v).is_absolute() ? v : (base / v).lexically_normal().string();

@@ -54,7 +54,9 @@ struct BenchmarkConfig {
   double timeLimit = 5;
   /** \brief [benchmark] mem_limit in MB per run. */
   double memLimit = 4096;
-  /** \brief [benchmark] run_count. */
+  /** \brief Largest accepted run_count. */
+  static constexpr unsigned kMaxRunCount = 1000000;
+  /** \brief [benchmark] run_count: an integer in [1, kMaxRunCount]. */
   unsigned runCount = 10;
   /** \brief [benchmark] output: log file prefix (default: the config's file stem, in the working
      folder); the log of view V is <output>.<V>.log. */
@@ -62,7 +64,8 @@ struct BenchmarkConfig {
   /** \brief [planner] entries, in file order. */
   std::vector<PlannerEntry> planners;
 
-  /** \brief Read and validate \p path; throws PlanningError naming file (and line) and key. */
+  /** \brief Read and validate \p path (at most io::InputFile::kMaxConfigBytes); throws
+      PlanningError naming file (and line) and key. */
   static BenchmarkConfig load(const std::string& path);
 };
 

@@ -4,11 +4,14 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "ompl_deform/cost/AtomicFile.h"
 #include "ompl_deform/cost/Checksum.h"
+#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/io/IoError.h"
 #include "ompl_deform/planning/PlanningError.h"
 
 namespace ompl_deform::planning {
@@ -113,19 +116,27 @@ void RoadmapFile::write(const std::string& path) const {
     putReal(body, e.stddevReverse);
     body += "\n";
   }
-  char sum[64];
-  std::snprintf(sum, sizeof sum, "checksum %016" PRIx64 "\n",
-                cost::fnv1a64(body.data(), body.size()));
-  body += sum;
+  body += "checksum " + cost::toHex(cost::fnv1a64(body.data(), body.size())) + "\n";
   cost::writeFileAtomically(path, [&](std::ostream& out) { out.write(body.data(), body.size()); });
 }
 
 RoadmapFile RoadmapFile::read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw PlanningError(path + ": cannot open roadmap file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  std::uint64_t fileSize = 0;
+  std::string text;
+  try {
+    fileSize = io::InputFile::checkedSize(path, maxBytes, "roadmap file");
+    // The first line decides whether this is a roadmap at all before the rest is read.
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw PlanningError(path + ": cannot open roadmap file");
+    std::string first;
+    if (io::InputFile::getLine(in, first, 256) == io::InputFile::Line::TooLong ||
+        first.rfind(std::string(formatName) + " ", 0) != 0)
+      throw PlanningError(path + ":1: not a roadmap file (expected '" + formatName + " " +
+                          std::to_string(formatVersion) + "')");
+    text = io::InputFile::readAll(path, maxBytes, "roadmap file");
+  } catch (const io::IoError& e) {
+    throw PlanningError(e.what());
+  }
   if (text.empty()) throw PlanningError(path + ": empty roadmap file");
 
   // The last line must be the checksum of everything before it.
@@ -136,8 +147,11 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
   const std::string last = text.substr(bodyEnd, text.size() - 1 - bodyEnd);
   if (last.rfind("checksum ", 0) != 0)
     throw PlanningError(path + ": truncated roadmap file (no checksum line at the end)");
-  char expected[32];
-  std::snprintf(expected, sizeof expected, "%016" PRIx64, cost::fnv1a64(text.data(), bodyEnd));
+  // Version 2 files were hashed from the legacy start value: the version decides.
+  const bool legacy =
+      text.compare(0, std::strlen(formatName) + 3, std::string(formatName) + " 2\n") == 0;
+  const std::string expected = cost::toHex(
+      cost::fnv1a64(text.data(), bodyEnd, legacy ? cost::kLegacyFnvBasis : cost::kFnv1a64Basis));
   if (last.substr(9) != expected)
     throw PlanningError(path + ": corrupt roadmap file (checksum " + last.substr(9) +
                         ", contents give " + expected + ")");
@@ -162,9 +176,9 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
           "unsupported roadmap format version 1 (deformation costs of one direction per edge; "
           "this build reads version " +
           std::to_string(formatVersion) + " with both directions: rebuild the roadmap)");
-    if (version != static_cast<std::size_t>(formatVersion))
+    if (version != static_cast<std::size_t>(formatVersion) && version != 2)
       p.fail("unsupported roadmap format version " + std::to_string(version) +
-             " (this build reads " + std::to_string(formatVersion) + ")");
+             " (this build reads 2 and " + std::to_string(formatVersion) + ")");
     p.end();
   }
   {
@@ -172,6 +186,8 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     p.expect("space");
     f.dimension = static_cast<unsigned>(p.count("dimension"));
     f.realsPerState = p.count("reals per state");
+    if (!io::InputFile::fits(f.realsPerState, 2, fileSize))
+      p.fail("reals per state " + std::to_string(f.realsPerState) + " exceed the file size");
     f.spaceName = p.rest();
   }
   {
@@ -188,6 +204,8 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     p.expect("objects");
     const std::size_t k = p.count("object count");
     p.end();
+    if (!io::InputFile::fits(k, 30, fileSize))
+      p.fail("object count " + std::to_string(k) + " exceeds what the file can hold");
     for (std::size_t i = 0; i < k; ++i) {
       LineParser q = next("object lines");
       q.expect("o");
@@ -213,6 +231,12 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     p.expect("edges");
     m = p.count("edge count");
     p.end();
+    // Refuse counts the file cannot hold before reserving for them: a vertex line is at least
+    // 2 + 2 * reals bytes, an edge line at least 18.
+    if (!io::InputFile::fits(n, 2 + 2 * f.realsPerState, fileSize) ||
+        !io::InputFile::fits(m, 18, fileSize))
+      p.fail("vertex count " + std::to_string(n) + " or edge count " + std::to_string(m) +
+             " exceeds what the " + std::to_string(fileSize) + "-byte file can hold");
   }
   f.vertices.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {

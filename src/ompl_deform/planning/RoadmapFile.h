@@ -1,16 +1,17 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace ompl_deform::planning {
 
-/** \brief Contents of a roadmap file (format "ompl_deform_roadmap", version 2), a plain value
+/** \brief Contents of a roadmap file (format "ompl_deform_roadmap", version 3), a plain value
     type written and read by DeformationPRMstar::saveRoadmap / loadRoadmap.
 
     Text format, one record a line, reals as C99 hex floats (exact round trip):
     \code
-    ompl_deform_roadmap 2
+    ompl_deform_roadmap 3
     space <dimension> <reals per state> <state space name>
     costs deformation|generic
     objects <k>
@@ -19,19 +20,22 @@ namespace ompl_deform::planning {
     edges <m>
     v <real> ...                      (n lines, vertex i is the i-th)
     e <u> <v> <travel> <mean> <std> <travel'> <mean'> <std'>   (m lines)
-    checksum <FNV-1a 64 of all bytes before this line, 16 hex digits>
+    checksum <standard FNV-1a 64 of all bytes before this line, 16 hex digits>
     \endcode
     Each edge line holds the costs of the motion u -> v, then (primed) of v -> u: deformation
     costs depend on the direction (Eq. 6.2). "deformation": travel is the distance, mean/std
     the summed deformation mean and standard deviation; "generic": travel is the objective's
-    motion cost, mean = std = 0. Version 1 files (one direction per edge) are rejected. The object
+    motion cost, mean = std = 0. Version 2 files (the same layout, checksum from a non-standard
+    start value) are still read; version 1 files (one direction per edge) are rejected. The object
     lines record the deformable objects the costs were computed with (empty for "generic"), so
     that a loaded roadmap is re-costed when the objects differ. */
 struct RoadmapFile {
   /** \brief Format name of the first line. */
   static constexpr const char* formatName = "ompl_deform_roadmap";
-  /** \brief Version written; the only one read (2: costs of both directions per edge). */
-  static constexpr int formatVersion = 2;
+  /** \brief Version written (3: standard FNV-1a checksum); 2 is read as well. */
+  static constexpr int formatVersion = 3;
+  /** \brief Largest roadmap file read, in bytes (1 GiB; about 5 million edges). */
+  static constexpr std::uint64_t maxBytes = 1ull << 30;
 
   /** \brief One edge between vertex indices u and v with its cached costs of u -> v and
       (...Reverse) of v -> u. */
@@ -81,8 +85,9 @@ struct RoadmapFile {
   /** \brief Write atomically to \p path (temporary file, then rename); std::runtime_error /
       PlanningError name the file on failure. */
   void write(const std::string& path) const;
-  /** \brief Read \p path; PlanningError naming the file (and line) if it is missing,
-      truncated, corrupt (checksum), of another format or version, or inconsistent. */
+  /** \brief Read \p path; PlanningError naming the file (and line) if it is missing, not a
+      regular file, larger than maxBytes, truncated, corrupt (checksum), of another format or
+      version, or inconsistent (counts larger than the file can hold fail before allocation). */
   static RoadmapFile read(const std::string& path);
 };
 

@@ -12,6 +12,8 @@
 
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/fem/SurfaceMesh.h"
+#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/io/IoError.h"
 #include "ompl_deform/planning/PlanningError.h"
 
 namespace fs = std::filesystem;
@@ -342,7 +344,11 @@ DeformableInstance readDeformable(const Reader& r, const YAML::Node& node, const
   d.pose.linear() = readOrientation(r, node, ctx, s.dimension);
   if (const YAML::Node w = node["cost_weight"]) {
     d.costWeight = r.number(w, ctx + ".cost_weight");
-    if (d.costWeight < 0) r.fail(w, ctx + ".cost_weight", "must be >= 0");
+    if (!(d.costWeight >= 0 && d.costWeight <= DeformableInstance::kMaxCostWeight))
+      r.fail(w, ctx + ".cost_weight",
+             "must be in [0, " +
+                 std::to_string(static_cast<int>(DeformableInstance::kMaxCostWeight)) +
+                 "] (larger weights would overflow the objective)");
   }
   return d;
 }
@@ -403,11 +409,13 @@ void restSurface(const DeformableInstance& d, const Scene& s, RigidObstacle& o) 
 }  // namespace
 
 Scene Scene::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw PlanningError(path + ": cannot open scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  std::string text;
+  try {
+    text = io::InputFile::readAll(path, io::InputFile::kMaxConfigBytes, "scene file");
+  } catch (const io::IoError& e) {
+    throw PlanningError(e.what());
+  }
+  return parse(text, path);
 }
 
 Scene Scene::parse(const std::string& text, const std::string& sourceName) {

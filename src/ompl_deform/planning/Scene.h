@@ -66,8 +66,12 @@ struct DeformableInstance {
       the world. Dimension 2: translation (x, y, planeHeight) and a yaw about z. */
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   /** \brief Price of this object's deformation per J in the planning objective (YAML
-      `cost_weight`, default 1): how dear a deformation of it is next to 1 m of travel. */
+      `cost_weight`, default 1, at most kMaxCostWeight): how dear a deformation of it is next
+      to 1 m of travel. */
   double costWeight = 1.0;
+  /** \brief Largest accepted cost_weight: weights of 1e308 made the objective overflow to
+      infinity (no plan at all); 1e6 J per m leaves room for the summed costs of any path. */
+  static constexpr double kMaxCostWeight = 1e6;
 };
 
 /** \brief A planning problem with deformable objects, read from a YAML scene file (format:

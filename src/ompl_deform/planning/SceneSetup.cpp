@@ -70,6 +70,10 @@ SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
     if (d.modelFile.empty()) continue;
     try {
       predictors_.push_back(GpDeformationCost::load(scene_.resolve(d.modelFile), d.name, d.pose));
+      if (predictors_.back()->dimension() != scene_.dimension)
+        throw PlanningError("model file '" + d.modelFile + "' is a dim " +
+                            std::to_string(predictors_.back()->dimension()) +
+                            " model, the scene has dimension " + std::to_string(scene_.dimension));
     } catch (const std::exception& e) {
       throw PlanningError(scene_.source + ": deformable '" + d.name + "': " + e.what());
     }
