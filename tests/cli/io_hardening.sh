@@ -94,7 +94,7 @@ output_is_input)
     "$EXE" plan scenes/curtain_corridor_2d.yaml --csv models/curtain_2d.gpm --no-simulate
   expect_error "--roadmap-out: scene.orig is the input --roadmap-in" \
     "$EXE" plan scenes/curtain_corridor_2d.yaml --roadmap-in scene.orig --roadmap-out scene.orig
-  expect_error "--csv: x.csv is also the output --svg" \
+  expect_error "--csv: ./x.csv is also the output --svg" \
     "$EXE" plan scenes/curtain_corridor_2d.yaml --svg x.csv --csv ./x.csv --no-simulate
   unchanged scenes/curtain_corridor_2d.yaml scene.orig
   unchanged models/curtain_2d.gpm model.orig

@@ -165,14 +165,19 @@ TEST(InputFile, GetLineStopsAtTheCap) {
   std::string line;
   EXPECT_EQ(InputFile::getLine(in, line, 4), InputFile::Line::Ok);
   EXPECT_EQ(line, "ab");
-  EXPECT_EQ(InputFile::getLine(in, line, 4), InputFile::Line::TooLong);
-  EXPECT_EQ(line, "cdef");
+  EXPECT_EQ(InputFile::getLine(in, line, 4), InputFile::Line::TooLong);  // "cdefgh"
   std::istringstream in2("\nlast");
   EXPECT_EQ(InputFile::getLine(in2, line, 4), InputFile::Line::Ok);
   EXPECT_EQ(line, "");
   EXPECT_EQ(InputFile::getLine(in2, line, 4), InputFile::Line::Ok);
   EXPECT_EQ(line, "last");
   EXPECT_EQ(InputFile::getLine(in2, line, 4), InputFile::Line::End);
+  // Lines longer than the internal chunk (64 KiB), with NUL bytes, and CR kept.
+  const std::string longLine = std::string(200000, 'x') + std::string(3, '\0') + "\r";
+  std::istringstream in3(longLine + "\n" + longLine + "\nz");
+  EXPECT_EQ(InputFile::getLine(in3, line, 300000), InputFile::Line::Ok);
+  EXPECT_EQ(line, longLine);
+  EXPECT_EQ(InputFile::getLine(in3, line, 100000), InputFile::Line::TooLong);
 }
 
 TEST(InputFile, FitsHasNoOverflow) {

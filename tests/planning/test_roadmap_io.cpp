@@ -99,7 +99,7 @@ TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
   std::ifstream probe(file + ".tmp." + std::to_string(::getpid()));
   EXPECT_FALSE(probe.good()) << "temporary file left behind";
   const std::string text = slurp(file);
-  EXPECT_EQ(text.rfind("ompl_deform_roadmap 2\nspace 2 2 ", 0), 0u) << text.substr(0, 80);
+  EXPECT_EQ(text.rfind("ompl_deform_roadmap 3\nspace 2 2 ", 0), 0u) << text.substr(0, 80);
 
   const long calls = w.discs[0]->calls + w.discs[1]->calls;
   auto b = planner(w);

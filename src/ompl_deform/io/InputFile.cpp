@@ -38,24 +38,24 @@ std::string InputFile::readAll(const std::string& path, std::uint64_t maxBytes,
 
 InputFile::Line InputFile::getLine(std::istream& in, std::string& line, std::size_t maxBytes) {
   line.clear();
-  std::streambuf* buf = in.rdbuf();
-  if (!in.good() || !buf) {
-    in.setstate(std::ios::failbit);
-    return Line::End;
-  }
+  char chunk[1 << 16];
   for (;;) {
-    const int c = buf->sbumpc();
-    if (c == std::char_traits<char>::eof()) {
-      in.setstate(std::ios::eofbit);
-      if (line.empty()) {
-        in.setstate(std::ios::failbit);
-        return Line::End;
-      }
-      return Line::Ok;
+    in.getline(chunk, sizeof chunk);
+    const std::streamsize got = in.gcount();
+    if (in.eof()) {  // the last line has no '\n' (or there is no line left)
+      line.append(chunk, static_cast<std::size_t>(got));
+      if (line.size() > maxBytes) return Line::TooLong;
+      return line.empty() ? Line::End : Line::Ok;
     }
-    if (c == '\n') return Line::Ok;
-    if (line.size() >= maxBytes) return Line::TooLong;
-    line.push_back(static_cast<char>(c));
+    if (in.bad()) return Line::End;
+    if (in.fail()) {  // the chunk filled up before the '\n'
+      in.clear();
+      line.append(chunk, static_cast<std::size_t>(got));
+      if (line.size() > maxBytes) return Line::TooLong;
+      continue;
+    }
+    line.append(chunk, static_cast<std::size_t>(got - 1));  // without the '\n'
+    return line.size() > maxBytes ? Line::TooLong : Line::Ok;
   }
 }
 

@@ -29,7 +29,7 @@ std::string folderOf(const std::string& path) {
 /* The same output twice (e.g. --svg x --csv ./x) although neither exists yet. */
 std::string normalised(const std::string& path) {
   std::error_code ec;
-  const auto p = std::filesystem::weakly_canonical(path, ec);
+  const auto p = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
   return ec ? path : p.string();
 }
 
