@@ -74,13 +74,14 @@ using CostModelPtr = std::shared_ptr<CostModel>;
     With a log target (CostModelOptions::target) training and the local GPs work on
     z = log(1 + y / c) and predictions are mapped back to cost units (TargetTransform).
     Means are clamped to be >= 0. predict() and predictBatch() are const and thread safe.
-    Models are saved to a versioned, self-describing file: line 1 `ompl_deform_gp_model 3`,
+    Models are saved to a versioned, self-describing file: line 1 `ompl_deform_gp_model 4`,
     line 2 a one-line JSON header (object, dataset_checksum, dim, radius, strategy, kernel with
     its log-hyperparameters, log_noise, neighbors, target, features, rows, payload_doubles,
-    payload_checksum, ...), then payload_doubles little-endian doubles (raw inputs row by row,
-    costs, and for GPF the column-major Cholesky factor and alpha of z), then a line `end`.
-    Version 1 files (no target) load with target "none", versions 1 and 2 (no features)
-    with features "endpoints". */
+    payload_checksum, ...), line 3 `header_checksum` (FNV-1a of lines 1-2), then
+    payload_doubles little-endian doubles (raw inputs row by row, costs, and for GPF the
+    column-major Cholesky factor and alpha of z), then a line `end`. Version 1-3 files (no
+    line 3, legacy payload hash) are read too: version 1 (no target) with target "none",
+    versions 1 and 2 (no features) with features "endpoints". */
 class CostModel {
  public:
   /** \brief Largest M (neighbors) accepted by fit() and in a model file. */
@@ -102,8 +103,10 @@ class CostModel {
 
   /** \brief Save atomically to \p path. */
   void save(const std::string& path) const;
-  /** \brief Load from \p path; rejects other formats, versions, truncated files and, if
-      \p expectedObject is not empty, models of another object. Errors name the file. */
+  /** \brief Load from \p path; rejects other formats, versions, truncated or corrupt files
+      (header and payload checksums), out-of-range header fields (naming the field), payload
+      counts larger than the file and, if \p expectedObject is not empty, models of another
+      object. Errors name the file. */
   static CostModelPtr load(const std::string& path, const std::string& expectedObject = "");
 
   /** \brief Strategy. */

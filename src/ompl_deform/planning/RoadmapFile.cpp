@@ -1,7 +1,6 @@
 #include "ompl_deform/planning/RoadmapFile.h"
 
 #include <cerrno>
-#include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
