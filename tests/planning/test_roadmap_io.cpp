@@ -321,14 +321,14 @@ TEST(RoadmapFile, Version3ChecksumVersion2StillReadAndCountsChecked) {
   World w = makeWorld(0.5);
   auto a = planner(w);
   a->growRoadmap(60);
-  const std::string file = tempFile("v3.roadmap");
+  const std::string file = tempFile("standard_fnv.roadmap");
   a->saveRoadmap(file);
   const std::string text = slurp(file);
   ASSERT_EQ(text.rfind("ompl_deform_roadmap 3\n", 0), 0u);
   const std::string body = text.substr(0, text.rfind("checksum "));
   EXPECT_EQ(text, withChecksum(body));
   // The same roadmap as the previous release wrote it.
-  const std::string old = tempFile("v2.roadmap");
+  const std::string old = tempFile("legacy_fnv.roadmap");
   spit(old, withChecksum("ompl_deform_roadmap 2" + body.substr(body.find('\n')), kLegacyBasis));
   auto b = planner(w);
   b->loadRoadmap(old);
