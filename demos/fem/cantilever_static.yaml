@@ -1,5 +1,7 @@
 # Cantilever 1 m x 0.1 m x 0.1 m under a tip load, static corotational solve.
 # Beam theory (nu = 0): tip deflection P L^3 / (3 E I) = 0.04 m for P = 1 N, E = 1e6 Pa.
+# Linear (4-node) tets are too stiff in bending on coarse meshes: this 40x4x4 mesh gives about
+# 0.035 m (12 % short); the error shrinks as the mesh is refined through the thickness.
 mesh:
   box: {size: [1.0, 0.1, 0.1], cells: [40, 4, 4], center: [0.5, 0, 0]}
 material:

@@ -69,16 +69,18 @@ TEST(BadInput, DynamicChecks) {
   expectError([&] { DynamicSimulator(model, s); }, "time_step");
   DynamicSimulator sim(model);
   expectError([&] { sim.fixNodes({-1}); }, "fixed node -1");
-  // An explicit step far above the stability limit is reported, not silently NaN.
+  // An explicit step far above the stability limit is refused before the first step.
   DynamicSettings fast;
   fast.integrator = Integrator::Verlet;
   fast.timeStep = 1.0;
-  DynamicSimulator unstable(model, fast);
-  unstable.fixNodes(test::nodesOnPlane(*mesh, 0, 0.0));
-  unstable.setExternalForce(mesh->numNodes() - 1, {0, 0, 100});
+  expectError([&] { DynamicSimulator(model, fast); }, "exceeds the Verlet stability limit");
+  // A state that becomes non-finite is reported, not silently NaN.
+  DynamicSimulator sim2(model);
+  sim2.fixNodes(test::nodesOnPlane(*mesh, 0, 0.0));
+  sim2.setExternalForce(mesh->numNodes() - 1, {0, 0, 1e308});
   expectError(
       [&] {
-        for (int i = 0; i < 10000; ++i) unstable.step();
+        for (int i = 0; i < 10; ++i) sim2.step();
       },
       "non-finite");
 }

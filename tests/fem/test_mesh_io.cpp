@@ -1,6 +1,9 @@
 // Tests of mesh file I/O: TetGenReader, GmshReader, VtkWriter (and the atomic writer).
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <cstdint>
+#include <cstring>
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -450,6 +453,95 @@ TEST(VtkWriter, LegacyVtkParsesBack) {
   EXPECT_EQ(sec["CELL_TYPES"], std::vector<double>(10, 10.0));
   ASSERT_EQ(sec["energy"].size(), 10u);
   for (int t = 0; t < 10; ++t) EXPECT_EQ(sec["energy"][t], f.energy[t]);
+}
+
+// Reads `count` little- or big-endian values of type T at p.
+template <class T>
+std::vector<double> decode(const char* p, std::size_t count, bool bigEndian) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    std::uint64_t bits = 0;
+    for (std::size_t k = 0; k < sizeof(T); ++k) {
+      const std::size_t shift = 8 * (bigEndian ? sizeof(T) - 1 - k : k);
+      bits |= static_cast<std::uint64_t>(static_cast<unsigned char>(p[i * sizeof(T) + k])) << shift;
+    }
+    T v;
+    if constexpr (sizeof(T) == 8) {
+      std::memcpy(&v, &bits, 8);
+    } else {
+      v = static_cast<T>(bits);
+    }
+    out.push_back(static_cast<double>(v));
+  }
+  return out;
+}
+
+// Array `name` of a .vtu with raw appended data, as doubles.
+std::vector<double> appendedArray(const std::string& xml, const std::string& name) {
+  const std::size_t tag = xml.find("Name=\"" + name + "\"");
+  if (tag == std::string::npos) return {};
+  const std::size_t start = xml.rfind("<DataArray", tag), end = xml.find('>', tag);
+  const std::string head = xml.substr(start, end - start);
+  auto attribute = [&](const std::string& key) {
+    const std::size_t k = head.find(key + "=\"") + key.size() + 2;
+    return head.substr(k, head.find('"', k) - k);
+  };
+  EXPECT_EQ(attribute("format"), "appended");
+  const std::size_t blob = xml.find('_', xml.find("<AppendedData encoding=\"raw\">")) + 1;
+  const char* p = xml.data() + blob + std::stoul(attribute("offset"));
+  const std::uint64_t bytes = static_cast<std::uint64_t>(decode<std::uint64_t>(p, 1, false)[0]);
+  const std::string type = attribute("type");
+  if (type == "Float64") return decode<double>(p + 8, bytes / 8, false);
+  if (type == "Int64") return decode<std::int64_t>(p + 8, bytes / 8, false);
+  if (type == "UInt8") return decode<std::uint8_t>(p + 8, bytes, false);
+  ADD_FAILURE() << "unexpected type " << type;
+  return {};
+}
+
+TEST(VtkWriter, BinaryVtuHoldsTheAsciiValuesBitExactly) {
+  MeshIoDir dir;
+  VtkFixture f;
+  VtkWriter::write(dir / "a.vtu", f.mesh, &f.disp, &f.energy);
+  VtkWriter::write(dir / "b.vtu", f.mesh, &f.disp, &f.energy, VtkWriter::Encoding::Binary);
+  const std::string ascii = slurp(dir / "a.vtu"), binary = slurp(dir / "b.vtu");
+  EXPECT_NE(binary.find("header_type=\"UInt64\""), std::string::npos);
+  EXPECT_EQ(binary.find("format=\"ascii\""), std::string::npos);
+  for (const char* name :
+       {"Points", "displacement", "energy", "connectivity", "offsets", "types"}) {
+    const std::vector<double> a = vtuArray(ascii, name), b = appendedArray(binary, name);
+    ASSERT_FALSE(a.empty()) << name;
+    EXPECT_EQ(a, b) << name;
+  }
+  EXPECT_EQ(appendedArray(binary, "Points")[33], f.mesh.nodes()[11].x() + f.disp[11].x());
+}
+
+TEST(VtkWriter, BinaryLegacyVtkIsBigEndian) {
+  MeshIoDir dir;
+  VtkFixture f;
+  VtkWriter::write(dir / "b.vtk", f.mesh, &f.disp, &f.energy, VtkWriter::Encoding::Binary);
+  const std::string text = slurp(dir / "b.vtk");
+  EXPECT_NE(text.find("\nBINARY\nDATASET UNSTRUCTURED_GRID\n"), std::string::npos);
+  auto section = [&](const std::string& header) {
+    const std::size_t at = text.find(header);
+    EXPECT_NE(at, std::string::npos) << header;
+    return text.data() + at + header.size();
+  };
+  const std::vector<double> pts = decode<double>(section("POINTS 12 double\n"), 36, true);
+  const std::vector<double> cells = decode<std::int32_t>(section("CELLS 10 50\n"), 50, true);
+  const std::vector<double> types = decode<std::int32_t>(section("CELL_TYPES 10\n"), 10, true);
+  const std::vector<double> e = decode<double>(section("LOOKUP_TABLE default\n"), 10, true);
+  const std::vector<double> d = decode<double>(section("VECTORS displacement double\n"), 36, true);
+  for (int i = 0; i < 12; ++i)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(pts[3 * i + k], f.mesh.nodes()[i][k] + f.disp[i][k]);
+      EXPECT_EQ(d[3 * i + k], f.disp[i][k]);
+    }
+  for (int t = 0; t < 10; ++t) {
+    EXPECT_EQ(cells[5 * t], 4);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(cells[5 * t + 1 + k], f.mesh.tets()[t][k]);
+    EXPECT_EQ(types[t], 10);
+    EXPECT_EQ(e[t], f.energy[t]);
+  }
 }
 
 TEST(VtkWriter, InvalidInputThrowsAndLeavesNoFile) {

@@ -4,6 +4,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "ompl_deform/fem/FemError.h"
@@ -25,6 +26,21 @@ DynamicSimulator::DynamicSimulator(FemModelPtr model, const DynamicSettings& set
     : model_(std::move(model)), settings_(settings) {
   if (!model_) throw FemError("DynamicSimulator: model is null");
   settings_.validate();
+  if (settings_.integrator == Integrator::Verlet) {
+    const double omega = model_->highestFrequency();
+    const Material& mat = model_->material();
+    const double xi = 0.5 * (mat.massDamping / omega + mat.stiffnessDamping * omega);
+    stableTimeStep_ = omega > 0 ? 2 / omega * (std::sqrt(1 + xi * xi) - xi)
+                                : std::numeric_limits<double>::infinity();
+    if (settings_.timeStep > stableTimeStep_) {
+      std::ostringstream s;
+      s << "dynamic settings: time_step = " << settings_.timeStep
+        << " s exceeds the Verlet stability limit " << stableTimeStep_
+        << " s (highest natural frequency " << omega
+        << " rad/s); use a smaller time_step or the backward Euler integrator";
+      throw FemError(s.str());
+    }
+  }
   x_ = model_->restPositions();
   v_ = Eigen::VectorXd::Zero(x_.size());
   xPrev_ = x_;

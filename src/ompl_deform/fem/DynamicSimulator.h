@@ -10,7 +10,8 @@ namespace ompl_deform::fem {
 /** \brief Time integration scheme for M Q'' + D Q' + K Q = F (Eq. 3.30). */
 enum class Integrator {
   /** \brief Position Verlet of Eq. 3.10 with lumped masses; explicit, needs dt below the
-      highest eigenperiod (about h_min / wave speed). */
+      stability limit 2 / omega_max (about h_min / wave speed), which the simulator checks
+      on construction. */
   Verlet,
   /** \brief Linearised backward Euler (one Newton step per time step, Baraff & Witkin 1998)
       solved with conjugate gradients; stable for stiff materials at planner time steps. */
@@ -51,7 +52,8 @@ struct DynamicSettings {
     it (used for robot contact). Targets and planes apply to one step only. */
 class DynamicSimulator {
  public:
-  /** \brief Simulator at rest for \p model. */
+  /** \brief Simulator at rest for \p model. Throws FemError if a setting is invalid or, for
+      Verlet, if the time step exceeds stableTimeStep() (such a run would blow up). */
   DynamicSimulator(FemModelPtr model, const DynamicSettings& settings = {});
   /** \brief Fix nodes at their rest positions for the rest of the simulation. */
   void fixNodes(const std::vector<int>& nodes);
@@ -94,6 +96,10 @@ class DynamicSimulator {
   int factorisations() const { return factorisations_; }
   /** \brief The model. */
   const FemModel& model() const { return *model_; }
+  /** \brief Verlet only: largest stable time step (2 / omega_max)(sqrt(1 + xi^2) - xi) of
+      central differences with the damping ratio xi = (a / omega_max + b omega_max) / 2 of
+      the highest mode; 0 for backward Euler. */
+  double stableTimeStep() const { return stableTimeStep_; }
   /** \brief The settings. */
   const DynamicSettings& settings() const { return settings_; }
   /** \brief True for nodes fixed by fixNodes(). */
@@ -129,6 +135,7 @@ class DynamicSimulator {
   bool rotationsCurrent_ = false;  // rot_ already refined for x_ (updateElasticEnergy)
   std::vector<char> factorConstrained_;
   double time_ = 0;
+  double stableTimeStep_ = 0;
   int lastIterations_ = 0;
   int factorisations_ = 0;
 };

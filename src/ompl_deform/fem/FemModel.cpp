@@ -1,5 +1,6 @@
 #include "ompl_deform/fem/FemModel.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +15,12 @@ namespace {
 inline void addBlock(double* dst, int stride, const Eigen::Matrix3d& block) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) dst[r * stride + c] += block(r, c);
+}
+// Cross-product matrix: skew(v) w = v x w.
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
 }
 }  // namespace
 
@@ -188,6 +195,27 @@ void FemModel::addStiffnessProduct(const Eigen::VectorXd& v, const RotationState
   }
 }
 
+double FemModel::highestFrequency(int iterations) const {
+  // Power iteration on the symmetric M^-1/2 K M^-1/2 from a fixed alternating start vector
+  // (the highest modes alternate between neighbouring nodes).
+  const RotationState rot = identityRotations();
+  const Eigen::VectorXd sqrtMass = mass_.cwiseSqrt();
+  Eigen::VectorXd v(numDofs()), Kv;
+  for (int i = 0; i < v.size(); ++i) v[i] = ((i / 3 + i) % 2 ? 1.0 : -1.0) * (1 + 0.1 * (i % 7));
+  v.normalize();
+  double lambda = 0;
+  for (int it = 0; it < iterations; ++it) {
+    Kv.setZero(v.size());
+    addStiffnessProduct(v.cwiseQuotient(sqrtMass), rot, -1.0, Kv);
+    const Eigen::VectorXd w = Kv.cwiseQuotient(sqrtMass);
+    lambda = v.dot(w);
+    const double norm = w.norm();
+    if (!(norm > 0)) break;
+    v = w / norm;
+  }
+  return std::sqrt(std::max(lambda, 0.0));
+}
+
 double FemModel::elementEnergy(int e, const Eigen::VectorXd& x, const RotationState& state) const {
   const Element& el = elements_.at(e);
   // 0.5 u^T K_e u = V (mu eps : eps + lambda / 2 tr(eps)^2).
@@ -226,6 +254,43 @@ void FemModel::assembleStiffness(const RotationState& state, SparseMatrix& K) co
         const Eigen::Matrix3d outer = g.col(a) * g.col(b).transpose();
         Eigen::Matrix3d block = lv * outer + mv * outer.transpose();
         block.diagonal().array() += el.gradDot(a, b);
+        addBlock(values + el.blockOffset[4 * a + b], rowStride_[el.nodes[a]], block);
+        if (b != a)
+          addBlock(values + el.blockOffset[4 * b + a], rowStride_[el.nodes[b]], block.transpose());
+      }
+  }
+}
+
+void FemModel::assembleTangent(const Eigen::VectorXd& x, const RotationState& state,
+                               SparseMatrix& K, bool project) const {
+  assembleStiffness(state, K);
+  if (formulation_ == Formulation::Linear) return;
+  // P = R sigma(S - I) with S = R^T F gives dP = dP_warped + R [(mu I + c G^-1) a]_x, where
+  // G = tr(S) I - S, c = lambda tr(S - I) - 2 mu and a = [g_b]_x R^T dx_b is the axial vector
+  // of R^T dF - dF^T R (dR = R [G^-1 a]_x). Per node pair the added block is
+  // V [R g_a]_x^T (R M R^T) [R g_b]_x with M = mu I + c G^-1 (zero at rest).
+  double* values = K.valuePtr();
+  for (size_t e = 0; e < elements_.size(); ++e) {
+    const Element& el = elements_[e];
+    const Eigen::Matrix3d R = state.rotations[e].toRotationMatrix();
+    const Eigen::Matrix3d S = corotatedStrain(x, el, R) + Eigen::Matrix3d::Identity();
+    const double c = lambda_ * (S.trace() - 3) - 2 * mu_;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(S);
+    Eigen::Vector3d m;
+    for (int k = 0; k < 3; ++k) {
+      const double g = std::max(S.trace() - eig.eigenvalues()[k], 1e-9);
+      m[k] = mu_ + c / g;
+      if (project) m[k] = std::max(m[k], 0.0);
+    }
+    const Eigen::Matrix3d Q = R * eig.eigenvectors();
+    const Eigen::Matrix3d Mr = el.volume * Q * m.asDiagonal() * Q.transpose();
+    const Eigen::Matrix<double, 3, 4> g = R * el.grad;
+    std::array<Eigen::Matrix3d, 4> cross;
+    for (int a = 0; a < 4; ++a) cross[a] = skew(g.col(a));
+    for (int a = 0; a < 4; ++a)
+      for (int b = a; b < 4; ++b) {
+        const Eigen::Matrix3d block = cross[a].transpose() * Mr * cross[b];
         addBlock(values + el.blockOffset[4 * a + b], rowStride_[el.nodes[a]], block);
         if (b != a)
           addBlock(values + el.blockOffset[4 * b + a], rowStride_[el.nodes[b]], block.transpose());

@@ -74,6 +74,10 @@ class FemModel {
   /** \brief Adds -K v (warped stiffness times \p v) into \p f; used for Rayleigh damping. */
   void addStiffnessProduct(const Eigen::VectorXd& v, const RotationState& state, double scale,
                            Eigen::VectorXd& f) const;
+  /** \brief Highest natural angular frequency (rad/s) of the unconstrained lumped-mass system
+      at rest, sqrt of the largest eigenvalue of M^-1 K, by \p iterations power iterations
+      (converges from below). */
+  double highestFrequency(int iterations = 100) const;
   /** \brief Elastic energy of tet \p e (Eq. 3.24, in the corotated frame if corotational). */
   double elementEnergy(int e, const Eigen::VectorXd& x, const RotationState& state) const;
   /** \brief Total elastic energy; optionally writes the per-tet energies. */
@@ -85,6 +89,14 @@ class FemModel {
   /** \brief Assemble the (warped) global stiffness into \p K, which must carry the pattern of
       stiffnessPattern(); values are overwritten, sum of R K_e R^T. */
   void assembleStiffness(const RotationState& state, SparseMatrix& K) const;
+  /** \brief Assemble the consistent tangent -d f_el / dx at \p x into \p K (pattern of
+      stiffnessPattern()): the warped stiffness plus the derivative of the rotation, which
+      restores Newton's quadratic convergence under large rotations. \p state must hold the
+      converged polar rotations of \p x. With \p project the rotation term of each tet is
+      clipped to be positive semi-definite, so the tangent is positive definite wherever the
+      warped stiffness is. Equals assembleStiffness() for the linear formulation. */
+  void assembleTangent(const Eigen::VectorXd& x, const RotationState& state, SparseMatrix& K,
+                       bool project = false) const;
 
  private:
   struct Element {

@@ -9,8 +9,11 @@ namespace ompl_deform::fem {
 
 /** \brief Static equilibrium F = K Q (Eq. 3.29) with Dirichlet nodes and point loads.
 
-    Linear models need one sparse LDL^T solve. Corotational models iterate warped-stiffness
-    Newton steps K_R(x) dx = f_ext + f_el(x) until the residual is small. */
+    Linear models need one sparse LDL^T solve. Corotational models iterate Newton steps
+    K_T(x) dx = f_ext + f_el(x) with the consistent tangent K_T (warped stiffness plus the
+    derivative of the rotation, FemModel::assembleTangent), so they converge quadratically, and
+    a backtracking line search on the total potential. When the full load does not converge,
+    the load and prescribed displacements are applied in increments. */
 class StaticSolver {
  public:
   /** \brief Outcome of a solve. */
@@ -21,10 +24,15 @@ class StaticSolver {
     double energy = 0;
     /** \brief Work of the external loads, f_ext . Q. */
     double externalWork = 0;
-    /** \brief Newton iterations used (1 for linear models). */
+    /** \brief Newton iterations used over all load steps (1 for linear models). */
     int iterations = 0;
+    /** \brief Load increments that converged (1 when the full load converged directly). */
+    int loadSteps = 0;
     /** \brief Final residual norm relative to the load norm. */
     double relativeResidual = 0;
+    /** \brief Relative residual before each Newton iteration of the last load step and after
+        the last one (its ratios show the convergence rate). */
+    std::vector<double> residuals;
   };
 
   /** \brief Solver for \p model. */
@@ -39,9 +47,10 @@ class StaticSolver {
   void addLoad(int node, const Eigen::Vector3d& f);
   /** \brief Body force per unit mass (e.g. gravity, m/s^2), applied through the lumped mass. */
   void setGravity(const Eigen::Vector3d& g) { gravity_ = g; }
-  /** \brief Solve; throws FemError if the problem is unconstrained or singular, or if the
-      corotational iteration does not converge within \p maxIterations. */
-  Result solve(int maxIterations = 100, double tolerance = 1e-9) const;
+  /** \brief Solve until the residual relative to the load norm is below \p tolerance; throws
+      FemError if the problem is unconstrained or singular, or if the corotational iteration
+      does not converge within \p maxIterations Newton iterations (over all load steps). */
+  Result solve(int maxIterations = 200, double tolerance = 1e-9) const;
   /** \brief Stacked external force vector (loads plus gravity). */
   Eigen::VectorXd externalForces() const;
 

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <type_traits>
 
 #include "ompl_deform/fem/AtomicFileWriter.h"
 #include "ompl_deform/fem/FemError.h"
@@ -57,84 +60,148 @@ Eigen::Vector3d point(const TetMesh& mesh, const std::vector<Eigen::Vector3d>* d
   return displacement ? Eigen::Vector3d(mesh.nodes()[i] + (*displacement)[i]) : mesh.nodes()[i];
 }
 
+// Appends the bytes of v (an integer or a double) in little- or big-endian order, whatever
+// the host's order.
+template <class T>
+void appendBytes(std::string& out, T v, bool bigEndian) {
+  std::uint64_t bits = 0;
+  if constexpr (std::is_floating_point_v<T>) {
+    static_assert(sizeof(T) == 8, "doubles only");
+    std::memcpy(&bits, &v, 8);
+  } else {
+    bits = static_cast<std::uint64_t>(v);
+  }
+  for (std::size_t k = 0; k < sizeof(T); ++k) {
+    const std::size_t shift = 8 * (bigEndian ? sizeof(T) - 1 - k : k);
+    out.push_back(static_cast<char>((bits >> shift) & 0xff));
+  }
+}
+
+// One XML DataArray: ASCII rows of `components` values, or an offset into the appended blob.
+class XmlArrays {
+ public:
+  XmlArrays(std::ostream& o, bool binary) : o_(o), binary_(binary) {}
+  template <class T>
+  void write(const char* type, const char* name, int components, const std::vector<T>& v) {
+    o_ << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\"";
+    if (components > 1) o_ << " NumberOfComponents=\"" << components << "\"";
+    if (binary_) {
+      o_ << " format=\"appended\" offset=\"" << blob_.size() << "\"/>\n";
+      appendBytes(blob_, static_cast<std::uint64_t>(v.size() * sizeof(T)), false);
+      for (T x : v) appendBytes(blob_, x, false);
+      return;
+    }
+    o_ << " format=\"ascii\">\n";
+    for (std::size_t i = 0; i < v.size(); i += components) {
+      o_ << "         ";
+      for (int c = 0; c < components; ++c) o_ << ' ' << +v[i + c];
+      o_ << '\n';
+    }
+    o_ << "        </DataArray>\n";
+  }
+  void finish() {
+    if (binary_)
+      o_ << "  <AppendedData encoding=\"raw\">\n    _" << blob_ << "\n  </AppendedData>\n";
+  }
+
+ private:
+  std::ostream& o_;
+  bool binary_;
+  std::string blob_;
+};
+
+std::vector<double> flatten(const std::vector<Eigen::Vector3d>& v) {
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const Eigen::Vector3d& p : v) out.insert(out.end(), {p.x(), p.y(), p.z()});
+  return out;
+}
+
+std::vector<Eigen::Vector3d> points(const TetMesh& mesh,
+                                    const std::vector<Eigen::Vector3d>* displacement) {
+  std::vector<Eigen::Vector3d> p(mesh.numNodes());
+  for (int i = 0; i < mesh.numNodes(); ++i) p[i] = point(mesh, displacement, i);
+  return p;
+}
+
 void writeXml(std::ostream& o, const TetMesh& mesh,
-              const std::vector<Eigen::Vector3d>* displacement, const std::vector<double>* energy) {
+              const std::vector<Eigen::Vector3d>* displacement, const std::vector<double>* energy,
+              bool binary) {
   const int n = mesh.numNodes(), m = mesh.numTets();
   o << "<?xml version=\"1.0\"?>\n"
     << "<!-- ompl_deform tet mesh: points = rest + displacement -->\n"
-    << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    << "<VTKFile type=\"UnstructuredGrid\" version=\"" << (binary ? "1.0" : "0.1")
+    << "\" byte_order=\"LittleEndian\"" << (binary ? " header_type=\"UInt64\"" : "") << ">\n"
     << "  <UnstructuredGrid>\n"
     << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << m << "\">\n";
+  XmlArrays arrays(o, binary);
   if (displacement) {
-    o << "      <PointData Vectors=\"displacement\">\n"
-      << "        <DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" "
-         "format=\"ascii\">\n";
-    for (const Eigen::Vector3d& d : *displacement)
-      o << "          " << d.x() << ' ' << d.y() << ' ' << d.z() << '\n';
-    o << "        </DataArray>\n"
-      << "      </PointData>\n";
+    o << "      <PointData Vectors=\"displacement\">\n";
+    arrays.write("Float64", "displacement", 3, flatten(*displacement));
+    o << "      </PointData>\n";
   }
   if (energy) {
-    o << "      <CellData Scalars=\"energy\">\n"
-      << "        <DataArray type=\"Float64\" Name=\"energy\" format=\"ascii\">\n";
-    for (double e : *energy) o << "          " << e << '\n';
-    o << "        </DataArray>\n"
-      << "      </CellData>\n";
+    o << "      <CellData Scalars=\"energy\">\n";
+    arrays.write("Float64", "energy", 1, *energy);
+    o << "      </CellData>\n";
   }
-  o << "      <Points>\n"
-    << "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" "
-       "format=\"ascii\">\n";
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = point(mesh, displacement, i);
-    o << "          " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  }
-  o << "        </DataArray>\n"
-    << "      </Points>\n"
-    << "      <Cells>\n"
-    << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const Tet& t : mesh.tets())
-    o << "          " << t[0] << ' ' << t[1] << ' ' << t[2] << ' ' << t[3] << '\n';
-  o << "        </DataArray>\n"
-    << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (int c = 0; c < m; ++c) o << "          " << 4 * (c + 1) << '\n';
-  o << "        </DataArray>\n"
-    << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (int c = 0; c < m; ++c) o << "          " << kVtkTetra << '\n';
-  o << "        </DataArray>\n"
-    << "      </Cells>\n"
+  o << "      <Points>\n";
+  arrays.write("Float64", "Points", 3, flatten(points(mesh, displacement)));
+  o << "      </Points>\n"
+    << "      <Cells>\n";
+  std::vector<std::int64_t> connectivity, offsets(m);
+  connectivity.reserve(4 * m);
+  for (const Tet& t : mesh.tets()) connectivity.insert(connectivity.end(), t.begin(), t.end());
+  for (int c = 0; c < m; ++c) offsets[c] = 4 * (c + 1);
+  arrays.write("Int64", "connectivity", 4, connectivity);
+  arrays.write("Int64", "offsets", 1, offsets);
+  arrays.write("UInt8", "types", 1, std::vector<std::uint8_t>(m, kVtkTetra));
+  o << "      </Cells>\n"
     << "    </Piece>\n"
-    << "  </UnstructuredGrid>\n"
-    << "</VTKFile>\n";
+    << "  </UnstructuredGrid>\n";
+  arrays.finish();
+  o << "</VTKFile>\n";
+}
+
+// Legacy section values: text rows of `components`, or big-endian binary followed by '\n'.
+template <class T>
+void writeLegacyValues(std::ostream& o, const std::vector<T>& v, int components, bool binary) {
+  if (binary) {
+    std::string bytes;
+    bytes.reserve(v.size() * sizeof(T));
+    for (T x : v) appendBytes(bytes, x, true);
+    o << bytes << '\n';
+    return;
+  }
+  for (std::size_t i = 0; i < v.size(); i += components)
+    for (int c = 0; c < components; ++c) o << v[i + c] << (c + 1 < components ? ' ' : '\n');
 }
 
 void writeLegacy(std::ostream& o, const TetMesh& mesh,
                  const std::vector<Eigen::Vector3d>* displacement,
-                 const std::vector<double>* energy) {
+                 const std::vector<double>* energy, bool binary) {
   const int n = mesh.numNodes(), m = mesh.numTets();
   o << "# vtk DataFile Version 3.0\n"
     << "ompl_deform tet mesh: points = rest + displacement\n"
-    << "ASCII\n"
-    << "DATASET UNSTRUCTURED_GRID\n"
+    << (binary ? "BINARY\n" : "ASCII\n") << "DATASET UNSTRUCTURED_GRID\n"
     << "POINTS " << n << " double\n";
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = point(mesh, displacement, i);
-    o << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  }
+  writeLegacyValues(o, flatten(points(mesh, displacement)), 3, binary);
+  std::vector<std::int32_t> cells;
+  cells.reserve(5 * m);
+  for (const Tet& t : mesh.tets()) cells.insert(cells.end(), {4, t[0], t[1], t[2], t[3]});
   o << "CELLS " << m << ' ' << 5 * m << '\n';
-  for (const Tet& t : mesh.tets())
-    o << "4 " << t[0] << ' ' << t[1] << ' ' << t[2] << ' ' << t[3] << '\n';
+  writeLegacyValues(o, cells, 5, binary);
   o << "CELL_TYPES " << m << '\n';
-  for (int c = 0; c < m; ++c) o << kVtkTetra << '\n';
+  writeLegacyValues(o, std::vector<std::int32_t>(m, kVtkTetra), 1, binary);
   if (energy) {
     o << "CELL_DATA " << m << '\n'
       << "SCALARS energy double 1\n"
       << "LOOKUP_TABLE default\n";
-    for (double e : *energy) o << e << '\n';
+    writeLegacyValues(o, *energy, 1, binary);
   }
   if (displacement) {
     o << "POINT_DATA " << n << '\n' << "VECTORS displacement double\n";
-    for (const Eigen::Vector3d& d : *displacement)
-      o << d.x() << ' ' << d.y() << ' ' << d.z() << '\n';
+    writeLegacyValues(o, flatten(*displacement), 3, binary);
   }
 }
 
@@ -142,7 +209,7 @@ void writeLegacy(std::ostream& o, const TetMesh& mesh,
 
 void VtkWriter::write(const std::string& path, const TetMesh& mesh,
                       const std::vector<Eigen::Vector3d>* displacement,
-                      const std::vector<double>* energy) {
+                      const std::vector<double>* energy, Encoding encoding) {
   const std::string ext = lowerExtension(path);
   if (ext != ".vtu" && ext != ".vtk")
     throw FemError(path + ": unknown VTK file extension '" + ext + "' (use .vtu or .vtk)");
@@ -151,9 +218,9 @@ void VtkWriter::write(const std::string& path, const TetMesh& mesh,
   std::ostream& o = file.stream();
   o << std::setprecision(17);
   if (ext == ".vtu")
-    writeXml(o, mesh, displacement, energy);
+    writeXml(o, mesh, displacement, energy, encoding == Encoding::Binary);
   else
-    writeLegacy(o, mesh, displacement, energy);
+    writeLegacy(o, mesh, displacement, energy, encoding == Encoding::Binary);
   file.commit();
 }
 
