@@ -62,6 +62,40 @@ foreach(case "bad_key|bad_key.yaml:4: unknown key 'material.young'"
   set_tests_properties(cli_simulate_error_${name} PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "${regex}")
 endforeach()
+# Scene errors that used to be accepted (or exit 105): exit status 1, file:line and the field.
+set(sim_error_script ${CMAKE_CURRENT_SOURCE_DIR}/SimulateError.cmake)
+foreach(case
+    "cells_fraction|sim_cells_fraction.yaml:2: 'mesh.box.cells' must be an integer >= 1"
+    "box_and_file|sim_box_and_file.yaml:2: mesh takes only one of 'box', 'file' or 'object'"
+    "duplicate_key|sim_duplicate_key.yaml:5: key 'material.youngs_modulus' is given twice"
+    "negative_frames|sim_negative_frames.yaml:9: 'solve.frames' must be an integer >= 0"
+    "fixed_none|sim_fixed_none.yaml:5: fixed\\[\\] selects no node"
+    "too_many_steps|sim_too_many_steps.yaml:9: solve.duration / solve.time_step = 2.2e\\+09 steps is more than the limit"
+    "verlet_unstable|sim_verlet_unstable.yaml:13: dynamic settings: time_step = 0.01 s exceeds the Verlet stability limit"
+    "missing_file|no_such_scene.yaml: cannot open scene file \\(no such file\\)")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  string(REGEX REPLACE ":.*" "" scene_file "${regex}")
+  add_test(NAME cli_simulate_error_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
+      -DSCENE=${PROJECT_SOURCE_DIR}/tests/data/cli/${scene_file}
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sim_${name}.vtu "-DREGEX=${regex}" -P ${sim_error_script})
+  set_tests_properties(cli_simulate_error_${name} PROPERTIES LABELS cli)
+endforeach()
+# solve.solver_tolerance reaches the static solve: 1e-2 stops Newton after two iterations
+# (the default 1e-9 needs four on this mesh).
+add_test(NAME cli_simulate_static_tolerance
+  COMMAND $<TARGET_FILE:ompl-deform> simulate ${PROJECT_SOURCE_DIR}/tests/data/cli/sim_static_tolerance.yaml
+    --out ${CMAKE_CURRENT_BINARY_DIR}/sim_static_tolerance.vtu)
+set_tests_properties(cli_simulate_static_tolerance PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "static solve: 2 iteration\\(s\\), relative residual 0\\.00[0-9]+ \\(tolerance 0\\.01\\)")
+# Binary VTK output: raw appended data.
+add_test(NAME cli_simulate_binary_vtk
+  COMMAND $<TARGET_FILE:ompl-deform> simulate ${PROJECT_SOURCE_DIR}/demos/fem/cantilever_static.yaml
+    --vtk-format binary --out ${CMAKE_CURRENT_BINARY_DIR}/cantilever_binary.vtu)
+set_tests_properties(cli_simulate_binary_vtk PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "max displacement: 0\\.0(3[5-9]|40|41).*wrote .*cantilever_binary\\.vtu")
 # ompl-deform plan / bench: output files checked by PlanBench.cmake.
 set(plan_bench_script ${CMAKE_CURRENT_SOURCE_DIR}/PlanBench.cmake)
 foreach(mode plan bench)

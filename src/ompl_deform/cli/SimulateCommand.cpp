@@ -1,6 +1,8 @@
 // `ompl-deform simulate`: static or dynamic FEM of one object described by a YAML scene.
 #include <unistd.h>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +12,7 @@
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/fem/BoxMesher.h"
 #include "ompl_deform/fem/DynamicSimulator.h"
+#include "ompl_deform/fem/FemError.h"
 #include "ompl_deform/fem/GmshReader.h"
 #include "ompl_deform/fem/StaticSolver.h"
 #include "ompl_deform/fem/TetGenReader.h"
@@ -19,6 +22,8 @@ namespace ompl_deform::cli {
 namespace {
 
 using fem::TetMesh;
+
+constexpr double kMaxSteps = 1e9;  // dynamic steps per run (64-bit counter)
 
 struct Scene {
   std::shared_ptr<TetMesh> mesh;
@@ -32,21 +37,38 @@ struct Scene {
   fem::DynamicSettings dyn;
   double duration = 1.0;
   int frames = 0;
+  bool toleranceGiven = false;  // solve.solver_tolerance also sets the static tolerance
+  std::string solveWhere;       // "file:line: " of the solve section (of the file without one)
 };
+
+/** A positive integer read from a number (2.5 is an error, not 2). */
+int getCount(const std::string& file, const YAML::Node& node, const std::string& key, int lo) {
+  const double v = getNumber(file, node, key);
+  if (v != std::floor(v) || v < lo || v > 1e9)
+    throw std::runtime_error(where(file, node) + "'" + key +
+                             "' must be an integer >= " + std::to_string(lo));
+  return static_cast<int>(v);
+}
 
 std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m, Scene& scene) {
   checkKeys(file, m, "mesh", {"box", "file", "object", "voxel_cells", "anchor"});
+  if ((m["box"] ? 1 : 0) + (m["file"] ? 1 : 0) + (m["object"] ? 1 : 0) > 1)
+    throw std::runtime_error(where(file, m) + "mesh takes only one of 'box', 'file' or 'object'");
   const auto dir = std::filesystem::path(file).parent_path();
   if (m["box"]) {
     const YAML::Node b = m["box"];
     checkKeys(file, b, "mesh.box", {"size", "cells", "center"});
     if (!b["size"] || !b["cells"])
       throw std::runtime_error(where(file, b) + "mesh.box needs 'size' and 'cells'");
-    const Eigen::Vector3d cells = getVector3(file, b["cells"], "mesh.box.cells");
+    const YAML::Node c = b["cells"];
+    if (!c.IsSequence() || c.size() != 3)
+      throw std::runtime_error(where(file, c) + "'mesh.box.cells' must be a list of 3 integers");
+    Eigen::Vector3i cells;
+    for (int k = 0; k < 3; ++k) cells[k] = getCount(file, c[k], "mesh.box.cells", 1);
     const Eigen::Vector3d center =
         b["center"] ? getVector3(file, b["center"], "mesh.box.center") : Eigen::Vector3d::Zero();
-    return std::make_shared<TetMesh>(fem::BoxMesher::mesh(
-        getVector3(file, b["size"], "mesh.box.size"), cells.cast<int>(), center));
+    return std::make_shared<TetMesh>(
+        fem::BoxMesher::mesh(getVector3(file, b["size"], "mesh.box.size"), cells, center));
   }
   if (m["object"]) {
     const auto obj = cost::ObjectLibrary::make(get<std::string>(file, m["object"], "mesh.object"));
@@ -65,10 +87,14 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m, 
       return std::make_shared<TetMesh>(fem::TetGenReader::read(path));
     const std::string anchor =
         m["anchor"] ? get<std::string>(file, m["anchor"], "mesh.anchor") : "none";
+    if (anchor != "none" && anchor != "bottom" && anchor != "top")
+      throw std::runtime_error(where(file, m["anchor"]) +
+                               "mesh.anchor must be 'none', 'bottom' or 'top'");
     const auto rule = anchor == "bottom" ? cost::AnchorRule::Bottom
                       : anchor == "top"  ? cost::AnchorRule::Top
                                          : cost::AnchorRule::None;
-    const int cells = m["voxel_cells"] ? get<int>(file, m["voxel_cells"], "mesh.voxel_cells") : 16;
+    const int cells =
+        m["voxel_cells"] ? getCount(file, m["voxel_cells"], "mesh.voxel_cells", 1) : 16;
     auto obj = cost::ObjectLibrary::fromFile(path, scene.material, rule, 0.02, cells);
     scene.fixed = obj.fixedNodes;
     return std::make_shared<TetMesh>(obj.mesh);
@@ -108,7 +134,7 @@ std::vector<int> select(const std::string& file, const YAML::Node& s, const TetM
   if (s["nodes"]) {
     std::vector<int> out;
     for (const auto& n : s["nodes"]) {
-      const int i = get<int>(file, n, ctx + ".nodes");
+      const int i = getCount(file, n, ctx + ".nodes", 0);
       if (i < 0 || i >= mesh.numNodes())
         throw std::runtime_error(where(file, n) + ctx + ".nodes: node " + std::to_string(i) +
                                  " outside [0, " + std::to_string(mesh.numNodes()) + ")");
@@ -141,6 +167,11 @@ std::vector<int> select(const std::string& file, const YAML::Node& s, const TetM
 }
 
 Scene readScene(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw std::runtime_error(
+        file + ": cannot open scene file (" +
+        (std::filesystem::exists(file, ec) ? "not a regular file" : "no such file") + ")");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);
@@ -152,9 +183,15 @@ Scene readScene(const std::string& file) {
   checkKeys(file, root, "scene",
             {"mesh", "material", "formulation", "fixed", "loads", "gravity", "solve"});
   Scene s;
-  if (!root["mesh"]) throw std::runtime_error(file + ": scene needs a 'mesh'");
+  if (!root["mesh"]) throw std::runtime_error(where(file, root) + "scene needs a 'mesh'");
   if (root["material"]) s.material = readMaterial(file, root["material"], s.material);
-  s.mesh = readMesh(file, root["mesh"], s);
+  try {
+    s.mesh = readMesh(file, root["mesh"], s);
+  } catch (const fem::FemError& e) {  // mesh and object errors: name the scene entry too
+    throw std::runtime_error(where(file, root["mesh"]) + "mesh: " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(where(file, root["mesh"]) + "mesh: " + e.what());
+  }
   if (root["material"]) s.material = readMaterial(file, root["material"], s.material);
   if (root["formulation"]) {
     const auto f = get<std::string>(file, root["formulation"], "formulation");
@@ -167,7 +204,9 @@ Scene readScene(const std::string& file) {
   s.loads = Eigen::VectorXd::Zero(3 * s.mesh->numNodes());
   for (const auto& f : root["fixed"]) {
     checkKeys(file, f, "fixed[]", {"plane", "box", "nodes"});
-    for (int i : select(file, f, *s.mesh, "fixed[]")) s.fixed.push_back(i);
+    const auto nodes = select(file, f, *s.mesh, "fixed[]");
+    if (nodes.empty()) throw std::runtime_error(where(file, f) + "fixed[] selects no node");
+    for (int i : nodes) s.fixed.push_back(i);
   }
   for (const auto& l : root["loads"]) {
     checkKeys(file, l, "loads[]", {"plane", "box", "nodes", "force"});
@@ -178,6 +217,7 @@ Scene readScene(const std::string& file) {
     for (int i : nodes) s.loads.segment<3>(3 * i) += total / nodes.size();
   }
   if (root["gravity"]) s.gravity = getVector3(file, root["gravity"], "gravity");
+  s.solveWhere = root["solve"] ? where(file, root["solve"]) : file + ": ";
   if (const YAML::Node sv = root["solve"]) {
     checkKeys(file, sv, "solve",
               {"mode", "integrator", "time_step", "duration", "frames", "solver_tolerance"});
@@ -197,23 +237,39 @@ Scene readScene(const std::string& file) {
     }
     if (sv["time_step"]) s.dyn.timeStep = getNumber(file, sv["time_step"], "solve.time_step");
     if (sv["duration"]) s.duration = getNumber(file, sv["duration"], "solve.duration");
-    if (sv["frames"]) s.frames = get<int>(file, sv["frames"], "solve.frames");
-    if (sv["solver_tolerance"])
+    if (sv["frames"]) s.frames = getCount(file, sv["frames"], "solve.frames", 0);
+    if (sv["solver_tolerance"]) {
       s.dyn.solverTolerance = getNumber(file, sv["solver_tolerance"], "solve.solver_tolerance");
-    if (!(s.duration > 0)) throw std::runtime_error(where(file, sv) + "solve.duration must be > 0");
+      s.toleranceGiven = true;
+      if (!(s.dyn.solverTolerance > 0) || s.dyn.solverTolerance >= 1)
+        throw std::runtime_error(where(file, sv["solver_tolerance"]) +
+                                 "solve.solver_tolerance must be in (0, 1)");
+    }
+    if (!(s.duration > 0))
+      throw std::runtime_error(where(file, sv["duration"] ? sv["duration"] : sv) +
+                               "solve.duration must be > 0");
+    if (sv["time_step"] && !(s.dyn.timeStep > 0))
+      throw std::runtime_error(where(file, sv["time_step"]) + "solve.time_step must be > 0");
+    if (s.dynamic && s.duration / s.dyn.timeStep > kMaxSteps) {
+      std::ostringstream m;
+      m << where(file, sv["duration"] ? sv["duration"] : sv)
+        << "solve.duration / solve.time_step = " << s.duration / s.dyn.timeStep
+        << " steps is more than the limit of " << kMaxSteps;
+      throw std::runtime_error(m.str());
+    }
   }
   s.dyn.gravity = s.gravity;
   return s;
 }
 
 void writeVtk(const std::string& path, const TetMesh& mesh, const Eigen::VectorXd& u,
-              const std::vector<double>& energy) {
+              const std::vector<double>& energy, fem::VtkWriter::Encoding format) {
   std::vector<Eigen::Vector3d> disp(mesh.numNodes());
   for (int i = 0; i < mesh.numNodes(); ++i) disp[i] = u.segment<3>(3 * i);
-  fem::VtkWriter::write(path, mesh, &disp, &energy);
+  fem::VtkWriter::write(path, mesh, &disp, &energy, format);
 }
 
-std::string framePath(const std::string& out, int k) {
+std::string framePath(const std::string& out, std::int64_t k) {
   std::filesystem::path p(out);
   std::ostringstream name;
   name << p.stem().string() << "_" << std::setw(4) << std::setfill('0') << k
@@ -221,7 +277,8 @@ std::string framePath(const std::string& out, int k) {
   return (p.parent_path() / name.str()).string();
 }
 
-void runSimulate(const std::string& sceneFile, const std::string& out) {
+void runSimulate(const std::string& sceneFile, const std::string& out,
+                 fem::VtkWriter::Encoding format) {
   const Scene s = readScene(sceneFile);
   auto model = std::make_shared<fem::FemModel>(s.mesh, s.material, s.formulation);
   std::cout << "mesh: " << s.mesh->numNodes() << " nodes, " << s.mesh->numTets() << " tets, "
@@ -231,47 +288,55 @@ void runSimulate(const std::string& sceneFile, const std::string& out) {
   Eigen::VectorXd u;
   std::vector<double> energy;
   double total = 0;
-  if (!s.dynamic) {
-    fem::StaticSolver solver(model);
-    solver.fixNodes(s.fixed);
-    solver.setGravity(s.gravity);
-    for (int i = 0; i < s.mesh->numNodes(); ++i)
-      if (s.loads.segment<3>(3 * i).squaredNorm() > 0) solver.addLoad(i, s.loads.segment<3>(3 * i));
-    const auto r = solver.solve();
-    u = r.displacement;
-    std::cout << "static solve: " << r.iterations << " iteration(s), relative residual "
-              << r.relativeResidual << "\n";
-    fem::RotationState rot = model->identityRotations();
-    const Eigen::VectorXd x = model->restPositions() + u;
-    model->updateRotations(x, rot, 50);
-    total = model->energy(x, rot, &energy);
-  } else {
-    fem::DynamicSimulator sim(model, s.dyn);
-    sim.fixNodes(s.fixed);
-    for (int i = 0; i < s.mesh->numNodes(); ++i)
-      if (s.loads.segment<3>(3 * i).squaredNorm() > 0)
-        sim.setExternalForce(i, s.loads.segment<3>(3 * i));
-    const int steps = static_cast<int>(std::ceil(s.duration / s.dyn.timeStep));
-    const int every = s.frames > 0 ? std::max(1, steps / s.frames) : 0;
-    const bool tty = isatty(STDOUT_FILENO) != 0;  // rewrite one line only on a terminal
-    for (int k = 1; k <= steps; ++k) {
-      sim.step();
-      if (every && k % every == 0) {
-        std::vector<double> e;
-        sim.elasticEnergy(&e);
-        writeVtk(framePath(out, k / every), *s.mesh, sim.displacement(), e);
+  try {
+    if (!s.dynamic) {
+      fem::StaticSolver solver(model);
+      solver.fixNodes(s.fixed);
+      solver.setGravity(s.gravity);
+      for (int i = 0; i < s.mesh->numNodes(); ++i)
+        if (s.loads.segment<3>(3 * i).squaredNorm() > 0)
+          solver.addLoad(i, s.loads.segment<3>(3 * i));
+      const double tolerance = s.toleranceGiven ? s.dyn.solverTolerance : 1e-9;
+      const auto r = solver.solve(200, tolerance);
+      u = r.displacement;
+      std::cout << "static solve: " << r.iterations << " iteration(s), relative residual "
+                << r.relativeResidual << " (tolerance " << tolerance << ")";
+      if (r.loadSteps > 1) std::cout << " in " << r.loadSteps << " load steps";
+      std::cout << "\n";
+      fem::RotationState rot = model->identityRotations();
+      const Eigen::VectorXd x = model->restPositions() + u;
+      model->updateRotations(x, rot, 50);
+      total = model->energy(x, rot, &energy);
+    } else {
+      fem::DynamicSimulator sim(model, s.dyn);
+      sim.fixNodes(s.fixed);
+      for (int i = 0; i < s.mesh->numNodes(); ++i)
+        if (s.loads.segment<3>(3 * i).squaredNorm() > 0)
+          sim.setExternalForce(i, s.loads.segment<3>(3 * i));
+      const std::int64_t steps = static_cast<std::int64_t>(std::ceil(s.duration / s.dyn.timeStep));
+      const std::int64_t every = s.frames > 0 ? std::max<std::int64_t>(1, steps / s.frames) : 0;
+      const bool tty = isatty(STDOUT_FILENO) != 0;  // rewrite one line only on a terminal
+      for (std::int64_t k = 1; k <= steps; ++k) {
+        sim.step();
+        if (every && k % every == 0) {
+          std::vector<double> e;
+          sim.elasticEnergy(&e);
+          writeVtk(framePath(out, k / every), *s.mesh, sim.displacement(), e, format);
+        }
+        if (k % std::max<std::int64_t>(1, steps / 10) == 0 || k == steps)
+          std::cout << (tty ? "\r" : "") << "  step " << k << "/" << steps << "  t = " << sim.time()
+                    << " s  elastic " << sim.elasticEnergy() << " J  kinetic "
+                    << sim.kineticEnergy() << " J" << (tty ? "" : "\n") << std::flush;
       }
-      if (k % std::max(1, steps / 10) == 0 || k == steps)
-        std::cout << (tty ? "\r" : "") << "  step " << k << "/" << steps << "  t = " << sim.time()
-                  << " s  elastic " << sim.elasticEnergy() << " J  kinetic " << sim.kineticEnergy()
-                  << " J" << (tty ? "" : "\n") << std::flush;
+      if (tty) std::cout << "\n";
+      u = sim.displacement();
+      total = sim.elasticEnergy(&energy);
     }
-    if (tty) std::cout << "\n";
-    u = sim.displacement();
-    total = sim.elasticEnergy(&energy);
+  } catch (const fem::FemError& e) {
+    throw std::runtime_error(s.solveWhere + e.what());  // name the scene that failed
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  writeVtk(out, *s.mesh, u, energy);
+  writeVtk(out, *s.mesh, u, energy, format);
   double maxDisp = 0;
   for (int i = 0; i < s.mesh->numNodes(); ++i)
     maxDisp = std::max(maxDisp, u.segment<3>(3 * i).norm());
@@ -283,17 +348,26 @@ void runSimulate(const std::string& sceneFile, const std::string& out) {
 }  // namespace
 
 void addSimulateCommand(CLI::App& app) {
-  auto* cmd =
-      app.add_subcommand("simulate",
-                         "FEM simulation of one object from a YAML scene: static solve or dynamic "
-                         "steps; writes VTK (.vtu/.vtk) with displacement and per-tet energy");
+  auto* cmd = app.add_subcommand(
+      "simulate",
+      "FEM simulation of one object from a YAML scene: static solve or dynamic steps; writes VTK "
+      "(.vtu/.vtk) whose points are the deformed positions, with the point array "
+      "'displacement' and the per-tet 'energy'");
   auto scene = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("simulate.vtu");
-  cmd->add_option("scene", *scene, "scene file (see demos/fem/*.yaml)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  auto format = std::make_shared<std::string>("ascii");
+  cmd->add_option("scene", *scene, "scene file (see demos/fem/*.yaml)")->required();
   cmd->add_option("-o,--out", *out, "output VTK file (.vtu or .vtk)")->capture_default_str();
-  cmd->callback([scene, out] { runSimulate(*scene, *out); });
+  cmd->add_option("--vtk-format", *format,
+                  "ascii, or binary (raw appended data in .vtu, BINARY in legacy .vtk) for "
+                  "large meshes")
+      ->check(CLI::IsMember({"ascii", "binary"}))
+      ->capture_default_str();
+  cmd->callback([scene, out, format] {
+    runSimulate(
+        *scene, *out,
+        *format == "binary" ? fem::VtkWriter::Encoding::Binary : fem::VtkWriter::Encoding::Ascii);
+  });
 }
 
 }  // namespace ompl_deform::cli

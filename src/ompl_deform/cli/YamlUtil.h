@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <initializer_list>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -11,15 +13,20 @@ namespace ompl_deform::cli {
 
 /** \brief "file:line: " prefix for errors about \p node. */
 inline std::string where(const std::string& file, const YAML::Node& node) {
-  return file + ":" + std::to_string(node.Mark().line + 1) + ": ";
+  return file + ":" + std::to_string(std::max(node.Mark().line, 0) + 1) + ": ";  // null: line 1
 }
 
-/** \brief Throw if \p node has a key outside \p allowed (names \p context.key). */
+/** \brief Throw if \p node has a key outside \p allowed or a key given twice (names
+    \p context.key). */
 inline void checkKeys(const std::string& file, const YAML::Node& node, const std::string& context,
                       std::initializer_list<const char*> allowed) {
   if (!node.IsMap()) throw std::runtime_error(where(file, node) + context + " must be a mapping");
+  std::set<std::string> seen;
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
+    if (!seen.insert(key).second)
+      throw std::runtime_error(where(file, kv.first) + "key '" + context + "." + key +
+                               "' is given twice");
     bool ok = false;
     for (const char* a : allowed) ok = ok || key == a;
     if (!ok) {
