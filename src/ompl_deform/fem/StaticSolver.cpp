@@ -114,7 +114,7 @@ double potential(const FemModel& model, const Eigen::VectorXd& x, const Rotation
 // Newton iterations at fixed load f from (x, rot) with the consistent tangent (its projected
 // form where it is not positive definite) and a backtracking line search that accepts a step
 // once the potential drops by the Armijo amount or the residual norm drops. Appends relative
-// residuals to history; false if not converged within cap iterations.
+// residuals to history; false if not converged within cap iterations or no step descends.
 bool newton(FreeSystem& sys, Eigen::VectorXd& x, RotationState& rot, const Eigen::VectorXd& f,
             double ref, int cap, double tolerance, int& iterations, std::vector<double>& history) {
   const FemModel& model = sys.model;
@@ -153,7 +153,7 @@ bool newton(FreeSystem& sys, Eigen::VectorXd& x, RotationState& rot, const Eigen
       accepted = resTrial < (1 - 1e-4 * alpha) * res ||
                  potential(model, xTrial, rotTrial, f) <= pi0 - 1e-4 * alpha * slope;
     }
-    if (!accepted) return false;
+    if (!accepted) return rel < 1e-5;  // no descent left: the round-off floor, or a failure
     x.swap(xTrial);
     std::swap(rot, rotTrial);
     r.swap(rTrial);
