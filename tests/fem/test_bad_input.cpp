@@ -59,6 +59,30 @@ TEST(BadInput, UnconstrainedAndSingularStaticProblems) {
   onePin.addLoad(5, {0, 0, 1});
   expectError([&] { onePin.solve(); }, "singular");
   expectError([&] { onePin.addLoad(9999, {0, 0, 1}); }, "node 9999");
+  // The corotational singular problem is caught by the projected tangent too.
+  auto corot = std::make_shared<FemModel>(mesh, test::material(1e5, 0.3));
+  StaticSolver corotPin(corot);
+  corotPin.fixNodes({0});
+  corotPin.addLoad(5, {0, 0, 1});
+  expectError([&] { corotPin.solve(); }, "singular");
+}
+
+TEST(BadInput, StaticIterationLimitAndTolerance) {
+  auto mesh = test::bar(1, 0.1, 0.1, {10, 1, 1});
+  auto model = std::make_shared<FemModel>(mesh, test::material(1e6, 0.0));
+  StaticSolver solver(model);
+  solver.fixNodes(test::nodesOnPlane(*mesh, 0, 0.0));
+  // P L^2 / EI = 10: far beyond one Newton step from the straight beam.
+  for (int v : test::nodesOnPlane(*mesh, 0, 1.0))
+    solver.addLoad(v, {0, 0, -10 * 1e6 * 1e-4 / 12 / 4});
+  expectError([&] { solver.solve(3); }, "did not converge in 3 iterations");
+  expectError([&] { solver.solve(0); }, "maxIterations");
+  expectError([&] { solver.solve(10, 0.0); }, "tolerance");
+  // A loose tolerance stops earlier, at a residual below it.
+  const auto tight = solver.solve(), loose = solver.solve(200, 1e-3);
+  EXPECT_LT(tight.relativeResidual, 1e-9);
+  EXPECT_LE(loose.relativeResidual, 1e-3);
+  EXPECT_LT(loose.iterations, tight.iterations);
 }
 
 TEST(BadInput, DynamicChecks) {
