@@ -65,13 +65,14 @@ endforeach()
 # Scene errors that used to be accepted (or exit 105): exit status 1, file:line and the field.
 set(sim_error_script ${CMAKE_CURRENT_SOURCE_DIR}/SimulateError.cmake)
 foreach(case
-    "cells_fraction|sim_cells_fraction.yaml:2: 'mesh.box.cells' must be an integer >= 1"
+    "cells_fraction|sim_cells_fraction.yaml:2: 'mesh.box.cells' must be an integer in \\[1, 10000\\]"
     "box_and_file|sim_box_and_file.yaml:2: mesh takes only one of 'box', 'file' or 'object'"
     "duplicate_key|sim_duplicate_key.yaml:5: key 'material.youngs_modulus' is given twice"
-    "negative_frames|sim_negative_frames.yaml:9: 'solve.frames' must be an integer >= 0"
+    "negative_frames|sim_negative_frames.yaml:9: 'solve.frames' must be an integer in \\[0, 1000000000\\]"
     "fixed_none|sim_fixed_none.yaml:5: fixed\\[\\] selects no node"
     "too_many_steps|sim_too_many_steps.yaml:9: solve.duration / solve.time_step = 2.2e\\+09 steps is more than the limit"
     "verlet_unstable|sim_verlet_unstable.yaml:13: dynamic settings: time_step = 0.01 s exceeds the Verlet stability limit"
+    "too_many_cells|sim_too_many_cells.yaml:2: 'mesh.box.cells' gives more than 1e7 cells"
     "missing_file|no_such_scene.yaml: cannot open scene file \\(no such file\\)")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

@@ -24,6 +24,7 @@ namespace {
 using fem::TetMesh;
 
 constexpr double kMaxSteps = 1e9;  // dynamic steps per run (64-bit counter)
+constexpr double kMaxCells = 1e7;  // box mesh cells (5 to 6 tets each)
 
 struct Scene {
   std::shared_ptr<TetMesh> mesh;
@@ -41,12 +42,13 @@ struct Scene {
   std::string solveWhere;       // "file:line: " of the solve section (of the file without one)
 };
 
-/** A positive integer read from a number (2.5 is an error, not 2). */
-int getCount(const std::string& file, const YAML::Node& node, const std::string& key, int lo) {
+/** An integer in [lo, hi] read from a number (2.5 is an error, not 2). */
+int getCount(const std::string& file, const YAML::Node& node, const std::string& key, int lo,
+             int hi = 1000000000) {
   const double v = getNumber(file, node, key);
-  if (v != std::floor(v) || v < lo || v > 1e9)
-    throw std::runtime_error(where(file, node) + "'" + key +
-                             "' must be an integer >= " + std::to_string(lo));
+  if (v != std::floor(v) || v < lo || v > hi)
+    throw std::runtime_error(where(file, node) + "'" + key + "' must be an integer in [" +
+                             std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<int>(v);
 }
 
@@ -64,7 +66,9 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m, 
     if (!c.IsSequence() || c.size() != 3)
       throw std::runtime_error(where(file, c) + "'mesh.box.cells' must be a list of 3 integers");
     Eigen::Vector3i cells;
-    for (int k = 0; k < 3; ++k) cells[k] = getCount(file, c[k], "mesh.box.cells", 1);
+    for (int k = 0; k < 3; ++k) cells[k] = getCount(file, c[k], "mesh.box.cells", 1, 10000);
+    if (cells.cast<double>().prod() > kMaxCells)
+      throw std::runtime_error(where(file, c) + "'mesh.box.cells' gives more than 1e7 cells");
     const Eigen::Vector3d center =
         b["center"] ? getVector3(file, b["center"], "mesh.box.center") : Eigen::Vector3d::Zero();
     return std::make_shared<TetMesh>(
@@ -94,7 +98,7 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m, 
                       : anchor == "top"  ? cost::AnchorRule::Top
                                          : cost::AnchorRule::None;
     const int cells =
-        m["voxel_cells"] ? getCount(file, m["voxel_cells"], "mesh.voxel_cells", 1) : 16;
+        m["voxel_cells"] ? getCount(file, m["voxel_cells"], "mesh.voxel_cells", 1, 1000) : 16;
     auto obj = cost::ObjectLibrary::fromFile(path, scene.material, rule, 0.02, cells);
     scene.fixed = obj.fixedNodes;
     return std::make_shared<TetMesh>(obj.mesh);
