@@ -52,7 +52,7 @@ set_tests_properties(cli_simulate_cantilever PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "max displacement: 0\\.0(3[5-9]|40|41)")
 foreach(case "bad_key|bad_key.yaml:4: unknown key 'material.young'"
              "bad_poisson|poisson_ratio = 0.5 is invalid"
-             "unconstrained|problem is unconstrained")
+             "unconstrained|unconstrained.yaml:1: static solve: the problem is unconstrained")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 regex)

@@ -39,7 +39,7 @@ struct Scene {
   double duration = 1.0;
   int frames = 0;
   bool toleranceGiven = false;  // solve.solver_tolerance also sets the static tolerance
-  std::string solveWhere;       // "file:line: " of the solve section (of the file without one)
+  std::string solveWhere;       // "file:line: " of the solve section (else of fixed, else line 1)
 };
 
 /** An integer in [lo, hi] read from a number (2.5 is an error, not 2). */
@@ -221,7 +221,7 @@ Scene readScene(const std::string& file) {
     for (int i : nodes) s.loads.segment<3>(3 * i) += total / nodes.size();
   }
   if (root["gravity"]) s.gravity = getVector3(file, root["gravity"], "gravity");
-  s.solveWhere = root["solve"] ? where(file, root["solve"]) : file + ": ";
+  s.solveWhere = where(file, root["solve"] ? root["solve"] : root["fixed"] ? root["fixed"] : root);
   if (const YAML::Node sv = root["solve"]) {
     checkKeys(file, sv, "solve",
               {"mode", "integrator", "time_step", "duration", "frames", "solver_tolerance"});
