@@ -20,7 +20,7 @@ namespace ompl_deform::fem {
     "energy" holds one double per tet.
 
     Encoding::Ascii writes text with 17 significant digits. Encoding::Binary writes the same
-    values bit-exactly and about three times smaller: in .vtu as raw appended data
+    values bit-exactly in about half the size: in .vtu as raw appended data
     (<AppendedData encoding="raw">, each array preceded by its UInt64 byte count,
     little-endian, header_type="UInt64"), in .vtk as the legacy BINARY format (big-endian).
     The file is written atomically ("<path>.tmp" then rename). */
