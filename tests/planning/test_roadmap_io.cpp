@@ -375,6 +375,8 @@ TEST(RoadmapFile, NonFiniteAndOutOfBoundsMilestones) {
     b->setProblemDefinition(pdef);
     EXPECT_EQ(b->solve(planning_test::firstSolution(pdef, 5)), ob::PlannerStatus::EXACT_SOLUTION);
   }
+}
+
 // Version 3 carries the standard FNV-1a over the bytes before the checksum line; version 2
 // files (legacy start value) still load; counts the file cannot hold fail before allocation.
 TEST(RoadmapFile, Version3ChecksumVersion2StillReadAndCountsChecked) {
