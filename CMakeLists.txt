@@ -14,11 +14,30 @@ option(OMPL_DEFORM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 option(OMPL_DEFORM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_DEFORM_BUILD_BENCHMARKS "Build peer benchmarks (needs Bullet)" ON)
 option(OMPL_DEFORM_FEM_ONLY "Build only the FEM library, its CLI-free tests (sanitizer runs)" OFF)
+option(OMPL_DEFORM_BUILD_FUZZERS
+  "Build the libFuzzer targets in fuzz/ (Clang only; implies OMPL_DEFORM_SANITIZE)" OFF)
+option(OMPL_DEFORM_TSAN "Build with ThreadSanitizer (not with OMPL_DEFORM_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(OMPL_DEFORM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OMPL_DEFORM_BUILD_FUZZERS needs Clang (libFuzzer), e.g. "
+      "-DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage instrumentation for libFuzzer in every library; tests link without libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(OMPL_DEFORM_SANITIZE ON)
+endif()
+if(OMPL_DEFORM_SANITIZE AND OMPL_DEFORM_TSAN)
+  message(FATAL_ERROR "OMPL_DEFORM_TSAN cannot be combined with ASan (OMPL_DEFORM_SANITIZE)")
+endif()
 if(OMPL_DEFORM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(OMPL_DEFORM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 include(GNUInstallDirs)
@@ -43,6 +62,9 @@ if(OMPL_DEFORM_BUILD_TESTS)
 endif()
 if(OMPL_DEFORM_BUILD_BENCHMARKS AND NOT OMPL_DEFORM_FEM_ONLY)
   add_subdirectory(benchmarks)
+endif()
+if(OMPL_DEFORM_BUILD_FUZZERS AND NOT OMPL_DEFORM_FEM_ONLY)
+  add_subdirectory(fuzz)
 endif()
 
 # Package export: find_package(ompl_deform) gives ompl_deform::<module> targets.

@@ -1,10 +1,14 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace ompl_deform::cli {
 
 /** \brief Register `ompl-deform simulate` (FEM statics and dynamics from a scene file). */
 void addSimulateCommand(CLI::App& app);
+/** \brief Read and validate the `simulate` scene \p sceneFile without running it (the FEM scene
+    fuzz target); throws std::runtime_error naming the file and line. */
+void checkSimulateScene(const std::string& sceneFile);
 /** \brief Register `ompl-deform generate` (deformation-cost data sets, thesis 5.5). */ void
 addGenerateCommand(CLI::App& app);
 /** \brief Register `ompl-deform train` (GP cost model from a data set). */ void addTrainCommand(

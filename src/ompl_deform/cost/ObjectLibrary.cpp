@@ -265,9 +265,10 @@ std::vector<int> ObjectLibrary::anchorNodes(const fem::TetMesh& mesh, AnchorRule
   const auto [lo, hi] = mesh.bounds();
   const double scale = std::max(1.0, (hi - lo).maxCoeff());
   const double tol = tolerance + 1e-12 * scale;
+  const double bottom = lo.z(), top = hi.z();  // lambdas cannot capture bindings before C++20
   if (rule == AnchorRule::Bottom)
-    return sortedUnique(mesh.nodesWhere([&](const Vector3d& p) { return p.z() <= lo.z() + tol; }));
-  return sortedUnique(mesh.nodesWhere([&](const Vector3d& p) { return p.z() >= hi.z() - tol; }));
+    return sortedUnique(mesh.nodesWhere([&](const Vector3d& p) { return p.z() <= bottom + tol; }));
+  return sortedUnique(mesh.nodesWhere([&](const Vector3d& p) { return p.z() >= top - tol; }));
 }
 
 fem::TetMesh ObjectLibrary::centred(const fem::TetMesh& mesh) {

@@ -1,0 +1,14 @@
+// Fuzz target: the FEM scene YAML of `ompl-deform simulate` (read and validated, not run).
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "FuzzInput.h"
+#include "ompl_deform/cli/Commands.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = ompl_deform::fuzz::writeInput(
+      std::string_view(reinterpret_cast<const char*>(data), size), "scene.yaml");
+  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::cli::checkSimulateScene(path); });
+  return 0;
+}

@@ -1,0 +1,14 @@
+// Fuzz target: STL meshes, ASCII and binary (fem::SurfaceMesh::readStl).
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "FuzzInput.h"
+#include "ompl_deform/fem/SurfaceMesh.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = ompl_deform::fuzz::writeInput(
+      std::string_view(reinterpret_cast<const char*>(data), size), "input.stl");
+  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::fem::SurfaceMesh::readStl(path); });
+  return 0;
+}
