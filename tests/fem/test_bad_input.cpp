@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "FemTestUtil.h"
+#include "ompl_deform/fem/BoxMesher.h"
 #include "ompl_deform/fem/DynamicSimulator.h"
 #include "ompl_deform/fem/FemError.h"
 
@@ -35,6 +36,18 @@ TEST(BadInput, MeshChecks) {
   EXPECT_EQ(fixed.flippedTets(), 1);
   EXPECT_GT(fixed.tetVolume(0), 0);
   EXPECT_EQ(fixed.surface().size(), 4u);
+}
+
+// Found by fuzz/fuzz_fem_scene: 10^5 cells per axis overflowed the int cell count and asked
+// for 2.4e16 bytes.
+TEST(BadInput, BoxMesherRefusesMoreThanMaxCells) {
+  expectError(
+      [] {
+        BoxMesher::mesh({1, 1, 1}, {100000, 100000, 100000});
+      },
+      "box mesher: 100000 x 100000 x 100000 cells, at most 1000000 in all");
+  expectError([] { BoxMesher::mesh({1, 1, 1}, {1001, 1000, 1}); }, "at most 1000000 in all");
+  EXPECT_EQ(BoxMesher::mesh({1, 1, 1}, {1000, 1, 1}).numTets(), 5000);
 }
 
 TEST(BadInput, MaterialChecks) {

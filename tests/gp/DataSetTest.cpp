@@ -88,6 +88,19 @@ TEST(DataSet, LoadErrorsNameFileAndLine) {
   std::remove(path.c_str());
 }
 
+// Found by fuzz/fuzz_dataset: a header claiming 10^8 rows allocated 2.4 GB before failing.
+TEST(DataSet, RowCountBeyondTheFileIsRejectedBeforeAllocating) {
+  const auto ds = ompl_deform::gp::test::syntheticDataSet(10, 2, 2);
+  const std::string path = ::testing::TempDir() + "/ds_rows.txt";
+  ds.save(path);
+  const std::string good = readAll(path);
+  writeAll(path, replaceLine(good, 2, "rows 100000000"));
+  expectError(path, ":3: header says 100000000 rows, the ");
+  writeAll(path, replaceLine(good, 2, "rows 9223372036854775807"));
+  expectError(path, ":3: header says 9223372036854775807 rows");
+  std::remove(path.c_str());
+}
+
 TEST(DataSet, AppendSumsCounts) {
   auto a = ompl_deform::gp::test::syntheticDataSet(10, 3, 1);
   const auto b = ompl_deform::gp::test::syntheticDataSet(5, 3, 2);

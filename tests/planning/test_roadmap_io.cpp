@@ -203,6 +203,35 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
     std::remove(f.c_str());
 }
 
+// Found by fuzz/fuzz_roadmap: counts in the file were allocated before the lines were read
+// (a claimed 10^11 reals per state or vertices ran out of memory).
+TEST(RoadmapFile, HugeCountsAreRejectedWithoutAllocating) {
+  using ompl_deform::planning::RoadmapFile;
+  const std::string path = tempFile("huge.roadmap");
+  auto readError = [&](const std::string& body) {
+    spit(path, withChecksum(body));
+    try {
+      RoadmapFile::read(path);
+    } catch (const PlanningError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(readError("ompl_deform_roadmap 2\nspace 3 100000000000 SE2\ncosts generic\n"
+                      "objects 0\nvertices 1\nedges 0\nv 0x0p+0 0x0p+0 0x0p+0\n")
+                .find(path + ":7: missing state value"),
+            std::string::npos);
+  EXPECT_NE(readError("ompl_deform_roadmap 2\nspace 2 2 R2\ncosts generic\nobjects 0\n"
+                      "vertices 100000000000\nedges 0\nv 0x0p+0 0x0p+0\n")
+                .find(path + ": truncated roadmap file (missing vertex lines)"),
+            std::string::npos);
+  EXPECT_NE(readError("ompl_deform_roadmap 2\nspace 2 2 R2\ncosts generic\nobjects 0\n"
+                      "vertices 2\nedges 18446744073709551615\nv 0x0p+0 0x0p+0\nv 0x1p+0 0x0p+0\n")
+                .find(path + ": truncated roadmap file (missing edge lines)"),
+            std::string::npos);
+  std::remove(path.c_str());
+}
+
 // Costs of a file whose objects differ (an object moved since saving) are not adopted.
 TEST(RoadmapFile, MovedObjectsAreRecostedOnLoad) {
   World w = makeWorld(0.5);

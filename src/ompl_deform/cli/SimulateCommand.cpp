@@ -43,6 +43,9 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m, 
     if (!b["size"] || !b["cells"])
       throw std::runtime_error(where(file, b) + "mesh.box needs 'size' and 'cells'");
     const Eigen::Vector3d cells = getVector3(file, b["cells"], "mesh.box.cells");
+    if ((cells.array() < 1).any() || (cells.array() > fem::BoxMesher::kMaxCells).any())
+      throw std::runtime_error(where(file, b["cells"]) + "mesh.box.cells must be between 1 and " +
+                               std::to_string(fem::BoxMesher::kMaxCells));
     const Eigen::Vector3d center =
         b["center"] ? getVector3(file, b["center"], "mesh.box.center") : Eigen::Vector3d::Zero();
     return std::make_shared<TetMesh>(fem::BoxMesher::mesh(
@@ -281,6 +284,8 @@ void runSimulate(const std::string& sceneFile, const std::string& out) {
 }
 
 }  // namespace
+
+void checkSimulateScene(const std::string& sceneFile) { readScene(sceneFile); }
 
 void addSimulateCommand(CLI::App& app) {
   auto* cmd =

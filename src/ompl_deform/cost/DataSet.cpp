@@ -217,6 +217,18 @@ DataSet DataSet::load(const std::string& path) {
     if (key != "rows" || n < 0) fail(path, 3, "expected 'rows N', found '" + line + "'");
   }
   const int d = ds.inputDim();
+  {
+    // A row takes at least two bytes per column: refuse counts the file cannot hold before
+    // allocating for them.
+    const std::streamoff here = in.tellg();
+    in.seekg(0, std::ios::end);
+    const std::streamoff left = in.tellg() - here;
+    in.seekg(here);
+    if (!in || n > left / (2 * (d + 2)))
+      fail(path, 3,
+           "header says " + std::to_string(n) + " rows, the " + std::to_string(left) +
+               " bytes after it hold at most " + std::to_string(left / (2 * (d + 2))));
+  }
   ds.inputs.resize(n, d);
   ds.costs.resize(n);
   ds.trajectoryIds.resize(n);

@@ -24,6 +24,12 @@ TetMesh BoxMesher::mesh(const Eigen::Vector3d& size, const Eigen::Vector3i& cell
     throw FemError(s.str());
   }
   if ((cells.array() < 1).any()) throw FemError("box mesher: cells per axis must be >= 1");
+  if (cells.cast<double>().prod() > kMaxCells) {
+    std::ostringstream s;
+    s << "box mesher: " << cells.x() << " x " << cells.y() << " x " << cells.z()
+      << " cells, at most " << kMaxCells << " in all";
+    throw FemError(s.str());
+  }
   const int nx = cells.x() + 1, ny = cells.y() + 1, nz = cells.z() + 1;
   const Eigen::Vector3d lo = center - 0.5 * size;
   const Eigen::Vector3d h = size.cwiseQuotient(cells.cast<double>());

@@ -11,6 +11,8 @@ namespace ompl_deform::fem {
     same diagonal and the mesh is conforming. */
 class BoxMesher {
  public:
+  /** \brief Most cubes a mesh may have in all (5 tets each); more throws FemError. */
+  static constexpr int kMaxCells = 1000000;
   /** \brief Mesh a box of extent \p size with \p cells cubes per axis, centred at \p center. */
   static TetMesh mesh(const Eigen::Vector3d& size, const Eigen::Vector3i& cells,
                       const Eigen::Vector3d& center = Eigen::Vector3d::Zero());

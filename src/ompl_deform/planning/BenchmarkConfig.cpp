@@ -5,6 +5,7 @@
 #include <boost/property_tree/ptree.hpp>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -100,6 +101,9 @@ BenchmarkConfig BenchmarkConfig::load(const std::string& path) {
         } else if (key == "run_count") {
           const double n = number(path, where, v, 1);
           if (n != std::floor(n)) throw PlanningError(path + ": " + where + ": not an integer");
+          if (n > std::numeric_limits<unsigned>::max())
+            throw PlanningError(path + ": " + where + ": at most " +
+                                std::to_string(std::numeric_limits<unsigned>::max()));
           c.runCount = static_cast<unsigned>(n);
         } else if (key == "output") {
           c.output = fs::path(v).is_absolute() ? v : (base / v).lexically_normal().string();

@@ -1,5 +1,6 @@
 #include "ompl_deform/planning/RoadmapFile.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cinttypes>
 #include <cstdio>
@@ -214,16 +215,17 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     m = p.count("edge count");
     p.end();
   }
-  f.vertices.reserve(n);
+  // Counts come from the file: grow with the lines actually read, not reserve what they claim.
+  f.vertices.reserve(std::min<std::size_t>(n, 1 << 16));
   for (std::size_t i = 0; i < n; ++i) {
     LineParser p = next("vertex lines");
     p.expect("v");
-    std::vector<double> v(f.realsPerState);
-    for (double& x : v) x = p.real("state value");
+    std::vector<double> v;
+    for (std::size_t j = 0; j < f.realsPerState; ++j) v.push_back(p.real("state value"));
     p.end();
     f.vertices.push_back(std::move(v));
   }
-  f.edges.reserve(m);
+  f.edges.reserve(std::min<std::size_t>(m, 1 << 16));
   for (std::size_t i = 0; i < m; ++i) {
     LineParser p = next("edge lines");
     p.expect("e");
