@@ -2,8 +2,10 @@
 # Seed corpora: the shipped files (demos/, tests/data/, benchmarks/configs/) are copied into
 # <build>/fuzz/seeds/<target> at configure time, next to the small hand-made seeds of
 # fuzz/seeds/<target>. Each target is also a CTest test (label "fuzz") that runs
-# OMPL_DEFORM_FUZZ_RUNS inputs from the seeds; what it finds is kept in <build>/fuzz/corpus.
+# OMPL_DEFORM_FUZZ_RUNS inputs from the seeds, or OMPL_DEFORM_FUZZ_SECONDS if that comes first
+# (the slow targets, under a CI budget); what it finds is kept in <build>/fuzz/corpus.
 set(OMPL_DEFORM_FUZZ_RUNS 20000 CACHE STRING "Inputs per fuzz target in the CTest run")
+set(OMPL_DEFORM_FUZZ_SECONDS 20 CACHE STRING "Longest CTest run of one fuzz target, in s")
 set(src ${PROJECT_SOURCE_DIR})
 
 # ompl_deform_add_fuzzer(<name> LIBS <targets...> SEEDS <shipped files...> [SOURCES <extra>])
@@ -28,8 +30,10 @@ function(ompl_deform_add_fuzzer name)
   if(NOT ARG_MAX_LEN)
     set(ARG_MAX_LEN 4096)
   endif()
-  add_test(NAME ${target} COMMAND ${target} -runs=${OMPL_DEFORM_FUZZ_RUNS} -seed=1
-    -max_len=${ARG_MAX_LEN} -timeout=30 -rss_limit_mb=2048 ${dirs})
+  add_test(NAME ${target} COMMAND ${target} -runs=${OMPL_DEFORM_FUZZ_RUNS}
+    -max_total_time=${OMPL_DEFORM_FUZZ_SECONDS} -seed=1 -max_len=${ARG_MAX_LEN} -timeout=30
+    -rss_limit_mb=2048 -print_final_stats=1
+    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${dirs})
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 600
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
 endfunction()

@@ -3,7 +3,7 @@
 # nothing when everything is present. Needs root (or sudo) only when something is missing.
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config clang-format
+  build-essential cmake ninja-build pkg-config clang-format clang-14 libclang-rt-14-dev
   libeigen3-dev liblbfgspp-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev libtbb-dev
   libbullet-dev libfcl-dev libompl-dev liburdfdom-dev libboost-graph-dev liborocos-kdl-dev
