@@ -2,8 +2,8 @@
 # Installs what is missing, builds everything and runs the whole test suite (.ci/run calls it):
 #  1. asan:    Clang, -O1, AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer coverage:
 #              the libraries, the CLI, every test and the fuzz targets; the WHOLE CTest suite
-#              runs here, including a short run of each fuzz target (label "fuzz",
-#              OMPL_DEFORM_FUZZ_RUNS inputs from its seed corpus).
+#              runs here, including a short run of each fuzz target (label "fuzz": from
+#              its seed corpus, OMPL_DEFORM_FUZZ_RUNS inputs or OMPL_DEFORM_FUZZ_SECONDS).
 #  2. tsan:    Clang, -O1, ThreadSanitizer: only the test executables whose code starts threads
 #              (label "threads": planning's parallel edge costing, DataSetGenerator, the GP's
 #              parallel training and prediction, the thread-safety tests), and only those run.
@@ -11,17 +11,18 @@
 #              suite ran in 1; this build is what users install), installed and used by a
 #              downstream project (find_package(ompl_deform)), which plans a demo problem.
 #
-# Time budget: CI has 2 cores and no compiler cache, and all of it must stay under 30 min on a
-# clean clone. Each phase prints its wall time and its CPU time (user + sys); on a shared
-# machine the CPU time / 2 is the wall time 2 free cores would take. Measured on a clean clone
-# with CCACHE_DISABLE=1 (see BUDGET below, and the report of the commit that set it):
-# BUDGET   phase                                   CPU (user+sys)   ~wall on 2 free cores
-# BUDGET   asan build (libs, CLI, tests, fuzzers)       see the run's "== time" lines
-# BUDGET   asan ctest (whole suite + fuzz runs)
-# BUDGET   tsan build + ctest -L threads
-# BUDGET   release build + install + downstream
-# Knobs if a phase grows: OMPL_DEFORM_FUZZ_RUNS (inputs per fuzz target), the "threads" list
-# in tests/CMakeLists.txt, and the "slow" label (tests over ~60 s under ASan).
+# Time budget: CI has 2 cores and no compiler cache; everything must stay under 30 min on a
+# clean clone. The old run (about 20 min) built everything in Release, ran the suite, then built
+# the FEM library again under ASan. Now the suite runs once, under ASan + UBSan at -O1, which
+# replaces the Release test run; the Release build keeps only what users install (no tests);
+# TSan builds the libraries and only the seven threaded test executables; the fuzz targets
+# share the ASan libraries and each runs at most OMPL_DEFORM_FUZZ_SECONDS (20 s; 10 targets, 2
+# at a time: <= 100 s). Compile CPU of one heavy file (planning/DeformationPRMstar.cpp): GCC
+# -O3 15 s, Clang -O1 TSan 11 s, Clang -O1 ASan + UBSan + fuzzer coverage 26 s, so the ASan
+# build costs about 1.7 Release builds. Each phase prints its wall time and CPU time (user +
+# sys); on 2 free cores a phase takes about CPU / 2. Not yet measured end to end on a free
+# machine. Knobs if a phase grows: OMPL_DEFORM_FUZZ_SECONDS / OMPL_DEFORM_FUZZ_RUNS, the
+# threaded list in tests/CMakeLists.txt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)

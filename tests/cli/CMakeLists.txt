@@ -50,7 +50,7 @@ add_test(NAME cli_simulate_cantilever
     --out ${CMAKE_CURRENT_BINARY_DIR}/cantilever.vtu)
 set_tests_properties(cli_simulate_cantilever PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "max displacement: 0\\.0(3[5-9]|40|41)")
-# bad_cells: found by fuzz/fuzz_fem_scene (1e10 cells were cast to int: undefined behaviour).
+# bad_cells: crashed fuzz/fuzz_fem_scene (1e10 cells were cast to int: undefined behaviour).
 foreach(case "bad_key|bad_key.yaml:4: unknown key 'material.young'"
              "bad_poisson|poisson_ratio = 0.5 is invalid"
              "unconstrained|problem is unconstrained"

@@ -38,7 +38,7 @@ TEST(BadInput, MeshChecks) {
   EXPECT_EQ(fixed.surface().size(), 4u);
 }
 
-// Found by fuzz/fuzz_fem_scene: 10^5 cells per axis overflowed the int cell count and asked
+// Crashed fuzz/fuzz_fem_scene (ASan): 10^5 cells per axis overflowed the int cell count and asked
 // for 2.4e16 bytes.
 TEST(BadInput, BoxMesherRefusesMoreThanMaxCells) {
   expectError(

@@ -88,7 +88,7 @@ TEST(DataSet, LoadErrorsNameFileAndLine) {
   std::remove(path.c_str());
 }
 
-// Found by fuzz/fuzz_dataset: a header claiming 10^8 rows allocated 2.4 GB before failing.
+// Crashed fuzz/fuzz_dataset (out of memory): a header claiming 10^8 rows allocated 2.4 GB before failing.
 TEST(DataSet, RowCountBeyondTheFileIsRejectedBeforeAllocating) {
   const auto ds = ompl_deform::gp::test::syntheticDataSet(10, 2, 2);
   const std::string path = ::testing::TempDir() + "/ds_rows.txt";

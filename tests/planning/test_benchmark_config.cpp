@@ -78,7 +78,7 @@ TEST(BenchmarkConfig, ErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(loadError(head + "[benchmark]\ntime_limit = abc\n").find("time_limit"),
             std::string::npos);
-  // Found by fuzz/fuzz_bench_config: 1e20 was cast to unsigned (undefined; it became 0).
+  // Crashed fuzz/fuzz_bench_config (UBSan): 1e20 was cast to unsigned (undefined; it became 0).
   EXPECT_NE(
       loadError(head + "[benchmark]\nrun_count = 1e20\n").find("run_count: at most 4294967295"),
       std::string::npos);

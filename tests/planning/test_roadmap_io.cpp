@@ -203,7 +203,7 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
     std::remove(f.c_str());
 }
 
-// Found by fuzz/fuzz_roadmap: counts in the file were allocated before the lines were read
+// Crashed fuzz/fuzz_roadmap (out of memory): counts in the file were allocated before the lines were read
 // (a claimed 10^11 reals per state or vertices ran out of memory).
 TEST(RoadmapFile, HugeCountsAreRejectedWithoutAllocating) {
   using ompl_deform::planning::RoadmapFile;
