@@ -88,7 +88,8 @@ TEST(DataSet, LoadErrorsNameFileAndLine) {
   std::remove(path.c_str());
 }
 
-// Crashed fuzz/fuzz_dataset (out of memory): a header claiming 10^8 rows allocated 2.4 GB before failing.
+// Crashed fuzz/fuzz_dataset (out of memory): a header claiming 10^8 rows allocated 2.4 GB before
+// failing.
 TEST(DataSet, RowCountBeyondTheFileIsRejectedBeforeAllocating) {
   const auto ds = ompl_deform::gp::test::syntheticDataSet(10, 2, 2);
   const std::string path = ::testing::TempDir() + "/ds_rows.txt";
@@ -98,6 +99,12 @@ TEST(DataSet, RowCountBeyondTheFileIsRejectedBeforeAllocating) {
   expectError(path, ":3: header says 100000000 rows, the ");
   writeAll(path, replaceLine(good, 2, "rows 9223372036854775807"));
   expectError(path, ":3: header says 9223372036854775807 rows");
+  // Crashed fuzz/fuzz_dataset (UBSan): a real where an integer belongs was cast to uint64.
+  std::string realSeed = good;
+  const std::size_t at = realSeed.find("\"seed\":") + 7;
+  realSeed.replace(at, realSeed.find(',', at) - at, "1.5e100");
+  writeAll(path, realSeed);
+  expectError(path, ":2: header field 'seed' must be an integer");
   std::remove(path.c_str());
 }
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace ompl_deform::cost {
 namespace {
@@ -63,6 +64,10 @@ std::string fnv1a(const std::string& text) {
 template <class T>
 T field(const nlohmann::json& j, const char* name, const std::string& path) {
   if (!j.contains(name)) fail(path, 2, std::string("header field '") + name + "' is missing");
+  // A JSON real read as an integer is a float-to-int cast: undefined beyond the type's range.
+  if constexpr (std::is_integral_v<T>)
+    if (!j.at(name).is_number_integer())
+      fail(path, 2, std::string("header field '") + name + "' must be an integer");
   try {
     return j.at(name).get<T>();
   } catch (const nlohmann::json::exception& e) {
