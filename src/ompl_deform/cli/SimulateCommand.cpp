@@ -365,6 +365,8 @@ void runSimulate(const std::string& sceneFile, const std::string& out,
 
 }  // namespace
 
+void checkSimulateScene(const std::string& sceneFile) { readScene(sceneFile); }
+
 void addSimulateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "simulate",

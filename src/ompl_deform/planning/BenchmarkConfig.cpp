@@ -5,6 +5,7 @@
 #include <boost/property_tree/ptree.hpp>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <sstream>
 

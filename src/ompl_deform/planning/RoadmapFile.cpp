@@ -1,5 +1,6 @@
 #include "ompl_deform/planning/RoadmapFile.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -237,16 +238,17 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
       p.fail("vertex count " + std::to_string(n) + " or edge count " + std::to_string(m) +
              " exceeds what the " + std::to_string(fileSize) + "-byte file can hold");
   }
-  f.vertices.reserve(n);
+  // Counts come from the file: grow with the lines actually read, not reserve what they claim.
+  f.vertices.reserve(std::min<std::size_t>(n, 1 << 16));
   for (std::size_t i = 0; i < n; ++i) {
     LineParser p = next("vertex lines");
     p.expect("v");
-    std::vector<double> v(f.realsPerState);
-    for (double& x : v) x = p.real("state value");
+    std::vector<double> v;
+    for (std::size_t j = 0; j < f.realsPerState; ++j) v.push_back(p.real("state value"));
     p.end();
     f.vertices.push_back(std::move(v));
   }
-  f.edges.reserve(m);
+  f.edges.reserve(std::min<std::size_t>(m, 1 << 16));
   for (std::size_t i = 0; i < m; ++i) {
     LineParser p = next("edge lines");
     p.expect("e");
