@@ -130,3 +130,13 @@ foreach(case non_regular_outputs output_is_input output_folder huge_inputs bench
   set_tests_properties(cli_io_${case} PROPERTIES LABELS cli TIMEOUT 300
     PASS_REGULAR_EXPRESSION "all checks passed" FAIL_REGULAR_EXPRESSION "FAIL:")
 endforeach()
+# Every error exits 1, CLI11's own included (a missing input file, an unknown option).
+foreach(case "plan|plan;no_such_scene.yaml" "train|train;--data;no_such.ds;--out;x.gpm"
+             "bench|bench;no_such.cfg" "option|plan;--no-such-option")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(SUBLIST parts 1 -1 args)
+  add_test(NAME cli_exit_status_${name}
+    COMMAND sh -c "\"$0\" \"$@\"; test $? -eq 1" $<TARGET_FILE:ompl-deform> ${args})
+  set_tests_properties(cli_exit_status_${name} PROPERTIES LABELS cli)
+endforeach()

@@ -96,7 +96,7 @@ TEST(DataSet, RowCountBeyondTheFileIsRejectedBeforeAllocating) {
   ds.save(path);
   const std::string good = readAll(path);
   writeAll(path, replaceLine(good, 2, "rows 100000000"));
-  expectError(path, ":3: header says 100000000 rows, the ");
+  expectError(path, ":3: header says 100000000 rows, but the ");
   writeAll(path, replaceLine(good, 2, "rows 9223372036854775807"));
   expectError(path, ":3: header says 9223372036854775807 rows");
   // Crashed fuzz/fuzz_dataset (UBSan): a real where an integer belongs was cast to uint64.

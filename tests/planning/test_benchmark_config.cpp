@@ -82,9 +82,9 @@ TEST(BenchmarkConfig, ErrorsNameTheKey) {
             std::string::npos);
   // Crashed fuzz/fuzz_bench_config (UBSan): 1e20 was cast to unsigned (undefined; it became 0).
   EXPECT_NE(
-      loadError(head + "[benchmark]\nrun_count = 1e20\n").find("run_count: at most 4294967295"),
+      loadError(head + "[benchmark]\nrun_count = 1e20\n").find("run_count: 1e20 runs is more than"),
       std::string::npos);
-  EXPECT_EQ(loadError(head + "[benchmark]\nrun_count = 4294967295\n"), "");
+  EXPECT_EQ(loadError(head + "[benchmark]\nrun_count = 1000000\n"), "");
   EXPECT_NE(loadError(head + "[benchmark]\ntimelimit = 3\n").find("timelimit"), std::string::npos);
   EXPECT_NE(loadError(head + "[extra]\nx = 1\n").find("[extra]"), std::string::npos);
   EXPECT_NE(

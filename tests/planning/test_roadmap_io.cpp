@@ -208,8 +208,8 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
     std::remove(f.c_str());
 }
 
-// Crashed fuzz/fuzz_roadmap (out of memory): counts in the file were allocated before the lines were read
-// (a claimed 10^11 reals per state or vertices ran out of memory).
+// Crashed fuzz/fuzz_roadmap (out of memory): counts in the file were allocated before the lines
+// were read (a claimed 10^11 reals per state or vertices ran out of memory).
 TEST(RoadmapFile, HugeCountsAreRejectedWithoutAllocating) {
   using ompl_deform::planning::RoadmapFile;
   const std::string path = tempFile("huge.roadmap");
@@ -222,17 +222,17 @@ TEST(RoadmapFile, HugeCountsAreRejectedWithoutAllocating) {
     }
     return std::string();
   };
-  EXPECT_NE(readError("ompl_deform_roadmap 2\nspace 3 100000000000 SE2\ncosts generic\n"
+  EXPECT_NE(readError("ompl_deform_roadmap 3\nspace 3 100000000000 SE2\ncosts generic\n"
                       "objects 0\nvertices 1\nedges 0\nv 0x0p+0 0x0p+0 0x0p+0\n")
-                .find(path + ":7: missing state value"),
+                .find(path + ":2: reals per state 100000000000 exceed the file size"),
             std::string::npos);
-  EXPECT_NE(readError("ompl_deform_roadmap 2\nspace 2 2 R2\ncosts generic\nobjects 0\n"
+  EXPECT_NE(readError("ompl_deform_roadmap 3\nspace 2 2 R2\ncosts generic\nobjects 0\n"
                       "vertices 100000000000\nedges 0\nv 0x0p+0 0x0p+0\n")
-                .find(path + ": truncated roadmap file (missing vertex lines)"),
+                .find(path + ":6: vertex count 100000000000 or edge count 0 exceeds"),
             std::string::npos);
-  EXPECT_NE(readError("ompl_deform_roadmap 2\nspace 2 2 R2\ncosts generic\nobjects 0\n"
+  EXPECT_NE(readError("ompl_deform_roadmap 3\nspace 2 2 R2\ncosts generic\nobjects 0\n"
                       "vertices 2\nedges 18446744073709551615\nv 0x0p+0 0x0p+0\nv 0x1p+0 0x0p+0\n")
-                .find(path + ": truncated roadmap file (missing edge lines)"),
+                .find(path + ":6: vertex count 2 or edge count 18446744073709551615 exceeds"),
             std::string::npos);
   std::remove(path.c_str());
 }

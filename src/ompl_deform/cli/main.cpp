@@ -29,12 +29,14 @@ int main(int argc, char** argv) {
     for (const CLI::App* sub : subcommands) names += (names.empty() ? "" : ", ") + sub->get_name();
     std::cerr << "ompl-deform: error: unknown subcommand '" << argv[1]
               << "' (expected one of: " << names << "; see ompl-deform --help)\n";
-    return static_cast<int>(CLI::ExitCodes::ExtrasError);
+    return 1;
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every error, CLI11's own (a missing input file, a bad
+    // option) included, exits 1 like the commands' errors.
+    return app.exit(e) == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "ompl-deform: error: " << e.what() << "\n";
     return 1;
