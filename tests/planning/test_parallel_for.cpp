@@ -15,7 +15,8 @@ using ompl_deform::planning::parallelFor;
 TEST(ParallelFor, EveryItemOnceOnAnyThreadCount) {
   for (unsigned threads : {0u, 1u, 2u, 7u, 1000u}) {
     std::vector<std::atomic<int>> hits(500);
-    const std::size_t started = parallelFor(hits.size(), threads, [&](std::size_t i) { ++hits[i]; });
+    const std::size_t started =
+        parallelFor(hits.size(), threads, [&](std::size_t i) { ++hits[i]; });
     EXPECT_EQ(started, hits.size());
     for (const auto& h : hits) ASSERT_EQ(h.load(), 1) << threads << " threads";
   }
@@ -33,12 +34,10 @@ TEST(ParallelFor, StopIsEvaluatedByTheCallerAndEndsTheWork) {
     }
     ++done;
   };
-  const std::size_t started = parallelFor(
-      100000, 2, item,
-      [&] {
-        if (std::this_thread::get_id() != caller) ++foreign;
-        return done.load() >= 100;
-      });
+  const std::size_t started = parallelFor(100000, 2, item, [&] {
+    if (std::this_thread::get_id() != caller) ++foreign;
+    return done.load() >= 100;
+  });
   EXPECT_EQ(foreign.load(), 0);
   EXPECT_GE(started, 100u);
   EXPECT_LT(started, 100000u);

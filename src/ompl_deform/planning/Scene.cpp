@@ -185,8 +185,8 @@ void readBounds(const Reader& r, const YAML::Node& node, Scene& s) {
     for (const double v : {lo[i], hi[i]})
       if (!(std::abs(v) <= Scene::kMaxCoordinate)) {
         std::ostringstream msg;
-        msg << "axis " << "xyz"[i] << ": " << v << " is beyond +-" << Scene::kMaxCoordinate
-            << " m";
+        msg << "axis "
+            << "xyz"[i] << ": " << v << " is beyond +-" << Scene::kMaxCoordinate << " m";
         r.fail(v == lo[i] ? r.required(node, "min", "bounds") : maxNode,
                v == lo[i] ? "bounds.min" : "bounds.max", msg.str());
       }
