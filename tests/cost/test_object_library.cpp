@@ -25,11 +25,20 @@ using cost::ObjectLibrary;
 
 namespace {
 
+/** This process's scratch folder, removed with its files when the test program exits. */
+struct ScratchDir {
+  std::filesystem::path path = std::filesystem::temp_directory_path() /
+                               ("ompl_deform_objects_test_" + std::to_string(::getpid()));
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
 std::string tempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ompl_deform_objects_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  static ScratchDir dir;
+  std::filesystem::create_directories(dir.path);
+  return (dir.path / name).string();
 }
 
 /** True if the points do not all lie on one line (so fixing them removes rigid motions). */

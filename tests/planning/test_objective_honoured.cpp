@@ -209,6 +209,26 @@ TEST(ObjectiveHonoured, SimplifierNeverRaisesTheCost) {
   EXPECT_TRUE(zig.check());
 }
 
+// A shortcut whose end point is clamped onto a path vertex reuses that vertex: no two
+// consecutive states of a simplified path coincide.
+TEST(ObjectiveHonoured, ShortcutsAddNoDuplicateStates) {
+  World w = makeWorld(0.99);
+  ob::ScopedState<> a(w.space);
+  for (unsigned run = 1; run <= 20; ++run) {
+    og::PathGeometric zig(w.si);
+    for (int i = 0; i <= 3; ++i) {
+      a[0] = 0.5 + 0.5 * i;
+      a[1] = i % 2 ? 8.6 : 9.6;
+      zig.append(a.get());
+    }
+    DeformationPathSimplifier simplifier(w.si, w.objective);
+    simplifier.shortcutPath(zig, 50, 50, 1.0);  // range ratio 1: ends often clamp to the ends
+    for (std::size_t i = 1; i < zig.getStateCount(); ++i)
+      EXPECT_GT(w.si->distance(zig.getState(i - 1), zig.getState(i)), 0)
+          << "run " << run << ", states " << i - 1 << " and " << i;
+  }
+}
+
 // Edge costs that take 2 ms each: solve(1.0) on a fresh planner returns within 5 % of the limit
 // (costing stops between edges).
 TEST(ObjectiveHonoured, SolveKeepsItsTimeLimitWithSlowCosts) {

@@ -252,6 +252,11 @@ DeformationPRMstar::CostKey DeformationPRMstar::currentKey() const {
   return k;
 }
 
+bool DeformationPRMstar::CostKey::operator==(const CostKey& o) const {
+  return objective == o.objective && weights == o.weights && alpha == o.alpha && risk == o.risk &&
+         std::equal(poses.begin(), poses.end(), o.poses.begin(), o.poses.end(), samePose);
+}
+
 void DeformationPRMstar::markAllUncosted() {
   pending_.clear();
   for (std::size_t k = 0; k < edges_.size(); ++k) {
@@ -319,10 +324,9 @@ void DeformationPRMstar::syncObjective() {
         if (!samePose(now.poses[i], key_.poses[i]))
           markUncosted(edgesAffectedBy(i, key_.poses[i], now.poses[i]));
     }
-    if (now.alpha != key_.alpha || now.risk != key_.risk) {
-      key_ = now;
-      recombine();
-    }
+    const bool reweigh = now.alpha != key_.alpha || now.risk != key_.risk;
+    key_ = now;
+    if (reweigh) recombine();
   }
   key_ = now;
 }
@@ -596,12 +600,7 @@ ob::PlannerStatus DeformationPRMstar::solve(const ob::PlannerTerminationConditio
   // Solutions ranked under other costs are stale: the problem definition would keep returning
   // them by their old cost.
   const CostKey key = currentKey();
-  const bool sameRanking = solvedPdef_ == pdef_.get() && key.objective == solvedKey_.objective &&
-                           key.weights == solvedKey_.weights && key.alpha == solvedKey_.alpha &&
-                           key.risk == solvedKey_.risk &&
-                           std::equal(key.poses.begin(), key.poses.end(), solvedKey_.poses.begin(),
-                                      solvedKey_.poses.end(), samePose);
-  if (!sameRanking) {
+  if (solvedPdef_ != pdef_.get() || !(key == solvedKey_)) {
     if (solvedPdef_ == pdef_.get()) pdef_->clearSolutionPaths();
     bestCost_ = costedWith_->infiniteCost();
     bestCostProgress_ = bestCost_.value();

@@ -196,6 +196,8 @@ class DeformationPRMstar : public ompl::base::Planner {
     std::vector<double> weights;
     std::vector<Eigen::Isometry3d> poses;
     double alpha = -1, risk = -1;
+    /** True if both rank paths the same: same objective, weights, poses, alpha and risk. */
+    bool operator==(const CostKey& o) const;
   };
 
   std::size_t addMilestone(ompl::base::State* state, bool query,

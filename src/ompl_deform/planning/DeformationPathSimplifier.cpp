@@ -122,7 +122,11 @@ bool DeformationPathSimplifier::shortcutPath(og::PathGeometric& path, unsigned m
     }
     for (std::size_t k = ia + 1; k <= ib; ++k) si_->freeState(s[k]);
     s.erase(s.begin() + ia + 1, s.begin() + ib + 1);
-    s.insert(s.begin() + ia + 1, {si_->cloneState(a), si_->cloneState(b)});
+    // A point that falls on its segment's end vertex is that vertex: no duplicate state.
+    std::vector<ob::State*> inserted;
+    if (si_->distance(s[ia], a) > 0) inserted.push_back(si_->cloneState(a));
+    if (si_->distance(b, s[ib + 1]) > 0) inserted.push_back(si_->cloneState(b));
+    s.insert(s.begin() + ia + 1, inserted.begin(), inserted.end());
     changed = true;
     empty = 0;
   }
