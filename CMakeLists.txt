@@ -16,7 +16,12 @@ option(OMPL_DEFORM_BUILD_BENCHMARKS "Build peer benchmarks (needs Bullet)" ON)
 option(OMPL_DEFORM_FEM_ONLY "Build only the FEM library, its CLI-free tests (sanitizer runs)" OFF)
 option(OMPL_DEFORM_BUILD_FUZZERS
   "Build the libFuzzer targets in fuzz/ (Clang only; implies OMPL_DEFORM_SANITIZE)" OFF)
+option(OMPL_DEFORM_FUZZ_COVERAGE
+  "With OMPL_DEFORM_BUILD_FUZZERS: libFuzzer coverage in every library (long fuzzing runs); \
+OFF instruments only the fuzz targets' own files (a quicker build for short runs)" ON)
 option(OMPL_DEFORM_TSAN "Build with ThreadSanitizer (not with OMPL_DEFORM_SANITIZE)" OFF)
+option(OMPL_DEFORM_PCH "Precompile the heavy headers of each library and test folder (faster \
+clean builds; off by default, as it hides missing includes)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(OMPL_DEFORM_BUILD_FUZZERS)
@@ -25,7 +30,9 @@ if(OMPL_DEFORM_BUILD_FUZZERS)
       "-DCMAKE_CXX_COMPILER=clang++-14")
   endif()
   # Coverage instrumentation for libFuzzer in every library; tests link without libFuzzer.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(OMPL_DEFORM_FUZZ_COVERAGE)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
   set(OMPL_DEFORM_SANITIZE ON)
 endif()
 if(OMPL_DEFORM_SANITIZE AND OMPL_DEFORM_TSAN)

@@ -1,8 +1,9 @@
-# ompl_deform_add_module(<name> DEPS <targets...>)
+# ompl_deform_add_module(<name> DEPS <targets...> [SOURCES <files...>] [PCH <headers...>])
 # Builds src/ompl_deform/<name>/*.cpp into library ompl_deform_<name> with alias
-# ompl_deform::<name>, installs it and its headers, and exports it.
+# ompl_deform::<name>, installs it and its headers, and exports it. PCH: heavy headers the
+# module's sources share, precompiled when OMPL_DEFORM_PCH is on.
 function(ompl_deform_add_module name)
-  cmake_parse_arguments(ARG "" "" "DEPS;SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPS;SOURCES;PCH" ${ARGN})
   if(ARG_SOURCES)
     set(srcs ${ARG_SOURCES})
   else()
@@ -16,6 +17,9 @@ function(ompl_deform_add_module name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_DEPS})
+  if(OMPL_DEFORM_PCH AND ARG_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARG_PCH})
+  endif()
   install(TARGETS ${target} EXPORT ompl_deformTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
