@@ -47,10 +47,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 # Libraries, lowest first; each module's CMakeLists defines ompl_deform_<module>.
-add_subdirectory(src/ompl_deform/io)
+add_subdirectory(src/ompl_deform/util)
 add_subdirectory(src/ompl_deform/fem)
 if(NOT OMPL_DEFORM_FEM_ONLY)
-  foreach(module cost gp planning cli)
+  foreach(module dataset cost gp planning cli)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ompl_deform/${module}/CMakeLists.txt)
       add_subdirectory(src/ompl_deform/${module})
     endif()

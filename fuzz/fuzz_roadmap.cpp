@@ -8,15 +8,15 @@
 #include <string>
 
 #include "FuzzInput.h"
-#include "ompl_deform/cost/Checksum.h"
 #include "ompl_deform/planning/RoadmapFile.h"
+#include "ompl_deform/util/Checksum.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);
   if (text.find("checksum ") == std::string::npos) {
     char line[64];
     std::snprintf(line, sizeof line, "checksum %016" PRIx64 "\n",
-                  ompl_deform::cost::fnv1a64(text.data(), text.size()));
+                  ompl_deform::util::fnv1a64(text.data(), text.size()));
     text += line;
   }
   const std::string path = ompl_deform::fuzz::writeInput(text, "input.roadmap");

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything and runs the whole test suite:
 #  1. the full GoogleTest suite under CTest (Release build),
-#  2. the io and FEM tests once more under AddressSanitizer + UndefinedBehaviorSanitizer,
+#  2. the util and FEM tests once more under AddressSanitizer + UndefinedBehaviorSanitizer,
 #  3. a downstream project built against the installed package (find_package(ompl_deform)).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,10 +14,10 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
 
-echo "== io and FEM tests under ASan + UBSan"
+echo "== util and FEM tests under ASan + UBSan"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DEFORM_SANITIZE=ON \
   -DOMPL_DEFORM_FEM_ONLY=ON -DOMPL_DEFORM_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-asan -j"$jobs" --target test_fem test_io
+cmake --build build-asan -j"$jobs" --target test_fem test_util
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800
 

@@ -42,8 +42,8 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-cost::DataSet subset(const cost::DataSet& d, int begin, int end) {
-  cost::DataSet s;
+dataset::DataSet subset(const dataset::DataSet& d, int begin, int end) {
+  dataset::DataSet s;
   s.info = d.info;
   s.inputs = d.inputs.middleRows(begin, end - begin);
   s.costs = d.costs.segment(begin, end - begin);
@@ -51,13 +51,13 @@ cost::DataSet subset(const cost::DataSet& d, int begin, int end) {
   return s;
 }
 
-cost::DataSet nonZeroShuffled(const cost::DataSet& d, unsigned seed) {
+dataset::DataSet nonZeroShuffled(const dataset::DataSet& d, unsigned seed) {
   std::vector<int> idx;
   for (int i = 0; i < d.size(); ++i)
     if (d.costs[i] > 0) idx.push_back(i);
   std::mt19937 rng(seed);
   std::shuffle(idx.begin(), idx.end(), rng);
-  cost::DataSet s;
+  dataset::DataSet s;
   s.info = d.info;
   s.inputs.resize(idx.size(), d.inputDim());
   s.costs.resize(idx.size());
@@ -69,7 +69,7 @@ cost::DataSet nonZeroShuffled(const cost::DataSet& d, unsigned seed) {
   return s;
 }
 
-Row measure(const std::string& name, const CostModel& model, const cost::DataSet& test,
+Row measure(const std::string& name, const CostModel& model, const dataset::DataSet& test,
             int maxQueries, double trainS) {
   Row r;
   r.name = name;
@@ -118,8 +118,8 @@ void writeCsv(const std::string& path, const Eigen::MatrixXd& x, const Eigen::Ve
   }
 }
 
-bool sklearnRow(const cost::DataSet& train, const cost::DataSet& test, int queries, FeatureKind fk,
-                Row& r) {
+bool sklearnRow(const dataset::DataSet& train, const dataset::DataSet& test, int queries,
+                FeatureKind fk, Row& r) {
   const std::string py = findPython();
   if (py.empty()) return false;
   const int dim = train.info.dim;
@@ -162,22 +162,22 @@ struct BenchOptions {
   std::string features = "auto";  // CostModelOptions::features of every model
 };
 
-void benchmark(const cost::DataSet& raw, const BenchOptions& opt) {
+void benchmark(const dataset::DataSet& raw, const BenchOptions& opt) {
   const int queries = opt.queries;
   const bool train3000 = opt.train3000, trainOnly = opt.trainOnly;
   CostModelOptions fo;
   fo.features = opt.features;
   const FeatureKind fk = CostModel::resolveFeatures(fo, raw.info.dim);
-  const cost::DataSet all = nonZeroShuffled(raw, 7);
+  const dataset::DataSet all = nonZeroShuffled(raw, 7);
   const int nTest = std::min(1000, all.size() / 5);
-  const cost::DataSet test = subset(all, 0, nTest), train = subset(all, nTest, all.size());
-  const cost::DataSet train1000 = subset(train, 0, std::min(1000, train.size()));
+  const dataset::DataSet test = subset(all, 0, nTest), train = subset(all, nTest, all.size());
+  const dataset::DataSet train1000 = subset(train, 0, std::min(1000, train.size()));
   std::cout << "\n== data set '" << raw.info.object << "' (dim " << raw.info.dim
             << "): " << train.size() << " training rows (non-zero), " << nTest << " test rows, "
             << std::min(queries, nTest) << " timed queries ==\n";
   if (!trainOnly) {
     std::vector<Row> rows;
-    auto fit = [&](const cost::DataSet& d, const std::string& k, Strategy s, int m, double& sec,
+    auto fit = [&](const dataset::DataSet& d, const std::string& k, Strategy s, int m, double& sec,
                    const CostModel* hyper) {
       CostModelOptions o;
       o.kernel = k;
@@ -249,7 +249,7 @@ void benchmark(const cost::DataSet& raw, const BenchOptions& opt) {
     if (n > train.size() || (n == 3000 && !train3000)) continue;
     for (const std::string k : {"se", "nn"})
       for (int threads : {1, 2}) {
-        const cost::DataSet d = subset(train, 0, n);
+        const dataset::DataSet d = subset(train, 0, n);
         Eigen::MatrixXd x = TrajectoryFeatures::embed(d.inputs, d.info.dim, fk,
                                                       d.info.radius > 0 ? d.info.radius : 1.0);
         Eigen::VectorXd y = d.costs.array() - d.costs.mean();
@@ -323,7 +323,7 @@ int main(int argc, char** argv) {
       d3.info.object = "synthetic-3d";
       benchmark(d3, opt);
     }
-    for (const auto& f : files) benchmark(cost::DataSet::load(f), opt);
+    for (const auto& f : files) benchmark(dataset::DataSet::load(f), opt);
   } catch (const std::exception& e) {
     std::cerr << "gp_benchmark: " << e.what() << "\n";
     return 1;

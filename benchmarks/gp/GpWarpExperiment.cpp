@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: gp_warp_cv FILE traj|row FOLDS M [M ...]\n";
     return 2;
   }
-  const cost::DataSet d = cost::DataSet::load(argv[1]);
+  const dataset::DataSet d = dataset::DataSet::load(argv[1]);
   const bool byTraj = std::string(argv[2]) == "traj";
   const int folds = std::atoi(argv[3]);
   std::vector<int> ms;
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     for (int i : nz) (foldOf[i] == f ? te : tr).push_back(i);
     std::shuffle(te.begin(), te.end(), rng);
     if (te.size() > 300) te.resize(300);
-    const cost::DataSet train = d.subset(tr), test = d.subset(te);
+    const dataset::DataSet train = d.subset(tr), test = d.subset(te);
     auto run = [&](const std::string& name, const CostModelOptions& o) {
       const CostModelPtr model = CostModel::fit(train, o);
       Eigen::VectorXd m, v;

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "ompl_deform/cost/ContactSimulator.h"
+#include "ompl_deform/cost/CostError.h"
 #include "ompl_deform/cost/SpatialHash.h"
 
 namespace ompl_deform::cost {
@@ -171,8 +172,8 @@ TEST(ContactPath, TwoPointPathIsSimulateBitwise) {
   // A miss is all zeros either way.
   expectSameResult(curtain.simulatePath({{2, -1, 0}, {2, 1, 0}}),
                    curtain.simulate({2, -1, 0}, {2, 1, 0}));
-  EXPECT_THROW(curtain.simulatePath({a}), std::invalid_argument);
-  EXPECT_THROW(curtain.simulatePath({a, Eigen::Vector3d(NAN, 0, 0)}), std::invalid_argument);
+  EXPECT_THROW(curtain.simulatePath({a}), CostError);
+  EXPECT_THROW(curtain.simulatePath({a, Eigen::Vector3d(NAN, 0, 0)}), CostError);
 }
 
 // Push 0.25 m into the curtain, turn, drag sideways out of it.
@@ -242,7 +243,7 @@ TEST(ContactPath, StepPointsAreTheConfigurationsOfTheSteps) {
   ASSERT_EQ(line.size(), n);
   EXPECT_LT((line.back() - b).norm(), 1e-15);
   EXPECT_LT((line[0] - (a + (b - a) / static_cast<double>(n))).norm(), 1e-15);
-  EXPECT_THROW(sim.stepPoints({a}), std::invalid_argument);
+  EXPECT_THROW(sim.stepPoints({a}), CostError);
 }
 
 TEST(SpatialHash, BoxQueriesMatchBruteForce) {
@@ -295,8 +296,8 @@ TEST(RobotShape, PushOutLandsOnTheSurfaceAndParsesSpecs) {
       EXPECT_TRUE(shape.pushOut(inside));
     }
   }
-  EXPECT_THROW(RobotShape::parse("cone:1"), std::invalid_argument);
-  EXPECT_THROW(RobotShape::parse("sphere:-1"), std::invalid_argument);
+  EXPECT_THROW(RobotShape::parse("cone:1"), CostError);
+  EXPECT_THROW(RobotShape::parse("sphere:-1"), CostError);
 }
 
 }  // namespace

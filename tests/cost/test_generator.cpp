@@ -9,10 +9,14 @@
 #include <fstream>
 #include <iterator>
 
+#include "ompl_deform/cost/CostError.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
 
 namespace ompl_deform::cost {
 namespace {
+
+using dataset::DataSet;
+using dataset::DataSetInfo;
 
 namespace fs = std::filesystem;
 
@@ -191,7 +195,7 @@ TEST(Generator, DefaultsAndSelfDescription) {
         bad.shardCount = 2;
         DataSetGenerator(curtain, bad);
       },
-      std::invalid_argument);
+      CostError);
 }
 
 /** Shards of a 5-trajectory data set with fabricated rows (no simulation). */

@@ -13,6 +13,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "ompl_deform/cost/CostError.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/fem/FemError.h"
 #include "ompl_deform/fem/SurfaceMesh.h"
@@ -59,7 +60,7 @@ TEST(ObjectLibrary, UnknownNameListsKnownNames) {
   try {
     ObjectLibrary::make("rubber_ducky");
     FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const cost::CostError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("rubber_ducky"), std::string::npos);
     for (const auto& n : ObjectLibrary::names()) EXPECT_NE(msg.find(n), std::string::npos) << msg;

@@ -14,9 +14,11 @@
 #include <thread>
 #include <vector>
 
+#include "ompl_deform/cost/CostError.h"
 #include "ompl_deform/cost/TrajectoryParametrisation.h"
 #include "ompl_deform/cost/TrajectorySampler.h"
 
+using ompl_deform::cost::CostError;
 using ompl_deform::cost::TrajectoryParametrisation;
 using ompl_deform::cost::TrajectorySampler;
 using Segment = TrajectoryParametrisation::Segment;
@@ -100,7 +102,7 @@ TEST(SpiralPoints, DefaultCountAndPolesAndUnitLength) {
   for (const auto& q : p) EXPECT_NEAR(q.norm(), 1.0, 1e-14);
   // z = h_k is evenly spaced by 2 / (n - 1).
   EXPECT_NEAR(p[1].z() - p[0].z(), 2.0 / 5472.0, 1e-15);
-  EXPECT_THROW(TrajectoryParametrisation::spiralPoints(1), std::invalid_argument);
+  EXPECT_THROW(TrajectoryParametrisation::spiralPoints(1), CostError);
 }
 
 namespace {
@@ -168,9 +170,9 @@ TEST(CircleAngles, OneDegreeGives360) {
   }
   EXPECT_EQ(TrajectoryParametrisation::circleAngles(0.5).size(), 720u);
   EXPECT_EQ(TrajectoryParametrisation::circleAngles(90.0).size(), 4u);
-  EXPECT_THROW(TrajectoryParametrisation::circleAngles(0.0), std::invalid_argument);
-  EXPECT_THROW(TrajectoryParametrisation::circleAngles(-1.0), std::invalid_argument);
-  EXPECT_THROW(TrajectoryParametrisation::circleAngles(180.0), std::invalid_argument);
+  EXPECT_THROW(TrajectoryParametrisation::circleAngles(0.0), CostError);
+  EXPECT_THROW(TrajectoryParametrisation::circleAngles(-1.0), CostError);
+  EXPECT_THROW(TrajectoryParametrisation::circleAngles(180.0), CostError);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -254,9 +256,9 @@ TEST(Angles, RoundTripAndNormalise) {
 }
 
 TEST(Parametrisation, ConstructionChecks) {
-  EXPECT_THROW(TrajectoryParametrisation(4, 1.0), std::invalid_argument);
-  EXPECT_THROW(TrajectoryParametrisation(3, 0.0), std::invalid_argument);
-  EXPECT_THROW(TrajectoryParametrisation(3, -1.0), std::invalid_argument);
+  EXPECT_THROW(TrajectoryParametrisation(4, 1.0), CostError);
+  EXPECT_THROW(TrajectoryParametrisation(3, 0.0), CostError);
+  EXPECT_THROW(TrajectoryParametrisation(3, -1.0), CostError);
   const TrajectoryParametrisation d;
   EXPECT_EQ(d.dim(), 2);
   EXPECT_EQ(d.planeHeight(), 0.0);
@@ -301,7 +303,7 @@ TEST(Parametrisation, InputRoundTrip3D) {
   EXPECT_NEAR((s - Eigen::Vector3d(0, 0, 0.7)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((e - Eigen::Vector3d(0, 0, -0.7)).norm(), 0.0, 1e-15);
   EXPECT_NEAR(par.chordLength(par.toInput({0, 0, 1}, {0, 0, -1}, 0)), 1.4, 1e-15);
-  EXPECT_THROW(par.fromInput(Eigen::VectorXd::Zero(3), s, e, l), std::invalid_argument);
+  EXPECT_THROW(par.fromInput(Eigen::VectorXd::Zero(3), s, e, l), CostError);
 }
 
 TEST(Parametrisation, InputRoundTrip2D) {
@@ -329,7 +331,7 @@ TEST(Parametrisation, InputRoundTrip2D) {
     EXPECT_NEAR(std::abs(std::remainder(back[1] - b, 2 * kPi)), 0.0, 1e-13);
     EXPECT_NEAR(s.z(), 0.4, 0.0);
   }
-  EXPECT_THROW(par.fromInput(Eigen::VectorXd::Zero(5), s, e, l), std::invalid_argument);
+  EXPECT_THROW(par.fromInput(Eigen::VectorXd::Zero(5), s, e, l), CostError);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -528,8 +530,8 @@ TEST(Sampler, PointSets) {
   for (const auto& p : s3.points()) EXPECT_NEAR(p.norm(), 2.0, 1e-13);
   EXPECT_EQ(TrajectorySampler(TrajectoryParametrisation(3, 1.0), 1, 100).points().size(), 100u);
   EXPECT_EQ(TrajectorySampler(TrajectoryParametrisation(2, 1.0), 1, 72).points().size(), 72u);
-  EXPECT_THROW(TrajectorySampler(TrajectoryParametrisation(3, 1.0), 1, 1), std::invalid_argument);
-  EXPECT_THROW(TrajectorySampler(TrajectoryParametrisation(2, 1.0), 1, 2), std::invalid_argument);
+  EXPECT_THROW(TrajectorySampler(TrajectoryParametrisation(3, 1.0), 1, 1), CostError);
+  EXPECT_THROW(TrajectorySampler(TrajectoryParametrisation(2, 1.0), 1, 2), CostError);
 }
 
 TEST(Sampler, DeterministicDistinctAndOrderIndependent) {
@@ -610,7 +612,7 @@ TEST(Sampler, LengthFractions) {
   const TrajectorySampler s(TrajectoryParametrisation(3, 1.0), 9);
   const TrajectorySampler t(TrajectoryParametrisation(3, 1.0), 9);
   EXPECT_EQ(s.lengthFractions(3, 1), std::vector<double>{1.0});
-  EXPECT_THROW(s.lengthFractions(3, 0), std::invalid_argument);
+  EXPECT_THROW(s.lengthFractions(3, 0), CostError);
   std::vector<int> bins(10, 0);
   for (std::uint64_t id = 0; id < 2000; ++id) {
     const auto f = s.lengthFractions(id, 6);

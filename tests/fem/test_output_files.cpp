@@ -86,7 +86,7 @@ TEST(OutputFiles, WritersRefuseFifosDirectoriesAndDevNull) {
   // Regular targets are written atomically; no temporary file is left.
   surface.writeObj(d / "ok.obj");
   EXPECT_EQ(SurfaceMesh::readObj(d / "ok.obj").numTriangles(), surface.numTriangles());
-  EXPECT_FALSE(fs::exists(d / "ok.obj.tmp"));
+  EXPECT_FALSE(fs::exists(d / ("ok.obj.tmp." + std::to_string(::getpid()))));
 }
 
 TEST(OutputFiles, HugeOrNonRegularMeshInputsFailBeforeReading) {

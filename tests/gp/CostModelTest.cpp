@@ -27,7 +27,7 @@ CostModelOptions options(const std::string& kernel, Strategy s, int m) {
   return o;
 }
 
-Scores evaluate(const CostModel& model, const cost::DataSet& test) {
+Scores evaluate(const CostModel& model, const dataset::DataSet& test) {
   Eigen::VectorXd mean, var;
   model.predictBatch(test.inputs, mean, var);
   return Metrics::score(test.costs, mean, var, model.trainingMean(), model.trainingVariance());

@@ -10,7 +10,7 @@
 
 #include "ModelFileTestUtil.h"
 #include "Synthetic.h"
-#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/GpError.h"
 
@@ -43,7 +43,7 @@ std::string dataSetText(const std::string& fields, const std::string& rows, int 
 
 std::string loadError(const std::string& path) {
   try {
-    cost::DataSet::load(path);
+    dataset::DataSet::load(path);
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -71,7 +71,7 @@ TEST(DataSetFormat, ChecksumIsStandardFnv1aOverTheRowsAsWritten) {
   // Rows written by hand, not in the %.17g form the writer uses.
   const std::string rows = "0 1.0 2.50 0.5 3.0\n1 0.25 1.5e0 1 0\n";
   writeAll(path, dataSetText("\"radius\":1.0", rows, 2));
-  const cost::DataSet ds = cost::DataSet::load(path);
+  const dataset::DataSet ds = dataset::DataSet::load(path);
   EXPECT_EQ(ds.size(), 2);
   EXPECT_EQ(ds.inputs(0, 1), 2.5);
   EXPECT_EQ(ds.inputs(1, 1), 1.5);
@@ -94,7 +94,7 @@ TEST(DataSetFormat, ShippedVersion1FilesAreStillRead) {
   for (const char* name : {"curtain_2d.ds", "foam_cube_3d.ds"}) {
     const std::string text = readAll(kDemo + name);
     ASSERT_EQ(text.rfind("ompl_deform_dataset 1\n", 0), 0u) << name;
-    const cost::DataSet ds = cost::DataSet::load(kDemo + name);
+    const dataset::DataSet ds = dataset::DataSet::load(kDemo + name);
     EXPECT_GT(ds.size(), 1000) << name;
     // Corrupting a row of a version 1 file is still caught (legacy checksum).
     std::string bad = text;

@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/Metrics.h"
 
@@ -29,7 +29,7 @@ using namespace ompl_deform;
 using namespace ompl_deform::gp;
 
 /* Non-zero rows in \p folds folds by trajectory id. */
-std::vector<std::vector<int>> foldsByTrajectory(const cost::DataSet& d, int folds,
+std::vector<std::vector<int>> foldsByTrajectory(const dataset::DataSet& d, int folds,
                                                 std::uint64_t seed) {
   std::vector<std::int64_t> ids(d.trajectoryIds.begin(), d.trajectoryIds.end());
   std::sort(ids.begin(), ids.end());
@@ -47,7 +47,8 @@ std::vector<std::vector<int>> foldsByTrajectory(const cost::DataSet& d, int fold
 /* Mean over 10 folds by trajectory of the sMSE of GPD-NN (library defaults, M neighbours)
    and of IDW (M 10) on the committed data set \p file. */
 std::pair<double, double> crossValidatedSmse(const std::string& file, int neighbors) {
-  const cost::DataSet d = cost::DataSet::load(std::string(OMPL_DEFORM_SOURCE_DIR) + "/" + file);
+  const dataset::DataSet d =
+      dataset::DataSet::load(std::string(OMPL_DEFORM_SOURCE_DIR) + "/" + file);
   const int k = 10;
   const auto folds = foldsByTrajectory(d, k, 1);
   std::vector<double> nn, idw;
@@ -55,7 +56,7 @@ std::pair<double, double> crossValidatedSmse(const std::string& file, int neighb
     std::vector<int> train;
     for (int g = 0; g < k; ++g)
       if (g != f) train.insert(train.end(), folds[g].begin(), folds[g].end());
-    const cost::DataSet tr = d.subset(train), te = d.subset(folds[f]);
+    const dataset::DataSet tr = d.subset(train), te = d.subset(folds[f]);
     auto smse = [&](const CostModelOptions& o) {
       const CostModelPtr m = CostModel::fit(tr, o);
       Eigen::VectorXd mean, var;

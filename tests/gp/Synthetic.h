@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/dataset/DataSet.h"
 
 namespace ompl_deform::gp::test {
 
@@ -33,9 +33,9 @@ inline double syntheticCost(const double* x, int dim) {
 
 /** \brief \p n rows of random trajectories with the synthetic cost plus Gaussian noise of
     standard deviation \p noise (clamped at 0); every \p zeroEvery-th row gets cost 0. */
-inline cost::DataSet syntheticDataSet(int n, int dim, unsigned seed, int zeroEvery = 0,
-                                      double noise = 0.0) {
-  cost::DataSet ds;
+inline dataset::DataSet syntheticDataSet(int n, int dim, unsigned seed, int zeroEvery = 0,
+                                         double noise = 0.0) {
+  dataset::DataSet ds;
   ds.info.object = "synthetic";
   ds.info.dim = dim;
   ds.info.radius = 1.0;

@@ -46,8 +46,8 @@ double gaussianExpectation(double m, double s2, F f) {
 
 /* Heavy-tailed cost y = exp(3 sin(theta_s)) (1 + 0.2 l) with 5 % multiplicative noise over 2D
    trajectory inputs [theta_s, theta_e, l], four rows per trajectory id. */
-cost::DataSet heavyTailed(int n, unsigned seed) {
-  cost::DataSet ds = test::syntheticDataSet(n, 2, seed);
+dataset::DataSet heavyTailed(int n, unsigned seed) {
+  dataset::DataSet ds = test::syntheticDataSet(n, 2, seed);
   std::mt19937 rng(seed + 100);
   std::normal_distribution<double> nd;
   for (int i = 0; i < n; ++i)

@@ -60,14 +60,14 @@ inline std::string cachePath(const std::string& name) {
 }
 
 /** The training data set. */
-inline const cost::DataSet& curtainData() {
-  static const cost::DataSet data = [] {
+inline const dataset::DataSet& curtainData() {
+  static const dataset::DataSet data = [] {
     const std::string path = cachePath("curtain_2d.ds");
     try {
-      if (std::filesystem::exists(path)) return cost::DataSet::load(path);
+      if (std::filesystem::exists(path)) return dataset::DataSet::load(path);
     } catch (const std::exception&) {  // a stale or broken cache file: make it again
     }
-    cost::DataSet d = curtainGenerator().run().data;
+    dataset::DataSet d = curtainGenerator().run().data;
     d.save(path);  // atomic: parallel test processes never read half a file
     return d;
   }();

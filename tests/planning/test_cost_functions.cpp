@@ -143,7 +143,7 @@ TEST(GpDeformationCost, MovingObjectAndSegmentTogetherKeepsTheCost) {
 
 // Synthetic 3D model: a smooth cost of (theta_s, phi_s, theta_e, phi_e, l) on a 0.3 m sphere.
 gp::CostModelPtr synthetic3d() {
-  cost::DataSet ds;
+  dataset::DataSet ds;
   ds.info.object = "synthetic";
   ds.info.dim = 3;
   ds.info.radius = 0.3;

@@ -12,11 +12,12 @@
 
 #include "ompl_deform/cli/Commands.h"
 #include "ompl_deform/cli/PlanReport.h"
-#include "ompl_deform/cost/AtomicFile.h"
-#include "ompl_deform/io/OutputFile.h"
 #include "ompl_deform/planning/BenchmarkConfig.h"
 #include "ompl_deform/planning/PlannerFactory.h"
 #include "ompl_deform/planning/SceneSetup.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/NumberParser.h"
+#include "ompl_deform/util/OutputFile.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -43,11 +44,9 @@ double median(std::vector<double> v) {
 double property(const ot::Benchmark::RunProperties& run, const std::string& key) {
   const auto it = run.find(key);
   if (it == run.end() || it->second.empty()) return std::nan("");
-  try {
-    return std::stod(it->second);
-  } catch (const std::exception&) {
-    return std::nan("");
-  }
+  double v = 0;
+  const auto status = util::NumberParser::parseDouble(it->second, v, true);
+  return status == util::NumberParser::Status::Ok ? v : std::nan("");
 }
 
 void printSummary(const ot::Benchmark::CompleteExperiment& e, bool simulated) {
@@ -90,10 +89,10 @@ void runBench(const BenchArgs& a) {
   if (!a.output.empty()) c.output = a.output;
   if (a.noSimulate) c.simulate = false;
   const planning::Scene scene = planning::Scene::load(c.scene);
-  std::vector<io::OutputFile::Named> logs;
+  std::vector<util::OutputFile::Named> logs;
   for (const std::string& viewName : c.views)
     logs.emplace_back("log of view " + viewName, c.output + "." + viewName + ".log");
-  io::OutputFile::checkAll(logs, sceneInputs(scene, {{"config", a.config}, {"scene", c.scene}}));
+  util::OutputFile::checkAll(logs, sceneInputs(scene, {{"config", a.config}, {"scene", c.scene}}));
   for (const std::string& viewName : c.views) {
     planning::SetupOptions o;
     o.view = planning::viewFromName(viewName);
@@ -160,7 +159,7 @@ void runBench(const BenchArgs& a) {
     // log atomically to exactly this path instead.
     std::ostringstream text;
     if (!b.saveResultsToStream(text)) throw std::runtime_error(log + ": cannot format the results");
-    cost::writeFileAtomically(log, [&](std::ostream& out) { out << text.str(); });
+    util::AtomicFileWriter::write(log, [&](std::ostream& out) { out << text.str(); });
     std::cout << "view " << viewName << ": wrote " << log << "\n";
     printSummary(b.getRecordedExperimentData(), c.simulate && canEvaluate);
   }

@@ -13,13 +13,13 @@
 #include <sstream>
 
 #include "ompl_deform/cli/Commands.h"
-#include "ompl_deform/cost/AtomicFile.h"
-#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/HyperparameterTrainer.h"
 #include "ompl_deform/gp/Metrics.h"
 #include "ompl_deform/gp/TrajectoryFeatures.h"
-#include "ompl_deform/io/OutputFile.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/OutputFile.h"
 
 namespace ompl_deform::cli {
 namespace {
@@ -45,7 +45,7 @@ double seconds(Clock::time_point t) {
 /* Non-zero rows split into folds by trajectory id (all rows of one trajectory together, the
    thesis's protocol) or, with byRow, row by row (rows of one trajectory may fall into training
    and test folds alike, which flatters every strategy). */
-std::vector<std::vector<int>> makeFolds(const cost::DataSet& d, int folds, std::uint64_t seed,
+std::vector<std::vector<int>> makeFolds(const dataset::DataSet& d, int folds, std::uint64_t seed,
                                         bool byRow = false) {
   std::mt19937_64 rng(seed);
   std::vector<std::vector<int>> out(folds);
@@ -88,7 +88,7 @@ struct Trained {
   double logNoise = 0, seconds = 0;
 };
 
-Trained trainKernel(const cost::DataSet& train, const std::string& kernel, const EvalArgs& a) {
+Trained trainKernel(const dataset::DataSet& train, const std::string& kernel, const EvalArgs& a) {
   gp::CostModelOptions o;
   o.kernel = kernel;
   o.strategy = Strategy::Decomposition;
@@ -104,7 +104,7 @@ Trained trainKernel(const cost::DataSet& train, const std::string& kernel, const
   return {m->kernel().clone(), m->logNoise(), seconds(t)};
 }
 
-Run runOne(const cost::DataSet& train, const cost::DataSet& test, const std::string& kernel,
+Run runOne(const dataset::DataSet& train, const dataset::DataSet& test, const std::string& kernel,
            Strategy s, int m, const Trained* hyper, const EvalArgs& a) {
   gp::CostModelOptions o;
   o.kernel = kernel;
@@ -149,7 +149,8 @@ std::string label(Strategy s, const std::string& kernel) {
 using Runs = std::map<std::string, std::vector<Run>>;
 
 /* Where the squared error comes from: heavy-tailed costs put most of it on a few rows. */
-void errorBudget(const cost::DataSet& d, const Runs& runs, const std::vector<std::string>& order) {
+void errorBudget(const dataset::DataSet& d, const Runs& runs,
+                 const std::vector<std::string>& order) {
   std::cout << "error budget, test rows pooled over folds: share of the squared error from the "
                "rows with the top 1 % / 10 % of costs, and their mean signed relative error\n";
   for (const auto& l : order) {
@@ -187,9 +188,9 @@ void errorBudget(const cost::DataSet& d, const Runs& runs, const std::vector<std
 }
 
 /* One CSV row per test row and strategy: strategy, fold, trajectory, inputs, cost, mean, sd. */
-void writePredictions(const cost::DataSet& d, const std::string& path, const Runs& runs,
+void writePredictions(const dataset::DataSet& d, const std::string& path, const Runs& runs,
                       const std::vector<std::string>& order) {
-  cost::writeFileAtomically(path, [&](std::ostream& out) {
+  util::AtomicFileWriter::write(path, [&](std::ostream& out) {
     out << "strategy,fold,trajectory";
     out << (d.info.dim == 2 ? ",theta_s,theta_e,l" : ",theta_s,phi_s,theta_e,phi_e,l");
     out << ",cost,mean,sd\n";
@@ -209,7 +210,7 @@ void writePredictions(const cost::DataSet& d, const std::string& path, const Run
   std::cout << "wrote " << path << " (per-row predictions)\n";
 }
 
-void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
+void crossValidate(const dataset::DataSet& d, const EvalArgs& a, int m) {
   const auto folds = makeFolds(d, a.folds, a.seed, a.split == "row");
   Runs runs;
   std::vector<std::string> order;
@@ -219,8 +220,8 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
     for (int g = 0; g < a.folds; ++g)
       if (g != f) trainRows.insert(trainRows.end(), folds[g].begin(), folds[g].end());
     const std::vector<int> gpoRows = sample(testRows, a.gpoMaxTest, rng);
-    const cost::DataSet train = d.subset(trainRows), test = d.subset(testRows);
-    const cost::DataSet testGpo = d.subset(gpoRows);
+    const dataset::DataSet train = d.subset(trainRows), test = d.subset(testRows);
+    const dataset::DataSet testGpo = d.subset(gpoRows);
     std::cerr << "evaluate: fold " << f + 1 << "/" << a.folds << ": " << train.size()
               << " training rows, " << test.size() << " test rows\n";
     for (const auto& sname : a.strategies) {
@@ -285,13 +286,13 @@ void crossValidate(const cost::DataSet& d, const EvalArgs& a, int m) {
 }
 
 /* Figures 5.7 and 5.8 on one 80/20 split by trajectory. */
-void curves(const cost::DataSet& d, const EvalArgs& a) {
+void curves(const dataset::DataSet& d, const EvalArgs& a) {
   const auto folds = makeFolds(d, 5, a.seed + 3);
   std::vector<int> trainAll;
   for (int g = 1; g < 5; ++g) trainAll.insert(trainAll.end(), folds[g].begin(), folds[g].end());
   std::mt19937_64 rng(a.seed + 4);
-  const cost::DataSet test = d.subset(sample(folds[0], a.maxTest, rng));
-  const cost::DataSet testGpo = d.subset(sample(folds[0], a.gpoMaxTest, rng));
+  const dataset::DataSet test = d.subset(sample(folds[0], a.maxTest, rng));
+  const dataset::DataSet testGpo = d.subset(sample(folds[0], a.gpoMaxTest, rng));
   auto write = [&](std::ostream& out, const std::string& x, const std::string& l, const Run& r) {
     out << x << "," << l << "," << r.scores.mae << "," << r.scores.smse << "," << r.scores.msll
         << "," << r.trainS << "," << r.predictUs << "\n";
@@ -306,7 +307,7 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
     sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
     for (int n : sizes) {
       std::cerr << "curve (Figure 5.7): " << n << " training rows\n";
-      const cost::DataSet train = d.subset(sample(trainAll, n, rng));
+      const dataset::DataSet train = d.subset(sample(trainAll, n, rng));
       write(out, std::to_string(n), "IDW",
             runOne(train, test, "se", Strategy::InverseDistance, a.idwNeighbors, nullptr, a));
       for (const auto& k : a.kernels) {
@@ -318,14 +319,14 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
         }
       }
     }
-    cost::writeFileAtomically(a.curveSize, [&](std::ostream& f) { f << out.str(); });
+    util::AtomicFileWriter::write(a.curveSize, [&](std::ostream& f) { f << out.str(); });
     std::cout << "wrote " << a.curveSize << "\n";
   }
   if (!a.curveNeighbors.empty()) {
     std::ostringstream out;
     out << "neighbors,strategy,mae,smse,msll,train_seconds,predict_us\n";
     const int n = d.info.dim == 2 ? 1000 : 2000;  // thesis 5.5.3
-    const cost::DataSet train = d.subset(sample(trainAll, n, rng));
+    const dataset::DataSet train = d.subset(sample(trainAll, n, rng));
     for (const auto& k : a.kernels) {
       const Trained h = trainKernel(train, k, a);
       write(out, std::to_string(train.size()), label(Strategy::Full, k),
@@ -337,7 +338,7 @@ void curves(const cost::DataSet& d, const EvalArgs& a) {
                 runOne(train, s == Strategy::LocalOptimisation ? testGpo : test, k, s, m, &h, a));
       }
     }
-    cost::writeFileAtomically(a.curveNeighbors, [&](std::ostream& f) { f << out.str(); });
+    util::AtomicFileWriter::write(a.curveNeighbors, [&](std::ostream& f) { f << out.str(); });
     std::cout << "wrote " << a.curveNeighbors << "\n";
   }
 }
@@ -359,7 +360,7 @@ std::string colour(double t) {
 
 /* Figure 5.5: predicted cost over (theta_s, theta_e) at full length, the chord from start to
    end, l = 2 r |sin((theta_e - theta_s) / 2)|. Written by hand: an SVG grid is a few lines. */
-void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
+void heatMap(const dataset::DataSet& d, const EvalArgs& a, int m) {
   if (d.info.dim != 2) throw std::runtime_error("--svg needs a 2D data set (dim 2)");
   gp::CostModelOptions o;
   o.kernel = a.svgKernel;
@@ -404,17 +405,17 @@ void heatMap(const cost::DataSet& d, const EvalArgs& a, int m) {
   out << "<text x='" << off + w + 45 << "' y='40'>" << mx << " J</text>\n"
       << "<text x='" << off + w + 45 << "' y='" << 30 + w / 2 << "'>" << mx / 4 << " J</text>\n"
       << "<text x='" << off + w + 45 << "' y='" << 30 + w << "'>0 J</text>\n</svg>\n";
-  cost::writeFileAtomically(a.svg, [&](std::ostream& f) { f << out.str(); });
+  util::AtomicFileWriter::write(a.svg, [&](std::ostream& f) { f << out.str(); });
   std::cout << "wrote " << a.svg << "\n";
 }
 
 void runEvaluate(const EvalArgs& a) {
-  io::OutputFile::checkAll({{"--predictions", a.predictions},
-                            {"--curve-size", a.curveSize},
-                            {"--curve-neighbors", a.curveNeighbors},
-                            {"--svg", a.svg}},
-                           {{"--data", a.data}});
-  const cost::DataSet d = cost::DataSet::load(a.data);
+  util::OutputFile::checkAll({{"--predictions", a.predictions},
+                              {"--curve-size", a.curveSize},
+                              {"--curve-neighbors", a.curveNeighbors},
+                              {"--svg", a.svg}},
+                             {{"--data", a.data}});
+  const dataset::DataSet d = dataset::DataSet::load(a.data);
   const int m = a.neighbors > 0 ? a.neighbors : (d.info.dim == 2 ? 25 : 50);
   if (a.folds >= 2) crossValidate(d, a, m);
   if (!a.curveSize.empty() || !a.curveNeighbors.empty()) curves(d, a);

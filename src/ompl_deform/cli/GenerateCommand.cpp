@@ -15,9 +15,10 @@
 
 #include "ompl_deform/cli/Commands.h"
 #include "ompl_deform/cli/ProgressBar.h"
+#include "ompl_deform/cost/CostError.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
-#include "ompl_deform/io/OutputFile.h"
+#include "ompl_deform/util/OutputFile.h"
 
 #ifdef OMPL_DEFORM_WITH_MPI
 #include <mpi.h>
@@ -26,8 +27,8 @@
 namespace ompl_deform::cli {
 namespace {
 
-using cost::DataSet;
 using cost::DataSetGenerator;
+using dataset::DataSet;
 
 struct GenerateOptions {
   std::string object, out, shard, robot, anchor = "bottom", merge, contact = "sliding";
@@ -99,7 +100,7 @@ cost::GeneratorSettings makeSettings(const GenerateOptions& o) {
   if (o.maxTimeStep > 0) s.contact.maxTimeStep = o.maxTimeStep;
   try {
     s.contact.response = cost::contactResponseFromName(o.contact);
-  } catch (const std::invalid_argument& e) {
+  } catch (const cost::CostError& e) {
     optionError("--contact", e.what());
   }
   if (!o.shard.empty()) {
@@ -135,8 +136,8 @@ void describe(const DataSetGenerator& gen, const cost::DeformableObject& obj, st
 }
 
 /* The files generate reads: a mesh --object (both files of a TetGen pair) and shard files. */
-std::vector<io::OutputFile::Named> inputsOf(const GenerateOptions& o) {
-  std::vector<io::OutputFile::Named> in;
+std::vector<util::OutputFile::Named> inputsOf(const GenerateOptions& o) {
+  std::vector<util::OutputFile::Named> in;
   if (!o.object.empty() && !cost::ObjectLibrary::has(o.object)) {
     in.emplace_back("--object", o.object);
     const std::filesystem::path p(o.object);
@@ -152,7 +153,7 @@ std::vector<io::OutputFile::Named> inputsOf(const GenerateOptions& o) {
 
 void runMerge(const GenerateOptions& o) {
   if (o.shardFiles.empty()) optionError("--merge", "needs the shard files after OUT");
-  io::OutputFile::checkAll({{"--merge", o.merge}}, inputsOf(o));
+  util::OutputFile::checkAll({{"--merge", o.merge}}, inputsOf(o));
   std::vector<std::pair<std::string, DataSet>> shards;
   for (const auto& f : o.shardFiles) shards.emplace_back(f, DataSet::load(f));
   const DataSet merged = DataSetGenerator::merge(shards);
@@ -198,7 +199,7 @@ void runMpi(const GenerateOptions& o, const MpiSession& mpi) {
   try {
     if (!o.shard.empty()) optionError("--shard", "cannot be combined with mpirun (ranks shard)");
     auto s = makeSettings(o);
-    io::OutputFile::checkAll({{"--out", o.out}, {"--out (checkpoint)", checkpoint}}, inputsOf(o));
+    util::OutputFile::checkAll({{"--out", o.out}, {"--out (checkpoint)", checkpoint}}, inputsOf(o));
     const auto obj = loadObject(o);
     s.shardIndex = mpi.rank;
     s.shardCount = mpi.size;
@@ -321,7 +322,7 @@ void runGenerate(const GenerateOptions& o) {
 #endif
   if (o.object.empty()) optionError("--object", "is required");
   const auto settings = makeSettings(o);  // option errors before the object is built
-  io::OutputFile::checkAll(
+  util::OutputFile::checkAll(
       {{"--out", o.out}, {"--out (checkpoint)", DataSetGenerator::checkpointPath(o.out)}},
       inputsOf(o));
   const auto obj = loadObject(o);

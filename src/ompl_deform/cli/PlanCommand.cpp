@@ -11,10 +11,10 @@
 #include "ompl_deform/cli/Commands.h"
 #include "ompl_deform/cli/PlanReport.h"
 #include "ompl_deform/cli/ScenePicture.h"
-#include "ompl_deform/io/OutputFile.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/PlannerFactory.h"
 #include "ompl_deform/planning/SceneSetup.h"
+#include "ompl_deform/util/OutputFile.h"
 
 namespace ompl_deform::cli {
 namespace {
@@ -38,8 +38,9 @@ void runPlan(const PlanArgs& a) {
   if (!a.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   ompl::RNG::setSeed(a.seed);
   const planning::Scene scene = planning::Scene::load(a.scene);
-  io::OutputFile::checkAll({{"--svg", a.svg}, {"--csv", a.csv}, {"--roadmap-out", a.roadmapOut}},
-                           sceneInputs(scene, {{"scene", a.scene}, {"--roadmap-in", a.roadmapIn}}));
+  util::OutputFile::checkAll(
+      {{"--svg", a.svg}, {"--csv", a.csv}, {"--roadmap-out", a.roadmapOut}},
+      sceneInputs(scene, {{"scene", a.scene}, {"--roadmap-in", a.roadmapIn}}));
   std::map<std::string, std::string> params;
   for (const auto& p : a.params) {
     const auto eq = p.find('=');

@@ -8,8 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ompl_deform/cost/AtomicFile.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/NumberParser.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -27,13 +28,9 @@ std::vector<ViewSpec> parseViews(const std::string& list, double defaultAlpha) {
     v.view = planning::viewFromName(item.substr(0, at));
     v.alpha = defaultAlpha;
     if (at != std::string::npos) {
-      std::size_t used = 0;
-      try {
-        v.alpha = std::stod(item.substr(at + 1), &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || at + 1 + used != item.size() || !(v.alpha >= 0 && v.alpha <= 1))
+      const bool ok = util::NumberParser::parseDouble(std::string_view(item).substr(at + 1),
+                                                      v.alpha) == util::NumberParser::Status::Ok;
+      if (!ok || !(v.alpha >= 0 && v.alpha <= 1))
         throw std::runtime_error("--views: '" + item + "': alpha must be a number in [0, 1]");
     }
     const bool usesAlpha =
@@ -118,7 +115,7 @@ void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool si
 }
 
 void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows) {
-  cost::writeFileAtomically(path, [&](std::ostream& out) {
+  util::AtomicFileWriter::write(path, [&](std::ostream& out) {
     out << "view,index,x,y,z\n" << std::setprecision(9);
     for (const auto& r : rows)
       for (std::size_t i = 0; i < r.points.size(); ++i)
@@ -127,8 +124,8 @@ void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows) {
   });
 }
 
-std::vector<io::OutputFile::Named> sceneInputs(const planning::Scene& scene,
-                                               std::vector<io::OutputFile::Named> extra) {
+std::vector<util::OutputFile::Named> sceneInputs(const planning::Scene& scene,
+                                                 std::vector<util::OutputFile::Named> extra) {
   for (const auto& d : scene.deformables) {
     const std::string what = "deformable '" + d.name + "'";
     if (!d.modelFile.empty()) extra.emplace_back(what + " model", scene.resolve(d.modelFile));

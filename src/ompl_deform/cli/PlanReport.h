@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "ompl_deform/io/OutputFile.h"
 #include "ompl_deform/planning/SceneSetup.h"
+#include "ompl_deform/util/OutputFile.h"
 
 namespace ompl_deform::cli {
 
@@ -61,7 +61,7 @@ void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows);
 
 /** \brief \p extra plus the files \p scene reads (each deformable's model file and mesh
     object, resolved against the scene's folder): the inputs an output must not be. */
-std::vector<io::OutputFile::Named> sceneInputs(const planning::Scene& scene,
-                                               std::vector<io::OutputFile::Named> extra);
+std::vector<util::OutputFile::Named> sceneInputs(const planning::Scene& scene,
+                                                 std::vector<util::OutputFile::Named> extra);
 
 }  // namespace ompl_deform::cli

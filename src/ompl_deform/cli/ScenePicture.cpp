@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "ompl_deform/cost/AtomicFile.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 
 namespace ompl_deform::cli {
 
@@ -134,7 +134,7 @@ std::string ScenePicture::svg() const {
 
 void ScenePicture::save(const std::string& path) const {
   const std::string doc = svg();
-  cost::writeFileAtomically(path, [&](std::ostream& out) { out << doc; });
+  util::AtomicFileWriter::write(path, [&](std::ostream& out) { out << doc; });
 }
 
 }  // namespace ompl_deform::cli

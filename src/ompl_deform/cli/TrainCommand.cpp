@@ -6,10 +6,10 @@
 #include <iostream>
 
 #include "ompl_deform/cli/Commands.h"
-#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/TrajectoryFeatures.h"
-#include "ompl_deform/io/OutputFile.h"
+#include "ompl_deform/util/OutputFile.h"
 
 namespace ompl_deform::cli {
 namespace {
@@ -25,9 +25,9 @@ struct TrainArgs {
 
 void runTrain(const TrainArgs& a) {
   using Clock = std::chrono::steady_clock;
-  io::OutputFile::checkAll({{"--out", a.out}}, {{"--data", a.data}});
+  util::OutputFile::checkAll({{"--out", a.out}}, {{"--data", a.data}});
   const auto t0 = Clock::now();
-  const cost::DataSet data = cost::DataSet::load(a.data);
+  const dataset::DataSet data = dataset::DataSet::load(a.data);
   const double loadS = std::chrono::duration<double>(Clock::now() - t0).count();
   gp::CostModelOptions o;
   o.kernel = a.kernel;

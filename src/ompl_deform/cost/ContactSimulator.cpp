@@ -1,4 +1,5 @@
 #include "ompl_deform/cost/ContactSimulator.h"
+#include "ompl_deform/cost/CostError.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,23 +16,22 @@ const char* contactResponseName(ContactResponse r) {
 ContactResponse contactResponseFromName(const std::string& name) {
   if (name == "sliding") return ContactResponse::Sliding;
   if (name == "held") return ContactResponse::Held;
-  throw std::invalid_argument("contact response '" + name + "' is unknown (sliding, held)");
+  throw CostError("contact response '" + name + "' is unknown (sliding, held)");
 }
 
 void ContactSettings::validate() const {
   auto positive = [](double v, const char* name) {
     if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("contact settings: ") + name + " must be > 0");
+      throw CostError(std::string("contact settings: ") + name + " must be > 0");
   };
   positive(stepLength, "step_length");
   positive(referenceStep, "reference_step");
   positive(speed, "speed");
   positive(solverTolerance, "solver_tolerance");
   positive(maxTimeStep, "max_time_step");
-  if (!(settleTolerance >= 0))
-    throw std::invalid_argument("contact settings: settle_tolerance must be >= 0");
+  if (!(settleTolerance >= 0)) throw CostError("contact settings: settle_tolerance must be >= 0");
   if (!std::isfinite(massDamping) || !std::isfinite(stiffnessDamping))
-    throw std::invalid_argument("contact settings: damping must be finite");
+    throw CostError("contact settings: damping must be finite");
 }
 
 double TrajectoryResult::costAt(double l) const {
@@ -43,7 +43,7 @@ double TrajectoryResult::costAt(double l) const {
 ContactSimulator::ContactSimulator(DeformableObjectPtr object, const RobotShape& robot,
                                    const ContactSettings& settings)
     : object_(std::move(object)), robot_(robot), settings_(settings) {
-  if (!object_) throw std::invalid_argument("ContactSimulator: object is null");
+  if (!object_) throw CostError("ContactSimulator: object is null");
   settings_.validate();
   fem::Material mat = object_->material;
   if (settings_.massDamping >= 0) mat.massDamping = settings_.massDamping;
@@ -137,12 +137,12 @@ struct Steps {
 
 void checkPath(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 2)
-    throw std::invalid_argument("ContactSimulator::simulatePath: need >= 2 points, got " +
-                                std::to_string(points.size()));
+    throw CostError("ContactSimulator::simulatePath: need >= 2 points, got " +
+                    std::to_string(points.size()));
   for (size_t i = 0; i < points.size(); ++i)
     if (!points[i].allFinite())
-      throw std::invalid_argument("ContactSimulator::simulatePath: point " + std::to_string(i) +
-                                  " is not finite");
+      throw CostError("ContactSimulator::simulatePath: point " + std::to_string(i) +
+                      " is not finite");
 }
 
 }  // namespace
@@ -168,7 +168,7 @@ bool ContactSimulator::mayTouchPath(const std::vector<Eigen::Vector3d>& points, 
 TrajectoryResult ContactSimulator::simulate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                             std::vector<Eigen::VectorXd>* frames) const {
   if (!a.allFinite() || !b.allFinite())
-    throw std::invalid_argument("ContactSimulator: trajectory end points must be finite");
+    throw CostError("ContactSimulator: trajectory end points must be finite");
   return run({a, b}, frames);
 }
 

@@ -25,7 +25,7 @@ enum class ContactResponse {
 
 /** \brief Name of a contact response ("sliding", "held"). */
 const char* contactResponseName(ContactResponse r);
-/** \brief Contact response from its name; throws std::invalid_argument for unknown names. */
+/** \brief Contact response from its name; throws CostError for unknown names. */
 ContactResponse contactResponseFromName(const std::string& name);
 
 /** \brief Settings of the robot-object contact simulation. */
@@ -58,7 +58,7 @@ struct ContactSettings {
       energy fell below this fraction of its peak (the rest of the sum is negligible); 0
       simulates to the end of the trajectory. */
   double settleTolerance = 1e-6;
-  /** \brief Throws std::invalid_argument naming the field if a value is invalid. */
+  /** \brief Throws CostError naming the field if a value is invalid. */
   void validate() const;
 };
 
@@ -111,12 +111,12 @@ class ContactSimulator {
       Once the object has settled (as in simulate()) while the robot is away from it, it is
       reset to rest until the robot comes near again, so long excursions cost no FEM steps;
       the energy this drops is below settleTolerance times the peak. Throws
-      std::invalid_argument for fewer than 2 points or non-finite points. */
+      CostError for fewer than 2 points or non-finite points. */
   TrajectoryResult simulatePath(const std::vector<Eigen::Vector3d>& points,
                                 std::vector<Eigen::VectorXd>* frames = nullptr) const;
   /** \brief Robot position after each step of simulatePath(\p points) (object frame, one per
       entry of TrajectoryResult::arcLength): the configurations whose elastic energies the cost
-      sums. Throws std::invalid_argument as simulatePath(). */
+      sums. Throws CostError as simulatePath(). */
   std::vector<Eigen::Vector3d> stepPoints(const std::vector<Eigen::Vector3d>& points) const;
   /** \brief The object. */
   const DeformableObject& object() const { return *object_; }

@@ -1,4 +1,5 @@
 #include "ompl_deform/cost/DataSetGenerator.h"
+#include "ompl_deform/cost/CostError.h"
 
 #include <algorithm>
 #include <atomic>
@@ -56,9 +57,7 @@ std::string lookup(const nlohmann::json& j, const std::string& key) {
 }  // namespace
 
 void GeneratorSettings::validate() const {
-  auto bad = [](const std::string& what) {
-    throw std::invalid_argument("generator settings: " + what);
-  };
+  auto bad = [](const std::string& what) { throw CostError("generator settings: " + what); };
   if (dim != 2 && dim != 3) bad("dim must be 2 or 3, is " + std::to_string(dim));
   if (count < 1) bad("count must be >= 1");
   if (rowsPerTrajectory < 1) bad("rows must be >= 1, is " + std::to_string(rowsPerTrajectory));
@@ -71,7 +70,7 @@ void GeneratorSettings::validate() const {
 
 DataSetGenerator::DataSetGenerator(DeformableObjectPtr object, const GeneratorSettings& settings)
     : object_(std::move(object)), settings_(settings) {
-  if (!object_) throw std::invalid_argument("DataSetGenerator: object is null");
+  if (!object_) throw CostError("DataSetGenerator: object is null");
   settings_.validate();
   if (!settings_.robot) settings_.robot = defaultRobot(*object_, settings_.dim);
   if (!(settings_.radius > 0))
@@ -86,10 +85,10 @@ DataSetGenerator::DataSetGenerator(DeformableObjectPtr object, const GeneratorSe
   std::uint64_t id = 0;
   for (; keptIds_.size() < settings_.count; ++id) {
     if (id >= cap)
-      throw std::runtime_error(
-          "DataSetGenerator: only " + std::to_string(keptIds_.size()) + " of " +
-          std::to_string(id) + " candidate trajectories can touch object '" + object_->name +
-          "' (radius " + std::to_string(settings_.radius) + " m); check the radius and robot");
+      throw CostError("DataSetGenerator: only " + std::to_string(keptIds_.size()) + " of " +
+                      std::to_string(id) + " candidate trajectories can touch object '" +
+                      object_->name + "' (radius " + std::to_string(settings_.radius) +
+                      " m); check the radius and robot");
     const auto c = sampler_->candidate(id);
     if (simulator_->mayTouch(c.start, c.end)) keptIds_.push_back(id);
   }
@@ -117,8 +116,8 @@ std::vector<std::uint64_t> DataSetGenerator::shardIds() const {
   return ids;
 }
 
-DataSetInfo DataSetGenerator::info() const {
-  DataSetInfo info;
+dataset::DataSetInfo DataSetGenerator::info() const {
+  dataset::DataSetInfo info;
   info.object = object_->name;
   info.youngsModulus = object_->material.youngsModulus;
   info.poissonRatio = object_->material.poissonRatio;
@@ -191,8 +190,8 @@ DataSetGenerator::Result DataSetGenerator::run(const std::string& checkpoint,
     for (auto& r : cp->open()) {
       const auto it = position.find(r.id);
       if (it == position.end())
-        throw std::runtime_error(checkpoint + ": trajectory " + std::to_string(r.id) +
-                                 " does not belong to this run; delete the checkpoint");
+        throw CostError(checkpoint + ": trajectory " + std::to_string(r.id) +
+                        " does not belong to this run; delete the checkpoint");
       have[it->second] = 1;
       records[it->second] = std::move(r);
       ++result.resumed;
@@ -259,18 +258,19 @@ bool DataSetGenerator::generate(const std::string& out, const ProgressCallback& 
   return true;
 }
 
-DataSet DataSetGenerator::assemble(const DataSetInfo& info, std::vector<TrajectoryRecord> records) {
+dataset::DataSet DataSetGenerator::assemble(const dataset::DataSetInfo& info,
+                                            std::vector<TrajectoryRecord> records) {
   std::stable_sort(
       records.begin(), records.end(),
       [](const TrajectoryRecord& a, const TrajectoryRecord& b) { return a.id < b.id; });
-  DataSet ds;
+  dataset::DataSet ds;
   ds.info = info;
   const int d = info.dim == 2 ? 3 : 5;
   Eigen::Index n = 0;
   for (const auto& r : records) {
     if (r.inputs.cols() != d || r.inputs.rows() != r.costs.size())
-      throw std::invalid_argument("DataSetGenerator::assemble: record " + std::to_string(r.id) +
-                                  " has the wrong shape");
+      throw CostError("DataSetGenerator::assemble: record " + std::to_string(r.id) +
+                      " has the wrong shape");
     n += r.costs.size();
   }
   ds.inputs.resize(n, d);
@@ -287,13 +287,14 @@ DataSet DataSetGenerator::assemble(const DataSetInfo& info, std::vector<Trajecto
   return ds;
 }
 
-DataSet DataSetGenerator::merge(const std::vector<std::pair<std::string, DataSet>>& shards) {
-  if (shards.empty()) throw std::runtime_error("merge: no shard files given");
+dataset::DataSet DataSetGenerator::merge(
+    const std::vector<std::pair<std::string, dataset::DataSet>>& shards) {
+  if (shards.empty()) throw CostError("merge: no shard files given");
   auto fail = [](const std::string& file, const std::string& what) {
-    throw std::runtime_error("merge: " + file + ": " + what);
+    throw CostError("merge: " + file + ": " + what);
   };
   int count = 0;
-  std::vector<const std::pair<std::string, DataSet>*> byIndex;
+  std::vector<const std::pair<std::string, dataset::DataSet>*> byIndex;
   nlohmann::json reference;
   const std::string& first = shards.front().first;
   for (const auto& entry : shards) {
@@ -326,10 +327,10 @@ DataSet DataSetGenerator::merge(const std::vector<std::pair<std::string, DataSet
   }
   for (int i = 0; i < count; ++i)
     if (!byIndex[i])
-      throw std::runtime_error("merge: shard " + shardMarker(i, count) + " is missing (got " +
-                               std::to_string(shards.size()) + " of " + std::to_string(count) +
-                               " shard files)");
-  DataSetInfo info = shards.front().second.info;
+      throw CostError("merge: shard " + shardMarker(i, count) + " is missing (got " +
+                      std::to_string(shards.size()) + " of " + std::to_string(count) +
+                      " shard files)");
+  dataset::DataSetInfo info = shards.front().second.info;
   info.simulation.erase("shard");
   const std::uint64_t total = info.trajectoriesDrawn - info.trajectoriesDiscarded;
   const int rows = info.simulation.value("rows_per_trajectory", 0);

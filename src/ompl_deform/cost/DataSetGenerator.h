@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "ompl_deform/cost/ContactSimulator.h"
-#include "ompl_deform/cost/DataSet.h"
 #include "ompl_deform/cost/GenerationCheckpoint.h"
 #include "ompl_deform/cost/TrajectoryParametrisation.h"
 #include "ompl_deform/cost/TrajectorySampler.h"
+#include "ompl_deform/dataset/DataSet.h"
 
 namespace ompl_deform::cost {
 
@@ -41,7 +41,7 @@ struct GeneratorSettings {
   int shardIndex = 0;
   /** \brief Number of shards; 1 generates the whole data set. */
   int shardCount = 1;
-  /** \brief Throws std::invalid_argument naming the field if a value is invalid. */
+  /** \brief Throws CostError naming the field if a value is invalid. */
   void validate() const;
 };
 
@@ -83,7 +83,7 @@ class DataSetGenerator {
   /** \brief Result of run(). */
   struct Result {
     /** \brief The data set (shard); holds only the done trajectories if !complete. */
-    DataSet data;
+    dataset::DataSet data;
     /** \brief True if every trajectory of the run is in data. */
     bool complete = false;
     /** \brief Trajectories simulated by this call. */
@@ -93,8 +93,7 @@ class DataSetGenerator {
   };
 
   /** \brief Generator for \p object; computes the kept id list (cheap). Throws
-      std::invalid_argument for invalid settings and std::runtime_error if hardly any
-      candidate can touch the object. */
+      CostError for invalid settings or if hardly any candidate can touch the object. */
   DataSetGenerator(DeformableObjectPtr object, const GeneratorSettings& settings);
 
   /** \brief dim 2: vertical cylinder of radius 0.15 m covering the object's z range (plus the
@@ -119,7 +118,7 @@ class DataSetGenerator {
   /** \brief Candidates discarded by ContactSimulator::mayTouch. */
   std::uint64_t trajectoriesDiscarded() const { return drawn_ - keptIds_.size(); }
   /** \brief Self-description of the output (shard marker included when shardCount > 1). */
-  DataSetInfo info() const;
+  dataset::DataSetInfo info() const;
   /** \brief One line describing the run; the checkpoint header. */
   std::string fingerprint() const;
   /** \brief Simulate candidate \p id and record its rows. Thread safe. */
@@ -135,12 +134,14 @@ class DataSetGenerator {
   bool generate(const std::string& out, const ProgressCallback& progress = {}) const;
 
   /** \brief Join shard data sets (each named by its file for errors) into the whole data set.
-      Throws std::runtime_error naming the file and field if a file is not a shard, shards
+      Throws CostError naming the file and field if a file is not a shard, shards
       come from different settings, a shard index is missing or repeated, or a shard lacks or
       has extra trajectories or rows. */
-  static DataSet merge(const std::vector<std::pair<std::string, DataSet>>& shards);
+  static dataset::DataSet merge(
+      const std::vector<std::pair<std::string, dataset::DataSet>>& shards);
   /** \brief Data set with \p info and the rows of \p records, ordered by id. */
-  static DataSet assemble(const DataSetInfo& info, std::vector<TrajectoryRecord> records);
+  static dataset::DataSet assemble(const dataset::DataSetInfo& info,
+                                   std::vector<TrajectoryRecord> records);
 
   /** \brief The contact simulator (shared by the worker threads). */
   const ContactSimulator& simulator() const { return *simulator_; }

@@ -1,7 +1,10 @@
 #include "ompl_deform/cost/GenerationCheckpoint.h"
+#include "ompl_deform/cost/CostError.h"
 
-#include "ompl_deform/io/InputFile.h"
-#include "ompl_deform/io/OutputFile.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/IoError.h"
+#include "ompl_deform/util/NumberParser.h"
+#include "ompl_deform/util/OutputFile.h"
 
 #include <unistd.h>
 
@@ -18,8 +21,7 @@ namespace ompl_deform::cost {
 namespace {
 
 [[noreturn]] void fail(const std::string& path, int line, const std::string& what) {
-  throw std::runtime_error(path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                           what);
+  throw CostError(path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what);
 }
 
 std::string firstLine() {
@@ -33,21 +35,23 @@ GenerationCheckpoint::GenerationCheckpoint(std::string path, std::string header,
                                            int rows)
     : path_(std::move(path)), header_(std::move(header)), inputDim_(inputDim), rows_(rows) {
   if (header_.find('\n') != std::string::npos)
-    throw std::invalid_argument("GenerationCheckpoint: the header must be a single line");
+    throw CostError("GenerationCheckpoint: the header must be a single line");
   if (inputDim_ < 1 || rows_ < 1)
-    throw std::invalid_argument("GenerationCheckpoint: inputDim and rows must be >= 1");
+    throw CostError("GenerationCheckpoint: inputDim and rows must be >= 1");
 }
 
 GenerationCheckpoint::~GenerationCheckpoint() { close(); }
 
 std::vector<TrajectoryRecord> GenerationCheckpoint::open() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (file_) throw std::logic_error(path_ + ": checkpoint is already open");
+  if (file_) throw CostError(path_ + ": checkpoint is already open");
   std::vector<TrajectoryRecord> records;
   std::string text;
-  io::OutputFile::checkTarget(path_);  // a FIFO or device would block or be replaced
-  if (std::ifstream(path_, std::ios::binary))
-    text = io::InputFile::readAll(path_, io::InputFile::kMaxDataBytes, "checkpoint");
+  util::rethrowAs<CostError>([&] {
+    util::OutputFile::checkTarget(path_);  // a FIFO or device would block or be replaced
+    if (std::ifstream(path_, std::ios::binary))
+      text = util::InputFile::readAll(path_, util::InputFile::kMaxDataBytes, "checkpoint");
+  });
   const std::string head = firstLine() + "\n" + header_ + "\n";
   if (text.empty()) {
     file_ = std::fopen(path_.c_str(), "wb");
@@ -78,34 +82,29 @@ std::vector<TrajectoryRecord> GenerationCheckpoint::open() {
     if (end == std::string::npos) break;  // torn last line (interrupted write): dropped
     ++lineNo;
     const std::string line = text.substr(pos, end - pos);
-    const char* p = line.c_str();
-    if (std::strncmp(p, "traj ", 5) != 0) fail(path_, lineNo, "expected 'traj <id> ...'");
-    p += 5;
-    char* q = nullptr;
-    errno = 0;
-    const unsigned long long id = std::strtoull(p, &q, 10);
-    if (q == p || errno == ERANGE) fail(path_, lineNo, "trajectory id is not an integer");
-    p = q;
+    if (line.compare(0, 5, "traj ") != 0) fail(path_, lineNo, "expected 'traj <id> ...'");
+    using util::NumberParser;
+    std::string_view rest = std::string_view(line).substr(5);
+    unsigned long long id = 0;
+    if (NumberParser::parseUnsigned(NumberParser::nextToken(rest), id) != NumberParser::Status::Ok)
+      fail(path_, lineNo, "trajectory id is not an integer");
     TrajectoryRecord r;
     r.id = id;
     r.inputs.resize(rows_, inputDim_);
     r.costs.resize(rows_);
     for (int k = 0; k < values; ++k) {
-      errno = 0;
-      const double v = std::strtod(p, &q);
-      if (q == p || errno == ERANGE || !std::isfinite(v))
+      double v = 0;
+      if (NumberParser::parseDouble(NumberParser::nextToken(rest), v) != NumberParser::Status::Ok)
         fail(path_, lineNo,
              "expected " + std::to_string(values) + " finite values after the id, value " +
                  std::to_string(k + 1) + " is missing or unreadable");
-      p = q;
       const int row = k / (inputDim_ + 1), col = k % (inputDim_ + 1);
       if (col < inputDim_)
         r.inputs(row, col) = v;
       else
         r.costs[row] = v;
     }
-    while (*p == ' ' || *p == '\r') ++p;
-    if (*p != '\0')
+    if (!NumberParser::nextToken(rest).empty())
       fail(path_, lineNo, "more than " + std::to_string(values) + " values after the id");
     if (seen.insert(r.id).second) records.push_back(std::move(r));
     pos = end + 1;
@@ -121,8 +120,8 @@ std::vector<TrajectoryRecord> GenerationCheckpoint::open() {
 void GenerationCheckpoint::append(const TrajectoryRecord& record) {
   if (record.inputs.rows() != rows_ || record.inputs.cols() != inputDim_ ||
       record.costs.size() != rows_)
-    throw std::invalid_argument(path_ + ": record of trajectory " + std::to_string(record.id) +
-                                " has the wrong shape");
+    throw CostError(path_ + ": record of trajectory " + std::to_string(record.id) +
+                    " has the wrong shape");
   std::string line = "traj " + std::to_string(record.id);
   char buf[40];
   for (int i = 0; i < rows_; ++i) {
@@ -135,7 +134,7 @@ void GenerationCheckpoint::append(const TrajectoryRecord& record) {
   }
   line += '\n';
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!file_) throw std::logic_error(path_ + ": checkpoint is not open");
+  if (!file_) throw CostError(path_ + ": checkpoint is not open");
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
     fail(path_, 0, "cannot append to checkpoint (disk full?)");
   ::fdatasync(::fileno(file_));

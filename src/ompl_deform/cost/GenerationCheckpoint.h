@@ -42,7 +42,7 @@ class GenerationCheckpoint {
   GenerationCheckpoint(const GenerationCheckpoint&) = delete;
   GenerationCheckpoint& operator=(const GenerationCheckpoint&) = delete;
 
-  /** \brief Read the records of an existing file (throws std::runtime_error naming the file
+  /** \brief Read the records of an existing file (throws CostError naming the file
       if it is not a checkpoint, its header differs from this run's, or a complete line is
       malformed), drop a torn last line, and open the file for appending; a missing file is
       created with the header. Records are returned in file order; a repeated id keeps its

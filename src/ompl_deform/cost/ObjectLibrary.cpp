@@ -1,4 +1,5 @@
 #include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/cost/CostError.h"
 
 #include <algorithm>
 #include <cctype>
@@ -219,8 +220,8 @@ DeformableObject ObjectLibrary::make(const std::string& name) {
   if (it == registry().end()) {
     std::string known;
     for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown object '" + name + "'; known objects: " + known +
-                                " (or a mesh file .obj/.stl/.node/.ele/.msh)");
+    throw CostError("unknown object '" + name + "'; known objects: " + known +
+                    " (or a mesh file .obj/.stl/.node/.ele/.msh)");
   }
   return it->second();
 }

@@ -62,7 +62,7 @@ class ObjectLibrary {
   static std::vector<std::string> names();
   /** \brief True if \p name is a built-in object. */
   static bool has(const std::string& name);
-  /** \brief Build the built-in object \p name; throws std::invalid_argument listing the known
+  /** \brief Build the built-in object \p name; throws CostError listing the known
       names for an unknown one. */
   static DeformableObject make(const std::string& name);
   /** \brief Load an object from \p meshPath: .obj/.stl surfaces are voxel-meshed with

@@ -1,4 +1,6 @@
 #include "ompl_deform/cost/RobotShape.h"
+#include "ompl_deform/cost/CostError.h"
+#include "ompl_deform/util/NumberParser.h"
 
 #include <cmath>
 #include <sstream>
@@ -9,7 +11,7 @@ namespace ompl_deform::cost {
 
 namespace {
 void requirePositive(double v, const std::string& what) {
-  if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(what + " must be finite and > 0");
+  if (!(v > 0) || !std::isfinite(v)) throw CostError(what + " must be finite and > 0");
 }
 }  // namespace
 
@@ -24,7 +26,7 @@ RobotShape RobotShape::sphere(double radius) {
 RobotShape RobotShape::cylinder(double radius, double zMin, double zMax) {
   requirePositive(radius, "robot cylinder radius");
   if (!(zMax > zMin) || !std::isfinite(zMin) || !std::isfinite(zMax))
-    throw std::invalid_argument("robot cylinder needs finite zMin < zMax");
+    throw CostError("robot cylinder needs finite zMin < zMax");
   RobotShape s;
   s.type_ = Type::Cylinder;
   s.radius_ = radius;
@@ -46,15 +48,11 @@ RobotShape RobotShape::parse(const std::string& spec, const std::string& field) 
   std::stringstream ss(spec);
   for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
   auto num = [&](size_t i) {
-    try {
-      size_t used = 0;
-      const double v = std::stod(parts.at(i), &used);
-      if (used != parts[i].size()) throw std::invalid_argument("trailing");
-      return v;
-    } catch (const std::exception&) {
-      throw std::invalid_argument(field + ": '" + spec + "': expected a number in position " +
-                                  std::to_string(i));
-    }
+    double v = 0;  // infinities reach the shape's own checks
+    if (util::NumberParser::parseDouble(parts.at(i), v, true) != util::NumberParser::Status::Ok)
+      throw CostError(field + ": '" + spec + "': expected a number in position " +
+                      std::to_string(i));
+    return v;
   };
   try {
     if (!parts.empty() && parts[0] == "sphere" && parts.size() == 2) return sphere(num(1));
@@ -62,12 +60,12 @@ RobotShape RobotShape::parse(const std::string& spec, const std::string& field) 
       return cylinder(num(1), num(2), num(3));
     if (!parts.empty() && parts[0] == "box" && parts.size() == 4)
       return box({num(1), num(2), num(3)});
-  } catch (const std::invalid_argument& e) {
+  } catch (const CostError& e) {
     const std::string what = e.what();
-    throw std::invalid_argument(what.rfind(field, 0) == 0 ? what : field + ": " + what);
+    throw CostError(what.rfind(field, 0) == 0 ? what : field + ": " + what);
   }
-  throw std::invalid_argument(field + ": unknown robot shape '" + spec +
-                              "' (use sphere:R, cylinder:R:ZMIN:ZMAX or box:HX:HY:HZ)");
+  throw CostError(field + ": unknown robot shape '" + spec +
+                  "' (use sphere:R, cylinder:R:ZMIN:ZMAX or box:HX:HY:HZ)");
 }
 
 std::string RobotShape::toString() const {

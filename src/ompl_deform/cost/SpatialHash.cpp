@@ -1,4 +1,5 @@
 #include "ompl_deform/cost/SpatialHash.h"
+#include "ompl_deform/cost/CostError.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,7 +9,7 @@ namespace ompl_deform::cost {
 SpatialHash::SpatialHash(double cellSize, int buckets)
     : cellSize_(cellSize), start_(std::max(buckets, 1) + 1, 0) {
   if (!(cellSize > 0) || !std::isfinite(cellSize))
-    throw std::invalid_argument("SpatialHash: cell size must be finite and > 0");
+    throw CostError("SpatialHash: cell size must be finite and > 0");
 }
 
 std::size_t SpatialHash::bucketOf(long ix, long iy, long iz) const {

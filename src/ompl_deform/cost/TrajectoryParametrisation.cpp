@@ -1,4 +1,5 @@
 #include "ompl_deform/cost/TrajectoryParametrisation.h"
+#include "ompl_deform/cost/CostError.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,15 +18,14 @@ constexpr double kTwoPi = 2.0 * kPi;
 TrajectoryParametrisation::TrajectoryParametrisation(int dim, double radius, double planeHeight)
     : dim_(dim), radius_(radius), planeHeight_(planeHeight) {
   if (dim != 2 && dim != 3) {
-    throw std::invalid_argument("TrajectoryParametrisation: dim must be 2 or 3, got " +
-                                std::to_string(dim));
+    throw CostError("TrajectoryParametrisation: dim must be 2 or 3, got " + std::to_string(dim));
   }
   if (!(radius > 0.0) || !std::isfinite(radius)) {
-    throw std::invalid_argument("TrajectoryParametrisation: radius must be finite and > 0, got " +
-                                std::to_string(radius));
+    throw CostError("TrajectoryParametrisation: radius must be finite and > 0, got " +
+                    std::to_string(radius));
   }
   if (!std::isfinite(planeHeight)) {
-    throw std::invalid_argument("TrajectoryParametrisation: plane height must be finite");
+    throw CostError("TrajectoryParametrisation: plane height must be finite");
   }
 }
 
@@ -106,9 +106,9 @@ Eigen::VectorXd TrajectoryParametrisation::toInput(const Eigen::Vector3d& start,
 void TrajectoryParametrisation::fromInput(const Eigen::VectorXd& x, Eigen::Vector3d& start,
                                           Eigen::Vector3d& end, double& l) const {
   if (x.size() != inputDim()) {
-    throw std::invalid_argument("TrajectoryParametrisation::fromInput: expected " +
-                                std::to_string(inputDim()) + " inputs for dim " +
-                                std::to_string(dim_) + ", got " + std::to_string(x.size()));
+    throw CostError("TrajectoryParametrisation::fromInput: expected " + std::to_string(inputDim()) +
+                    " inputs for dim " + std::to_string(dim_) + ", got " +
+                    std::to_string(x.size()));
   }
   if (dim_ == 2) {
     start = point(x[0]);
@@ -177,7 +177,7 @@ bool TrajectoryParametrisation::intersect(const Eigen::Vector3d& a, const Eigen:
 
 std::vector<double> TrajectoryParametrisation::circleAngles(double resolutionDeg) {
   if (!(resolutionDeg > 0.0) || !(resolutionDeg <= 120.0)) {
-    throw std::invalid_argument(
+    throw CostError(
         "TrajectoryParametrisation::circleAngles: resolution must be in (0, 120] degrees");
   }
   const long n = std::lround(360.0 / resolutionDeg);
@@ -190,8 +190,8 @@ std::vector<double> TrajectoryParametrisation::circleAngles(double resolutionDeg
 
 std::vector<Eigen::Vector3d> TrajectoryParametrisation::spiralPoints(int n) {
   if (n < 2) {
-    throw std::invalid_argument("TrajectoryParametrisation::spiralPoints: need n >= 2, got " +
-                                std::to_string(n));
+    throw CostError("TrajectoryParametrisation::spiralPoints: need n >= 2, got " +
+                    std::to_string(n));
   }
   std::vector<Eigen::Vector3d> pts(static_cast<std::size_t>(n));
   const double step = 3.6 / std::sqrt(static_cast<double>(n));

@@ -53,7 +53,7 @@ class TrajectoryParametrisation {
   };
 
   /** \brief Parametrisation of dimension \p dim (2 or 3) with bounding radius \p radius > 0
-      and, for dim 2, the circle in the plane z = \p planeHeight. Throws std::invalid_argument
+      and, for dim 2, the circle in the plane z = \p planeHeight. Throws CostError
       on a bad dim or radius. */
   explicit TrajectoryParametrisation(int dim = 2, double radius = 1.0, double planeHeight = 0.0);
 
@@ -93,7 +93,7 @@ class TrajectoryParametrisation {
       points off the sphere are projected radially onto it. */
   Eigen::VectorXd toInput(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double l) const;
   /** \brief Start and end points on the sphere (circle) and the travelled length of input
-      \p x. Throws std::invalid_argument if x has the wrong size. */
+      \p x. Throws CostError if x has the wrong size. */
   void fromInput(const Eigen::VectorXd& x, Eigen::Vector3d& start, Eigen::Vector3d& end,
                  double& l) const;
 
@@ -116,7 +116,7 @@ class TrajectoryParametrisation {
 
   /** \brief Azimuths k * resolutionDeg degrees, k = 0 .. round(360 / resolutionDeg) - 1, in
       radians: the 2D start/end point set of thesis 5.5 (360 angles at 1 degree). Throws
-      std::invalid_argument unless 0 < resolutionDeg <= 120. */
+      CostError unless 0 < resolutionDeg <= 120. */
   static std::vector<double> circleAngles(double resolutionDeg = 1.0);
   /** \brief \p n >= 2 near-uniformly distributed unit vectors on the sphere: the generalised
       spiral of Rakhmanov, Saff and Zhou (1994), the 3D point set of thesis 5.5 (5,473
@@ -130,7 +130,7 @@ class TrajectoryParametrisation {
       Spacing: away from the poles the nearest-neighbour distance is within 0.83 - 1 of its
       mean (about sqrt(8 pi / (sqrt(3) n)), hexagonal order). The plain spiral crowds only at
       the poles: each pole is 2 / sqrt(n - 1) from its neighbour, about 0.57 of the mean
-      spacing. Throws std::invalid_argument for n < 2. */
+      spacing. Throws CostError for n < 2. */
   static std::vector<Eigen::Vector3d> spiralPoints(int n = 5473);
 
   /** \brief Same dimension, radius and plane height. */

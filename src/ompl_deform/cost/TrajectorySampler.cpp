@@ -1,4 +1,5 @@
 #include "ompl_deform/cost/TrajectorySampler.h"
+#include "ompl_deform/cost/CostError.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -17,16 +18,16 @@ std::vector<Eigen::Vector3d> makePoints(const TrajectoryParametrisation& param, 
   std::vector<Eigen::Vector3d> pts;
   if (param.dim() == 2) {
     if (pointCount < 3) {
-      throw std::invalid_argument("TrajectorySampler: dim 2 needs at least 3 points, got " +
-                                  std::to_string(pointCount));
+      throw CostError("TrajectorySampler: dim 2 needs at least 3 points, got " +
+                      std::to_string(pointCount));
     }
     for (double theta : TrajectoryParametrisation::circleAngles(360.0 / pointCount)) {
       pts.push_back(param.point(theta));
     }
   } else {
     if (pointCount < 2) {
-      throw std::invalid_argument("TrajectorySampler: dim 3 needs at least 2 points, got " +
-                                  std::to_string(pointCount));
+      throw CostError("TrajectorySampler: dim 3 needs at least 2 points, got " +
+                      std::to_string(pointCount));
     }
     for (const auto& u : TrajectoryParametrisation::spiralPoints(pointCount)) {
       pts.push_back(param.radius() * u);
@@ -85,8 +86,8 @@ TrajectorySampler::Candidate TrajectorySampler::candidate(std::uint64_t id) cons
 
 std::vector<double> TrajectorySampler::lengthFractions(std::uint64_t id, int rows) const {
   if (rows < 1) {
-    throw std::invalid_argument("TrajectorySampler::lengthFractions: rows must be >= 1, got " +
-                                std::to_string(rows));
+    throw CostError("TrajectorySampler::lengthFractions: rows must be >= 1, got " +
+                    std::to_string(rows));
   }
   std::vector<double> f(static_cast<std::size_t>(rows));
   for (int i = 0; i + 1 < rows; ++i) {

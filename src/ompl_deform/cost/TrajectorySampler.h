@@ -37,7 +37,7 @@ class TrajectorySampler {
   TrajectorySampler(const TrajectoryParametrisation& param, std::uint64_t seed);
   /** \brief Sampler over \p pointCount points: for dim 2 evenly spaced azimuths
       (TrajectoryParametrisation::circleAngles(360 / pointCount)), for dim 3
-      spiralPoints(pointCount). Throws std::invalid_argument if pointCount < 2 (dim 3) or
+      spiralPoints(pointCount). Throws CostError if pointCount < 2 (dim 3) or
       < 3 (dim 2). */
   TrajectorySampler(const TrajectoryParametrisation& param, std::uint64_t seed, int pointCount);
 
@@ -48,7 +48,7 @@ class TrajectorySampler {
       candidate \p id are recorded (l = fraction * |end - start|): rows - 1 independent uniform
       values, sorted, then 1.0 as the last. The random values for fewer rows are a subset of
       those for more rows. Independent of candidate(id)'s draws. Throws
-      std::invalid_argument for rows < 1. */
+      CostError for rows < 1. */
   std::vector<double> lengthFractions(std::uint64_t id, int rows) const;
 
   /** \brief Points on the bounding circle/sphere (scaled by the radius) that candidates are

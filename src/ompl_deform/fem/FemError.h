@@ -2,7 +2,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ompl_deform/io/IoError.h"
+#include "ompl_deform/util/IoError.h"
 
 namespace ompl_deform::fem {
 
@@ -14,13 +14,13 @@ class FemError : public std::runtime_error {
   explicit FemError(const std::string& what) : std::runtime_error(what) {}
 };
 
-/** \brief Call \p f, turning an io::IoError (a path check) into a FemError with the same
+/** \brief Call \p f, turning a util::IoError (a path check) into a FemError with the same
     message, so that fem functions throw only FemError. */
 template <class F>
 auto asFemError(F&& f) -> decltype(f()) {
   try {
     return f();
-  } catch (const io::IoError& e) {
+  } catch (const util::IoError& e) {
     throw FemError(e.what());
   }
 }

@@ -1,19 +1,18 @@
 #include "ompl_deform/fem/LineReader.h"
 
 #include <cerrno>
-#include <charconv>
-#include <cmath>
 #include <cstring>
 #include <sstream>
 
 #include "ompl_deform/fem/FemError.h"
-#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/NumberParser.h"
 
 namespace ompl_deform::fem {
 
 LineReader::LineReader(const std::string& path, char comment) : path_(path), comment_(comment) {
   asFemError(
-      [&] { return io::InputFile::checkedSize(path, io::InputFile::kMaxMeshBytes, "file"); });
+      [&] { return util::InputFile::checkedSize(path, util::InputFile::kMaxMeshBytes, "file"); });
   in_.open(path, std::ios::in | std::ios::binary);
   if (!in_) throw FemError(path + ": cannot open file: " + std::strerror(errno));
 }
@@ -21,14 +20,14 @@ LineReader::LineReader(const std::string& path, char comment) : path_(path), com
 bool LineReader::next() {
   tokens_.clear();
   while (tokens_.empty()) {
-    const io::InputFile::Line got = io::InputFile::getLine(in_, text_);
-    if (got == io::InputFile::Line::End) {
+    const util::InputFile::Line got = util::InputFile::getLine(in_, text_);
+    if (got == util::InputFile::Line::End) {
       if (in_.bad()) fail(std::string("read error: ") + std::strerror(errno));
       return false;
     }
     ++line_;
-    if (got == io::InputFile::Line::TooLong)
-      fail("line longer than " + std::to_string(io::InputFile::kMaxLineBytes) + " bytes");
+    if (got == util::InputFile::Line::TooLong)
+      fail("line longer than " + std::to_string(util::InputFile::kMaxLineBytes) + " bytes");
     std::size_t end = text_.size();
     if (comment_ != '\0') {
       std::size_t c = text_.find(comment_);
@@ -72,33 +71,28 @@ void LineReader::expectTokens(std::size_t min, std::size_t max, const std::strin
   fail(s.str());
 }
 
-namespace {
-// std::from_chars rejects a leading '+', which printf-style writers may emit.
-const char* skipPlus(const std::string& t) {
-  return (t.size() > 1 && t[0] == '+') ? t.data() + 1 : t.data();
-}
-}  // namespace
-
 double LineReader::toDouble(std::size_t i, const std::string& what) const {
   const std::string& t = token(i);
   double v = 0.0;
-  const char* first = skipPlus(t);
-  const char* last = t.data() + t.size();
-  auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
-  if (ec == std::errc::result_out_of_range) fail(what + " '" + t + "' is out of range");
-  if (ec != std::errc() || ptr != last) fail(what + " '" + t + "' is not a number");
-  if (!std::isfinite(v)) fail(what + " '" + t + "' is not finite");
-  return v;
+  switch (util::NumberParser::parseDouble(t, v)) {
+    case util::NumberParser::Status::Ok:
+      return v;
+    case util::NumberParser::Status::OutOfRange:
+      fail(what + " '" + t + "' is out of range");
+    case util::NumberParser::Status::NotFinite:
+      fail(what + " '" + t + "' is not finite");
+    case util::NumberParser::Status::NotANumber:
+      break;
+  }
+  fail(what + " '" + t + "' is not a number");
 }
 
 long long LineReader::toInt(std::size_t i, const std::string& what) const {
   const std::string& t = token(i);
   long long v = 0;
-  const char* first = skipPlus(t);
-  const char* last = t.data() + t.size();
-  auto [ptr, ec] = std::from_chars(first, last, v, 10);
-  if (ec == std::errc::result_out_of_range) fail(what + " '" + t + "' is out of range");
-  if (ec != std::errc() || ptr != last) fail(what + " '" + t + "' is not an integer");
+  const auto status = util::NumberParser::parseInteger(t, v);
+  if (status == util::NumberParser::Status::OutOfRange) fail(what + " '" + t + "' is out of range");
+  if (status != util::NumberParser::Status::Ok) fail(what + " '" + t + "' is not an integer");
   return v;
 }
 

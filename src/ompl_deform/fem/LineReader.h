@@ -15,7 +15,8 @@ class LineReader {
  public:
   /** \brief Open \p path; \p comment starts a comment that runs to the end of the line ('\0'
       disables comments). Throws FemError if the file cannot be opened, is not a regular file
-      or exceeds io::InputFile::kMaxMeshBytes; lines longer than io::InputFile::kMaxLineBytes fail.
+      or exceeds util::InputFile::kMaxMeshBytes; lines longer than util::InputFile::kMaxLineBytes
+     fail.
    */
   LineReader(const std::string& path, char comment);
 

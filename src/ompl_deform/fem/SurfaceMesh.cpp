@@ -14,9 +14,10 @@
 #include <map>
 #include <sstream>
 
-#include "ompl_deform/fem/AtomicFileWriter.h"
 #include "ompl_deform/fem/FemError.h"
-#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/NumberParser.h"
 
 namespace ompl_deform::fem {
 
@@ -26,24 +27,15 @@ std::string where(const std::string& source, int line) {
   return source + ":" + std::to_string(line) + ": ";
 }
 
-/** Parse a whole token as a finite double; false if it is not a number. */
+/** Parse a whole token as a double (NaN and infinities are reported by the callers); false if
+    it is not a number. */
 bool parseDouble(const std::string& tok, double& out) {
-  if (tok.empty()) return false;
-  const char* begin = tok.c_str();
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(begin, &end);
-  return end == begin + tok.size();
+  return util::NumberParser::parseDouble(tok, out, true) == util::NumberParser::Status::Ok;
 }
 
 /** Parse a whole token as an integer. */
-bool parseLong(const std::string& tok, long& out) {
-  if (tok.empty()) return false;
-  const char* begin = tok.c_str();
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtol(begin, &end, 10);
-  return end == begin + tok.size() && errno == 0;
+bool parseLong(const std::string& tok, long long& out) {
+  return util::NumberParser::parseInteger(tok, out) == util::NumberParser::Status::Ok;
 }
 
 std::vector<std::string> splitWords(const std::string& line) {
@@ -285,8 +277,9 @@ SurfaceMesh SurfaceMesh::read(const std::string& path) {
 }
 
 SurfaceMesh SurfaceMesh::readObj(const std::string& path) {
-  asFemError(
-      [&] { return io::InputFile::checkedSize(path, io::InputFile::kMaxMeshBytes, "OBJ file"); });
+  asFemError([&] {
+    return util::InputFile::checkedSize(path, util::InputFile::kMaxMeshBytes, "OBJ file");
+  });
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FemError(path + ": cannot open file");
   return parseObj(in, path);
@@ -302,12 +295,12 @@ SurfaceMesh SurfaceMesh::parseObj(std::istream& in, const std::string& source) {
   std::string line;
   int lineNo = 0;
   for (;;) {
-    const io::InputFile::Line got = io::InputFile::getLine(in, line);
-    if (got == io::InputFile::Line::End) break;
+    const util::InputFile::Line got = util::InputFile::getLine(in, line);
+    if (got == util::InputFile::Line::End) break;
     ++lineNo;
-    if (got == io::InputFile::Line::TooLong)
+    if (got == util::InputFile::Line::TooLong)
       throw FemError(where(source, lineNo) + "line longer than " +
-                     std::to_string(io::InputFile::kMaxLineBytes) + " bytes");
+                     std::to_string(util::InputFile::kMaxLineBytes) + " bytes");
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     const auto w = splitWords(line);
@@ -331,7 +324,7 @@ SurfaceMesh SurfaceMesh::parseObj(std::istream& in, const std::string& source) {
       std::vector<int> poly;
       for (size_t k = 1; k < w.size(); ++k) {
         const std::string head = w[k].substr(0, w[k].find('/'));
-        long idx;
+        long long idx;
         if (!parseLong(head, idx))
           throw FemError(where(source, lineNo) + "face index '" + w[k] + "' is not an integer");
         if (idx == 0) throw FemError(where(source, lineNo) + "face index 0 is invalid (1-based)");
@@ -369,8 +362,9 @@ SurfaceMesh SurfaceMesh::parseObj(std::istream& in, const std::string& source) {
 }
 
 SurfaceMesh SurfaceMesh::readStl(const std::string& path) {
-  const std::uint64_t size = asFemError(
-      [&] { return io::InputFile::checkedSize(path, io::InputFile::kMaxMeshBytes, "STL file"); });
+  const std::uint64_t size = asFemError([&] {
+    return util::InputFile::checkedSize(path, util::InputFile::kMaxMeshBytes, "STL file");
+  });
   if (size == 0) throw FemError(path + ": STL file is empty");
   {
     // Fail before reading the whole file when it is neither ASCII nor a consistent binary STL.
@@ -387,7 +381,7 @@ SurfaceMesh SurfaceMesh::readStl(const std::string& path) {
                      std::to_string(size) + " bytes (truncated or corrupt)");
   }
   const std::string data = asFemError(
-      [&] { return io::InputFile::readAll(path, io::InputFile::kMaxMeshBytes, "STL file"); });
+      [&] { return util::InputFile::readAll(path, util::InputFile::kMaxMeshBytes, "STL file"); });
   if (data.empty()) throw FemError(path + ": STL file is empty");
   if (data.size() >= 84) {
     const std::uint64_t count = readU32LE(reinterpret_cast<const unsigned char*>(data.data()) + 80);
@@ -401,32 +395,36 @@ SurfaceMesh SurfaceMesh::readStl(const std::string& path) {
 }
 
 void SurfaceMesh::writeObj(const std::string& path) const {
-  AtomicFileWriter file(path);
-  std::ostream& out = file.stream();
-  out.precision(17);
-  out << "# " << source_ << "\n";
-  for (const auto& p : vertices_) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  for (const auto& t : triangles_)
-    out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
-  file.commit();
+  asFemError([&] {
+    util::AtomicFileWriter file(path);
+    std::ostream& out = file.stream();
+    out.precision(17);
+    out << "# " << source_ << "\n";
+    for (const auto& p : vertices_) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    for (const auto& t : triangles_)
+      out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+    file.commit();
+  });
 }
 
 void SurfaceMesh::writeStlBinary(const std::string& path) const {
-  AtomicFileWriter file(path);
-  std::ostream& out = file.stream();
-  char header[80] = {};
-  std::strncpy(header, "binary STL written by ompl_deform", sizeof header - 1);
-  out.write(header, 80);
-  writeU32LE(out, static_cast<std::uint32_t>(triangles_.size()));
-  for (const auto& t : triangles_) {
-    const Eigen::Vector3d a = vertices_[t[0]], b = vertices_[t[1]], c = vertices_[t[2]];
-    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-    for (int k = 0; k < 3; ++k) writeFloatLE(out, static_cast<float>(n[k]));
-    for (const Eigen::Vector3d* p : {&a, &b, &c})
-      for (int k = 0; k < 3; ++k) writeFloatLE(out, static_cast<float>((*p)[k]));
-    out.write("\0\0", 2);
-  }
-  file.commit();
+  asFemError([&] {
+    util::AtomicFileWriter file(path);
+    std::ostream& out = file.stream();
+    char header[80] = {};
+    std::strncpy(header, "binary STL written by ompl_deform", sizeof header - 1);
+    out.write(header, 80);
+    writeU32LE(out, static_cast<std::uint32_t>(triangles_.size()));
+    for (const auto& t : triangles_) {
+      const Eigen::Vector3d a = vertices_[t[0]], b = vertices_[t[1]], c = vertices_[t[2]];
+      const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+      for (int k = 0; k < 3; ++k) writeFloatLE(out, static_cast<float>(n[k]));
+      for (const Eigen::Vector3d* p : {&a, &b, &c})
+        for (int k = 0; k < 3; ++k) writeFloatLE(out, static_cast<float>((*p)[k]));
+      out.write("\0\0", 2);
+    }
+    file.commit();
+  });
 }
 
 SurfaceMesh SurfaceMesh::icosphere(double radius, int subdivisions, const Eigen::Vector3d& center) {

@@ -5,9 +5,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "ompl_deform/fem/AtomicFileWriter.h"
 #include "ompl_deform/fem/FemError.h"
 #include "ompl_deform/fem/LineReader.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 
 namespace ompl_deform::fem {
 
@@ -115,28 +115,30 @@ TetMesh TetGenReader::read(const std::string& nodeOrBasePath) {
 
 void TetGenReader::write(const TetMesh& mesh, const std::string& basePath) {
   const std::string base = TetGenReader::basePath(basePath);
-  AtomicFileWriter node(base + ".node");
-  AtomicFileWriter ele(base + ".ele");
-  std::ostream& n = node.stream();
-  n << std::setprecision(17);
-  n << "# TetGen .node file written by ompl_deform: <#points> <dim> <#attributes> <markers>\n";
-  n << mesh.numNodes() << " 3 0 0\n";
-  for (int i = 0; i < mesh.numNodes(); ++i) {
-    const Eigen::Vector3d& p = mesh.nodes()[i];
-    n << i + 1 << ' ' << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  }
-  std::ostream& e = ele.stream();
-  e << "# TetGen .ele file written by ompl_deform: <#tets> <nodes per tet> <#attributes>\n";
-  e << mesh.numTets() << " 4 0\n";
-  for (int t = 0; t < mesh.numTets(); ++t) {
-    const Tet& tet = mesh.tets()[t];
-    e << t + 1 << ' ' << tet[0] + 1 << ' ' << tet[1] + 1 << ' ' << tet[2] + 1 << ' ' << tet[3] + 1
-      << '\n';
-  }
-  node.close();
-  ele.close();
-  node.commit();
-  ele.commit();
+  asFemError([&] {
+    util::AtomicFileWriter node(base + ".node");
+    util::AtomicFileWriter ele(base + ".ele");
+    std::ostream& n = node.stream();
+    n << std::setprecision(17);
+    n << "# TetGen .node file written by ompl_deform: <#points> <dim> <#attributes> <markers>\n";
+    n << mesh.numNodes() << " 3 0 0\n";
+    for (int i = 0; i < mesh.numNodes(); ++i) {
+      const Eigen::Vector3d& p = mesh.nodes()[i];
+      n << i + 1 << ' ' << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    }
+    std::ostream& e = ele.stream();
+    e << "# TetGen .ele file written by ompl_deform: <#tets> <nodes per tet> <#attributes>\n";
+    e << mesh.numTets() << " 4 0\n";
+    for (int t = 0; t < mesh.numTets(); ++t) {
+      const Tet& tet = mesh.tets()[t];
+      e << t + 1 << ' ' << tet[0] + 1 << ' ' << tet[1] + 1 << ' ' << tet[2] + 1 << ' ' << tet[3] + 1
+        << '\n';
+    }
+    node.close();
+    ele.close();
+    node.commit();
+    ele.commit();
+  });
 }
 
 }  // namespace ompl_deform::fem

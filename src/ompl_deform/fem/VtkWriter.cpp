@@ -10,8 +10,8 @@
 #include <sstream>
 #include <type_traits>
 
-#include "ompl_deform/fem/AtomicFileWriter.h"
 #include "ompl_deform/fem/FemError.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 
 namespace ompl_deform::fem {
 
@@ -214,14 +214,16 @@ void VtkWriter::write(const std::string& path, const TetMesh& mesh,
   if (ext != ".vtu" && ext != ".vtk")
     throw FemError(path + ": unknown VTK file extension '" + ext + "' (use .vtu or .vtk)");
   validate(path, mesh, displacement, energy);
-  AtomicFileWriter file(path);
-  std::ostream& o = file.stream();
-  o << std::setprecision(17);
-  if (ext == ".vtu")
-    writeXml(o, mesh, displacement, energy, encoding == Encoding::Binary);
-  else
-    writeLegacy(o, mesh, displacement, energy, encoding == Encoding::Binary);
-  file.commit();
+  asFemError([&] {
+    util::AtomicFileWriter file(path);
+    std::ostream& o = file.stream();
+    o << std::setprecision(17);
+    if (ext == ".vtu")
+      writeXml(o, mesh, displacement, energy, encoding == Encoding::Binary);
+    else
+      writeLegacy(o, mesh, displacement, energy, encoding == Encoding::Binary);
+    file.commit();
+  });
 }
 
 }  // namespace ompl_deform::fem

@@ -23,7 +23,7 @@ namespace ompl_deform::fem {
     values bit-exactly in about half the size: in .vtu as raw appended data
     (<AppendedData encoding="raw">, each array preceded by its UInt64 byte count,
     little-endian, header_type="UInt64"), in .vtk as the legacy BINARY format (big-endian).
-    The file is written atomically ("<path>.tmp" then rename). */
+    The file is written atomically (util::AtomicFileWriter: "<path>.tmp.<pid>" then rename). */
 class VtkWriter {
  public:
   /** \brief How data arrays are stored. */

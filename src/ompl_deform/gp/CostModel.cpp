@@ -57,7 +57,7 @@ KernelPtr makeKernel(const std::string& name, int dim) {
   throw GpError("unknown kernel '" + name + "' (se, se_geodesic, se_ard, nn)");
 }
 
-CostModelPtr CostModel::fit(const cost::DataSet& data, const CostModelOptions& opt) {
+CostModelPtr CostModel::fit(const dataset::DataSet& data, const CostModelOptions& opt) {
   data.validate("data set '" + data.info.object + "'");
   if (opt.neighbors < 1 || opt.neighbors > kMaxNeighbors)
     throw GpError("option 'neighbors' must be in [1, " + std::to_string(kMaxNeighbors) + "], is " +

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/gp/ExactGp.h"
 #include "ompl_deform/gp/HyperparameterTrainer.h"
 #include "ompl_deform/gp/Kernel.h"
@@ -89,7 +89,7 @@ class CostModel {
   /** \brief Largest GPO iteration count accepted in a model file. */
   static constexpr int kMaxLocalIterations = 10000;
   /** \brief Train on \p data (zero-cost rows left out unless told otherwise). */
-  static CostModelPtr fit(const cost::DataSet& data, const CostModelOptions& options);
+  static CostModelPtr fit(const dataset::DataSet& data, const CostModelOptions& options);
   /** \brief Features \p options give for data of dimension \p dim ("auto" resolved); throws
       GpError for an unknown name or chord with idw or se_geodesic. */
   static FeatureKind resolveFeatures(const CostModelOptions& options, int dim);

@@ -8,12 +8,12 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "ompl_deform/cost/AtomicFile.h"
-#include "ompl_deform/cost/Checksum.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/GpError.h"
-#include "ompl_deform/io/InputFile.h"
-#include "ompl_deform/io/IoError.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/Checksum.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/IoError.h"
 
 namespace ompl_deform::gp {
 namespace {
@@ -31,8 +31,7 @@ std::uint64_t legacyPayloadHash(const double* v, std::size_t n, std::uint64_t h)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t w;
     std::memcpy(&w, v + i, 8);
-    h ^= w;
-    h *= 1099511628211ull;
+    h = util::fnv1a64Step(h, w);
   }
   return h;
 }
@@ -40,11 +39,11 @@ std::uint64_t legacyPayloadHash(const double* v, std::size_t n, std::uint64_t h)
 /* Payload checksum of a file of \p version over \p n doubles, continuing from \p h. */
 std::uint64_t payloadHash(int version, const double* v, std::size_t n, std::uint64_t h) {
   if (version < kFirstStandardChecksumVersion) return legacyPayloadHash(v, n, h);
-  return cost::fnv1a64(reinterpret_cast<const char*>(v), n * sizeof(double), h);
+  return util::fnv1a64(reinterpret_cast<const char*>(v), n * sizeof(double), h);
 }
 
 std::uint64_t payloadHashStart(int version) {
-  return version < kFirstStandardChecksumVersion ? cost::kLegacyFnvBasis : cost::kFnv1a64Basis;
+  return version < kFirstStandardChecksumVersion ? util::kLegacyFnvBasis : util::kFnv1a64Basis;
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
@@ -87,7 +86,7 @@ void CostModel::save(const std::string& path) const {
   h["has_cholesky"] = static_cast<bool>(full_);
   h["byte_order"] = "little";
   h["payload_doubles"] = payload.size();
-  h["payload_checksum"] = cost::toHex(
+  h["payload_checksum"] = util::toHex(
       payloadHash(kVersion, payload.data(), payload.size(), payloadHashStart(kVersion)));
   h["training"] = {{"initial_lml", train_.initialLml},
                    {"final_lml", train_.finalLml},
@@ -96,8 +95,8 @@ void CostModel::save(const std::string& path) const {
   try {
     const std::string head =
         std::string(kMagic) + " " + std::to_string(kVersion) + "\n" + h.dump() + "\n";
-    cost::writeFileAtomically(path, [&](std::ostream& out) {
-      out << head << "header_checksum " << cost::toHex(cost::fnv1a64(head.data(), head.size()))
+    util::AtomicFileWriter::write(path, [&](std::ostream& out) {
+      out << head << "header_checksum " << util::toHex(util::fnv1a64(head.data(), head.size()))
           << "\n";
       out.write(reinterpret_cast<const char*>(payload.data()),
                 static_cast<std::streamsize>(payload.size() * sizeof(double)));
@@ -111,19 +110,19 @@ void CostModel::save(const std::string& path) const {
 CostModelPtr CostModel::load(const std::string& path, const std::string& expectedObject) {
   std::uint64_t fileSize = 0;
   try {
-    fileSize = io::InputFile::checkedSize(path, io::InputFile::kMaxDataBytes, "model file");
-  } catch (const io::IoError& e) {
+    fileSize = util::InputFile::checkedSize(path, util::InputFile::kMaxDataBytes, "model file");
+  } catch (const util::IoError& e) {
     throw GpError(e.what());
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open model file");
   std::string line, head;
   auto getLine = [&](int lineNo) {
-    const auto got = io::InputFile::getLine(in, line);
-    if (got == io::InputFile::Line::TooLong)
+    const auto got = util::InputFile::getLine(in, line);
+    if (got == util::InputFile::Line::TooLong)
       fail(path, "line " + std::to_string(lineNo) + " is longer than " +
-                     std::to_string(io::InputFile::kMaxLineBytes) + " bytes (not a GP model?)");
-    if (got == io::InputFile::Line::End) return false;
+                     std::to_string(util::InputFile::kMaxLineBytes) + " bytes (not a GP model?)");
+    if (got == util::InputFile::Line::End) return false;
     head += line + "\n";
     return true;
   };
@@ -142,7 +141,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
   const std::string headerLine = line;
   if (version >= kFirstStandardChecksumVersion) {
     // Line 3 checks lines 1 and 2 before any header field is used.
-    const std::string expected = cost::toHex(cost::fnv1a64(head.data(), head.size()));
+    const std::string expected = util::toHex(util::fnv1a64(head.data(), head.size()));
     if (!getLine(3)) fail(path, "truncated: missing 'header_checksum' (line 3)");
     if (line.rfind("header_checksum ", 0) != 0)
       fail(path, "line 3: expected 'header_checksum <16 hex digits>'");
@@ -227,7 +226,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     if (need("input_dim").get<int>() != m->inputDim())
       fail(path, "header fields 'rows'/'input_dim' are inconsistent with 'dim'");
     // The payload must fit in the file before anything is allocated for it.
-    if (!io::InputFile::fits(static_cast<std::uint64_t>(n), 8 * (m->inputDim() + 1), remaining))
+    if (!util::InputFile::fits(static_cast<std::uint64_t>(n), 8 * (m->inputDim() + 1), remaining))
       fail(path, "header field 'rows' = " + std::to_string(n) + " needs more than the " +
                      std::to_string(remaining) + " payload bytes in the file");
     if (need("byte_order").get<std::string>() != "little")
@@ -237,7 +236,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
     const std::size_t expected =
         static_cast<std::size_t>(n) * (m->inputDim() + 1 + (hasFactor ? n + 1 : 0));
     if (count != expected) fail(path, "header field 'payload_doubles' does not match 'rows'");
-    if (!io::InputFile::fits(count, sizeof(double), remaining))
+    if (!util::InputFile::fits(count, sizeof(double), remaining))
       fail(path, "truncated: header field 'payload_doubles' = " + std::to_string(count) +
                      " needs more than the " + std::to_string(remaining) + " bytes in the file");
     sum = need("payload_checksum").get<std::string>();
@@ -289,7 +288,7 @@ CostModelPtr CostModel::load(const std::string& path, const std::string& expecte
   in.read(tailBytes, sizeof tailBytes);  // "\nend\n" and nothing after it
   const std::string tail(tailBytes, static_cast<std::size_t>(in.gcount()));
   if (tail != "\nend\n") fail(path, "truncated or corrupt: missing 'end' marker after payload");
-  if (cost::toHex(hash) != sum) fail(path, "payload checksum mismatch (file corrupt)");
+  if (util::toHex(hash) != sum) fail(path, "payload checksum mismatch (file corrupt)");
   m->inputs_ = inputs;
   if (!m->inputs_.allFinite() || !m->costs_.allFinite()) fail(path, "non-finite training data");
   if ((m->costs_.array() < 0).any()) fail(path, "negative training cost");

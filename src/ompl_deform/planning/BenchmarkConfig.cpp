@@ -9,9 +9,10 @@
 #include <set>
 #include <sstream>
 
-#include "ompl_deform/io/InputFile.h"
-#include "ompl_deform/io/IoError.h"
 #include "ompl_deform/planning/PlanningError.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/IoError.h"
+#include "ompl_deform/util/NumberParser.h"
 
 namespace pt = boost::property_tree;
 namespace fs = std::filesystem;
@@ -27,14 +28,8 @@ std::string trim(const std::string& s) {
 }
 
 double number(const std::string& file, const std::string& key, const std::string& v, double lo) {
-  std::size_t used = 0;
   double x = 0;
-  try {
-    x = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != v.size() || v.empty() || !std::isfinite(x) || x < lo)
+  if (util::NumberParser::parseDouble(v, x) != util::NumberParser::Status::Ok || x < lo)
     throw PlanningError(file + ": " + key + ": expected a number >= " + std::to_string(lo) +
                         ", got '" + v + "'");
   return x;
@@ -46,9 +41,9 @@ BenchmarkConfig BenchmarkConfig::load(const std::string& path) {
   pt::ptree tree;
   try {
     std::istringstream text(
-        io::InputFile::readAll(path, io::InputFile::kMaxConfigBytes, "benchmark config"));
+        util::InputFile::readAll(path, util::InputFile::kMaxConfigBytes, "benchmark config"));
     pt::read_ini(text, tree);
-  } catch (const io::IoError& e) {
+  } catch (const util::IoError& e) {
     throw PlanningError(e.what());
   } catch (const pt::ini_parser_error& e) {
     throw PlanningError(path + ":" + std::to_string(e.line()) + ": " + e.message());

@@ -64,7 +64,7 @@ struct BenchmarkConfig {
   /** \brief [planner] entries, in file order. */
   std::vector<PlannerEntry> planners;
 
-  /** \brief Read and validate \p path (at most io::InputFile::kMaxConfigBytes); throws
+  /** \brief Read and validate \p path (at most util::InputFile::kMaxConfigBytes); throws
       PlanningError naming file (and line) and key. */
   static BenchmarkConfig load(const std::string& path);
 };

@@ -8,11 +8,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "ompl_deform/cost/AtomicFile.h"
-#include "ompl_deform/cost/Checksum.h"
-#include "ompl_deform/io/InputFile.h"
-#include "ompl_deform/io/IoError.h"
 #include "ompl_deform/planning/PlanningError.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/Checksum.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/IoError.h"
+#include "ompl_deform/util/NumberParser.h"
 
 namespace ompl_deform::planning {
 
@@ -44,18 +45,16 @@ class LineParser {
   }
   std::size_t count(const char* what) {
     const std::string w = word(what);
-    char* end = nullptr;
-    errno = 0;
-    const unsigned long long v = std::strtoull(w.c_str(), &end, 10);
-    if (w.empty() || w[0] == '-' || *end != '\0' || errno != 0)
+    unsigned long long v = 0;
+    if (util::NumberParser::parseUnsigned(w, v) != util::NumberParser::Status::Ok)
       fail(std::string("bad ") + what + " '" + w + "'");
     return static_cast<std::size_t>(v);
   }
   double real(const char* what) {
     const std::string w = word(what);
-    char* end = nullptr;
-    const double v = std::strtod(w.c_str(), &end);
-    if (*end != '\0') fail(std::string("bad ") + what + " '" + w + "'");
+    double v = 0;  // written with %a: hexadecimal, and inf or nan
+    if (util::NumberParser::parseDouble(w, v, true, true) != util::NumberParser::Status::Ok)
+      fail(std::string("bad ") + what + " '" + w + "'");
     return v;
   }
   std::string rest() {
@@ -116,25 +115,26 @@ void RoadmapFile::write(const std::string& path) const {
     putReal(body, e.stddevReverse);
     body += "\n";
   }
-  body += "checksum " + cost::toHex(cost::fnv1a64(body.data(), body.size())) + "\n";
-  cost::writeFileAtomically(path, [&](std::ostream& out) { out.write(body.data(), body.size()); });
+  body += "checksum " + util::toHex(util::fnv1a64(body.data(), body.size())) + "\n";
+  util::AtomicFileWriter::write(path,
+                                [&](std::ostream& out) { out.write(body.data(), body.size()); });
 }
 
 RoadmapFile RoadmapFile::read(const std::string& path) {
   std::uint64_t fileSize = 0;
   std::string text;
   try {
-    fileSize = io::InputFile::checkedSize(path, maxBytes, "roadmap file");
+    fileSize = util::InputFile::checkedSize(path, maxBytes, "roadmap file");
     // The first line decides whether this is a roadmap at all before the rest is read.
     std::ifstream in(path, std::ios::binary);
     if (!in) throw PlanningError(path + ": cannot open roadmap file");
     std::string first;
-    if (io::InputFile::getLine(in, first, 256) == io::InputFile::Line::TooLong ||
+    if (util::InputFile::getLine(in, first, 256) == util::InputFile::Line::TooLong ||
         first.rfind(std::string(formatName) + " ", 0) != 0)
       throw PlanningError(path + ":1: not a roadmap file (expected '" + formatName + " " +
                           std::to_string(formatVersion) + "')");
-    text = io::InputFile::readAll(path, maxBytes, "roadmap file");
-  } catch (const io::IoError& e) {
+    text = util::InputFile::readAll(path, maxBytes, "roadmap file");
+  } catch (const util::IoError& e) {
     throw PlanningError(e.what());
   }
   if (text.empty()) throw PlanningError(path + ": empty roadmap file");
@@ -150,8 +150,8 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
   // Version 2 files were hashed from the legacy start value: the version decides.
   const bool legacy =
       text.compare(0, std::strlen(formatName) + 3, std::string(formatName) + " 2\n") == 0;
-  const std::string expected = cost::toHex(
-      cost::fnv1a64(text.data(), bodyEnd, legacy ? cost::kLegacyFnvBasis : cost::kFnv1a64Basis));
+  const std::string expected = util::toHex(
+      util::fnv1a64(text.data(), bodyEnd, legacy ? util::kLegacyFnvBasis : util::kFnv1a64Basis));
   if (last.substr(9) != expected)
     throw PlanningError(path + ": corrupt roadmap file (checksum " + last.substr(9) +
                         ", contents give " + expected + ")");
@@ -186,7 +186,7 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     p.expect("space");
     f.dimension = static_cast<unsigned>(p.count("dimension"));
     f.realsPerState = p.count("reals per state");
-    if (!io::InputFile::fits(f.realsPerState, 2, fileSize))
+    if (!util::InputFile::fits(f.realsPerState, 2, fileSize))
       p.fail("reals per state " + std::to_string(f.realsPerState) + " exceed the file size");
     f.spaceName = p.rest();
   }
@@ -204,7 +204,7 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     p.expect("objects");
     const std::size_t k = p.count("object count");
     p.end();
-    if (!io::InputFile::fits(k, 30, fileSize))
+    if (!util::InputFile::fits(k, 30, fileSize))
       p.fail("object count " + std::to_string(k) + " exceeds what the file can hold");
     for (std::size_t i = 0; i < k; ++i) {
       LineParser q = next("object lines");
@@ -233,8 +233,8 @@ RoadmapFile RoadmapFile::read(const std::string& path) {
     p.end();
     // Refuse counts the file cannot hold before reserving for them: a vertex line is at least
     // 2 + 2 * reals bytes, an edge line at least 18.
-    if (!io::InputFile::fits(n, 2 + 2 * f.realsPerState, fileSize) ||
-        !io::InputFile::fits(m, 18, fileSize))
+    if (!util::InputFile::fits(n, 2 + 2 * f.realsPerState, fileSize) ||
+        !util::InputFile::fits(m, 18, fileSize))
       p.fail("vertex count " + std::to_string(n) + " or edge count " + std::to_string(m) +
              " exceeds what the " + std::to_string(fileSize) + "-byte file can hold");
   }

@@ -12,9 +12,10 @@
 
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/fem/SurfaceMesh.h"
-#include "ompl_deform/io/InputFile.h"
-#include "ompl_deform/io/IoError.h"
 #include "ompl_deform/planning/PlanningError.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/IoError.h"
+#include "ompl_deform/util/YamlReader.h"
 
 namespace fs = std::filesystem;
 
@@ -23,99 +24,7 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-/** Checked accessors over yaml-cpp for one file: every error names the file, line and key
-    (the idea of cli/YamlUtil.h, with PlanningError). */
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  /** "file:line: " of \p node (line of the nearest known node if \p node has no mark). */
-  std::string where(const YAML::Node& node) const {
-    const int line = node.Mark().line;
-    return file_ + ":" + (line >= 0 ? std::to_string(line + 1) : std::string("?")) + ": ";
-  }
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& msg) const {
-    throw PlanningError(where(node) + "'" + key + "' " + msg);
-  }
-
-  /** Throws for a non-mapping \p node, a duplicate key or a key outside \p allowed. */
-  void checkKeys(const YAML::Node& node, const std::string& context,
-                 const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, context, "must be a mapping");
-    std::set<std::string> seen;
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      const std::string full = context.empty() ? key : context + "." + key;
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        throw PlanningError(where(kv.first) + "unknown key '" + full +
-                            "' (expected one of: " + list + ")");
-      }
-      if (!seen.insert(key).second) fail(kv.first, full, "is given twice");
-    }
-  }
-
-  /** Child \p key of mapping \p parent; throws naming \p context.key if it is missing. */
-  YAML::Node required(const YAML::Node& parent, const std::string& key,
-                      const std::string& context) const {
-    YAML::Node n = parent[key];
-    if (!n) throw PlanningError(where(parent) + "missing key '" + join(context, key) + "'");
-    return n;
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    double v = 0;
-    try {
-      if (!node.IsScalar()) fail(node, key, "must be a number");
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, key, "has an invalid value '" + node.Scalar() + "' (need a number)");
-    }
-    if (!std::isfinite(v)) fail(node, key, "is not finite");
-    return v;
-  }
-  double positive(const YAML::Node& node, const std::string& key) const {
-    const double v = number(node, key);
-    if (!(v > 0)) fail(node, key, "must be positive (got " + node.Scalar() + ")");
-    return v;
-  }
-  int integer(const YAML::Node& node, const std::string& key) const {
-    try {
-      if (!node.IsScalar()) fail(node, key, "must be an integer");
-      return node.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(node, key, "has an invalid value '" + node.Scalar() + "' (need an integer)");
-    }
-  }
-  std::string string(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar() || node.Scalar().empty()) fail(node, key, "must be a non-empty string");
-    return node.Scalar();
-  }
-  /** A list of numbers whose length is one of \p sizes. */
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key,
-                              std::initializer_list<size_t> sizes) const {
-    const bool okSize =
-        node.IsSequence() && std::find(sizes.begin(), sizes.end(), node.size()) != sizes.end();
-    if (!okSize) {
-      std::string want;
-      for (size_t s : sizes) want += (want.empty() ? "" : " or ") + std::to_string(s);
-      fail(node, key,
-           "must be a list of " + want + " numbers" +
-               (node.IsSequence() ? " (got " + std::to_string(node.size()) + ")" : ""));
-    }
-    std::vector<double> v;
-    for (const auto& e : node) v.push_back(number(e, key));
-    return v;
-  }
-  static std::string join(const std::string& context, const std::string& key) {
-    return context.empty() ? key : context + "." + key;
-  }
-
- private:
-  std::string file_;
-};
+using Reader = util::YamlReader;
 
 Eigen::Matrix3d rpyMatrix(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
@@ -416,27 +325,10 @@ void restSurface(const DeformableInstance& d, const Scene& s, RigidObstacle& o) 
   }
 }
 
-}  // namespace
-
-Scene Scene::load(const std::string& path) {
-  std::string text;
-  try {
-    text = io::InputFile::readAll(path, io::InputFile::kMaxConfigBytes, "scene file");
-  } catch (const io::IoError& e) {
-    throw PlanningError(e.what());
-  }
-  return parse(text, path);
-}
-
-Scene Scene::parse(const std::string& text, const std::string& sourceName) {
+/** Scene::parse() without the translation of reader errors into PlanningError. */
+Scene parseYaml(const std::string& text, const std::string& sourceName) {
   const Reader r(sourceName);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw PlanningError(sourceName + ":" + std::to_string(e.mark.line + 1) +
-                        ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = r.load(text);
   if (!root || root.IsNull()) throw PlanningError(sourceName + ": empty scene file");
   r.checkKeys(root, "",
               {"dimension", "bounds", "plane_height", "extrusion_height", "robot", "obstacles",
@@ -478,6 +370,22 @@ Scene Scene::parse(const std::string& text, const std::string& sourceName) {
   if (const YAML::Node n = root["goal_tolerance"])
     s.goalTolerance = r.positive(n, "goal_tolerance");
   return s;
+}
+
+}  // namespace
+
+Scene Scene::load(const std::string& path) {
+  std::string text;
+  try {
+    text = util::InputFile::readAll(path, util::InputFile::kMaxConfigBytes, "scene file");
+  } catch (const util::IoError& e) {
+    throw PlanningError(e.what());
+  }
+  return parse(text, path);
+}
+
+Scene Scene::parse(const std::string& text, const std::string& sourceName) {
+  return util::rethrowAs<PlanningError>([&] { return parseYaml(text, sourceName); });
 }
 
 std::string Scene::resolve(const std::string& file) const {

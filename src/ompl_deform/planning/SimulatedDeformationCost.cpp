@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ompl_deform/util/Checksum.h"
+
 namespace ompl_deform::planning {
 
 namespace {
@@ -46,11 +48,8 @@ SimulatedDeformationCostPtr SimulatedDeformationCost::forModel(
 }
 
 std::size_t SimulatedDeformationCost::KeyHash::operator()(const Key& k) const {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the six integers
-  for (std::int64_t v : k) {
-    h ^= static_cast<std::uint64_t>(v);
-    h *= 1099511628211ull;
-  }
+  std::uint64_t h = util::kLegacyFnvBasis;  // FNV-1a over the six integers
+  for (std::int64_t v : k) h = util::fnv1a64Step(h, static_cast<std::uint64_t>(v));
   return static_cast<std::size_t>(h);
 }
 

@@ -1,8 +1,12 @@
-#include "ompl_deform/cost/DataSet.h"
+#include "ompl_deform/dataset/DataSet.h"
 
-#include "ompl_deform/cost/AtomicFile.h"
-#include "ompl_deform/cost/Checksum.h"
-#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/dataset/DataSetError.h"
+
+#include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/Checksum.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/IoError.h"
+#include "ompl_deform/util/NumberParser.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -14,7 +18,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-namespace ompl_deform::cost {
+namespace ompl_deform::dataset {
 namespace {
 
 const char* const kMagic = "ompl_deform_dataset";
@@ -48,10 +52,12 @@ std::string rowsText(const DataSet& ds) {
   return out;
 }
 
-std::string fnv1a(const std::string& text) { return toHex(fnv1a64(text.data(), text.size())); }
+std::string fnv1a(const std::string& text) {
+  return util::toHex(util::fnv1a64(text.data(), text.size()));
+}
 
 std::uint64_t fnv1a64Legacy(const std::string& text) {
-  return fnv1a64(text.data(), text.size(), kLegacyFnvBasis);
+  return util::fnv1a64(text.data(), text.size(), util::kLegacyFnvBasis);
 }
 
 constexpr int kLegacyVersion = 1;
@@ -61,7 +67,7 @@ constexpr int kLegacyVersion = 1;
   os << path;
   if (line > 0) os << ":" << line;
   os << ": " << what;
-  throw std::runtime_error(os.str());
+  throw DataSetError(os.str());
 }
 
 template <class T>
@@ -76,15 +82,6 @@ T field(const nlohmann::json& j, const char* name, const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     fail(path, 2, std::string("header field '") + name + "' has the wrong type: " + e.what());
   }
-}
-
-bool parseDouble(const char*& p, double& v) {
-  char* end = nullptr;
-  errno = 0;
-  v = std::strtod(p, &end);
-  if (end == p || errno == ERANGE) return false;
-  p = end;
-  return true;
 }
 
 /* Why the inputs \p x (named \p names) of a row lie outside the parametrisation, or "": theta
@@ -117,24 +114,21 @@ std::string countColumns(const std::string& line) {
 
 void DataSet::validate(const std::string& source) const {
   if (info.dim != 2 && info.dim != 3)
-    throw std::runtime_error(source + ": field 'dim' must be 2 or 3, is " +
-                             std::to_string(info.dim));
+    throw DataSetError(source + ": field 'dim' must be 2 or 3, is " + std::to_string(info.dim));
   const int n = size();
   if (inputs.rows() != n || static_cast<int>(trajectoryIds.size()) != n)
-    throw std::runtime_error(source + ": inputs has " + std::to_string(inputs.rows()) +
-                             " rows, costs " + std::to_string(n) + ", trajectory ids " +
-                             std::to_string(trajectoryIds.size()));
+    throw DataSetError(source + ": inputs has " + std::to_string(inputs.rows()) + " rows, costs " +
+                       std::to_string(n) + ", trajectory ids " +
+                       std::to_string(trajectoryIds.size()));
   if (n > 0 && inputs.cols() != inputDim())
-    throw std::runtime_error(source + ": inputs has " + std::to_string(inputs.cols()) +
-                             " columns, dim " + std::to_string(info.dim) + " needs " +
-                             std::to_string(inputDim()));
+    throw DataSetError(source + ": inputs has " + std::to_string(inputs.cols()) + " columns, dim " +
+                       std::to_string(info.dim) + " needs " + std::to_string(inputDim()));
   for (int i = 0; i < n; ++i) {
     if (!inputs.row(i).allFinite() || !std::isfinite(costs[i]))
-      throw std::runtime_error(source + ": row " + std::to_string(i) +
-                               " holds a NaN or infinite value");
+      throw DataSetError(source + ": row " + std::to_string(i) + " holds a NaN or infinite value");
     if (costs[i] < 0)
-      throw std::runtime_error(source + ": row " + std::to_string(i) + " has negative cost " +
-                               std::to_string(costs[i]));
+      throw DataSetError(source + ": row " + std::to_string(i) + " has negative cost " +
+                         std::to_string(costs[i]));
   }
 }
 
@@ -148,8 +142,8 @@ DataSet DataSet::subset(const std::vector<int>& rows) const {
   s.trajectoryIds.resize(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     if (rows[i] < 0 || rows[i] >= size())
-      throw std::out_of_range("DataSet::subset: row " + std::to_string(rows[i]) + " outside [0, " +
-                              std::to_string(size()) + ")");
+      throw DataSetError("DataSet::subset: row " + std::to_string(rows[i]) + " outside [0, " +
+                         std::to_string(size()) + ")");
     s.inputs.row(static_cast<Eigen::Index>(i)) = inputs.row(rows[i]);
     s.costs[static_cast<Eigen::Index>(i)] = costs[rows[i]];
     s.trajectoryIds[i] = trajectoryIds[rows[i]];
@@ -178,30 +172,33 @@ void DataSet::save(const std::string& path) const {
   nlohmann::json h = info.toJson();
   h["input_names"] = inputNames(info.dim);
   h["checksum"] = fnv1a(rows);
-  writeFileAtomically(path, [&](std::ostream& out) {
-    out << kMagic << " " << kFormatVersion << "\n"
-        << h.dump() << "\n"
-        << "rows " << size() << "\n"
-        << rows << "end\n";
+  util::rethrowAs<DataSetError>([&] {
+    util::AtomicFileWriter::write(path, [&](std::ostream& out) {
+      out << kMagic << " " << kFormatVersion << "\n"
+          << h.dump() << "\n"
+          << "rows " << size() << "\n"
+          << rows << "end\n";
+    });
   });
 }
 
 DataSet DataSet::load(const std::string& path) {
-  const std::uint64_t fileSize =
-      io::InputFile::checkedSize(path, io::InputFile::kMaxDataBytes, "data set");
+  const std::uint64_t fileSize = util::rethrowAs<DataSetError>([&] {
+    return util::InputFile::checkedSize(path, util::InputFile::kMaxDataBytes, "data set");
+  });
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, 0, "cannot open data set");
   std::string line;
   int lineNo = 0;
   std::uint64_t consumed = 0;  // bytes read so far
-  io::InputFile::Line got = io::InputFile::Line::Ok;
+  util::InputFile::Line got = util::InputFile::Line::Ok;
   auto read = [&] {
-    got = io::InputFile::getLine(in, line);
-    if (got == io::InputFile::Line::TooLong)
+    got = util::InputFile::getLine(in, line);
+    if (got == util::InputFile::Line::TooLong)
       fail(path, lineNo + 1,
-           "line longer than " + std::to_string(io::InputFile::kMaxLineBytes) + " bytes");
-    if (got == io::InputFile::Line::Ok) consumed += line.size() + 1;
-    return got == io::InputFile::Line::Ok;
+           "line longer than " + std::to_string(util::InputFile::kMaxLineBytes) + " bytes");
+    if (got == util::InputFile::Line::Ok) consumed += line.size() + 1;
+    return got == util::InputFile::Line::Ok;
   };
   auto next = [&](const char* what) {
     if (!read()) fail(path, lineNo + 1, std::string("truncated: missing ") + what);
@@ -259,7 +256,7 @@ DataSet DataSet::load(const std::string& path) {
   const int d = ds.inputDim();
   // A row is at least d + 2 one-digit numbers with their separators: refuse a count the file
   // cannot hold before allocating anything for it.
-  if (!io::InputFile::fits(static_cast<std::uint64_t>(n), 2 * (d + 2), fileSize - consumed))
+  if (!util::InputFile::fits(static_cast<std::uint64_t>(n), 2 * (d + 2), fileSize - consumed))
     fail(path, 3,
          "header says " + std::to_string(n) + " rows, but the " +
              std::to_string(fileSize - consumed) + " bytes after it hold at most " +
@@ -269,7 +266,7 @@ DataSet DataSet::load(const std::string& path) {
   x.reserve(initial * d);
   y.reserve(initial);
   ds.trajectoryIds.reserve(initial);
-  std::uint64_t hash = kFnv1a64Basis;  // version 2: over the row bytes exactly as written
+  std::uint64_t hash = util::kFnv1a64Basis;  // version 2: over the row bytes exactly as written
   for (long long i = 0; i < n; ++i) {
     if (!read())
       fail(path, lineNo + 1,
@@ -279,20 +276,23 @@ DataSet DataSet::load(const std::string& path) {
     if (line == "end")
       fail(path, lineNo,
            "'end' after " + std::to_string(i) + " rows, header says " + std::to_string(n));
-    hash = fnv1a64(line.data(), line.size(), hash);
-    hash = fnv1a64("\n", 1, hash);
-    const char* p = line.c_str();
-    char* endp = nullptr;
-    errno = 0;
-    const long long id = std::strtoll(p, &endp, 10);
-    if (endp == p || errno == ERANGE) fail(path, lineNo, "trajectory id is not an integer");
-    p = endp;
+    hash = util::fnv1a64(line.data(), line.size(), hash);
+    hash = util::fnv1a64("\n", 1, hash);
+    using util::NumberParser;
+    std::string_view rest(line);
+    long long id = 0;
+    if (NumberParser::parseInteger(NumberParser::nextToken(rest), id) != NumberParser::Status::Ok)
+      fail(path, lineNo, "trajectory id is not an integer");
     double v[16];
     int cols = 0;
-    double value;
-    while (cols < d + 2 && parseDouble(p, value)) v[cols++] = value;
-    while (*p == ' ' || *p == '\t' || *p == '\r') ++p;
-    if (cols != d + 1 || *p != '\0')
+    bool unreadable = false;
+    while (cols < d + 2 && !unreadable) {
+      const std::string_view token = NumberParser::nextToken(rest);
+      if (token.empty()) break;
+      unreadable = NumberParser::parseDouble(token, v[cols], true) != NumberParser::Status::Ok;
+      if (!unreadable) ++cols;
+    }
+    if (unreadable || cols != d + 1 || !NumberParser::nextToken(rest).empty())
       fail(path, lineNo,
            "expected " + std::to_string(d + 2) + " columns (trajectory_id, " + std::to_string(d) +
                " inputs, cost), found " + countColumns(line) + " (or an unreadable value)");
@@ -314,7 +314,7 @@ DataSet DataSet::load(const std::string& path) {
   ds.costs = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(n));
   // Version 1 files hashed the reader's own %.17g rendering from a non-standard start value.
   const std::string actual =
-      version == kLegacyVersion ? toHex(fnv1a64Legacy(rowsText(ds))) : toHex(hash);
+      version == kLegacyVersion ? util::toHex(fnv1a64Legacy(rowsText(ds))) : util::toHex(hash);
   if (actual != expectedSum)
     fail(path, 2, "checksum mismatch: header says " + expectedSum + ", rows give " + actual);
   return ds;
@@ -326,9 +326,9 @@ void DataSet::append(const DataSet& other) {
     return;
   }
   if (other.info.object != info.object || other.info.dim != info.dim)
-    throw std::runtime_error("DataSet::append: cannot append object '" + other.info.object +
-                             "' (dim " + std::to_string(other.info.dim) + ") to '" + info.object +
-                             "' (dim " + std::to_string(info.dim) + ")");
+    throw DataSetError("DataSet::append: cannot append object '" + other.info.object + "' (dim " +
+                       std::to_string(other.info.dim) + ") to '" + info.object + "' (dim " +
+                       std::to_string(info.dim) + ")");
   const int n = size(), m = other.size();
   Eigen::MatrixXd x(n + m, inputDim());
   if (n) x.topRows(n) = inputs;
@@ -342,4 +342,4 @@ void DataSet::append(const DataSet& other) {
   info.trajectoriesDiscarded += other.info.trajectoriesDiscarded;
 }
 
-}  // namespace ompl_deform::cost
+}  // namespace ompl_deform::dataset

@@ -1,4 +1,4 @@
-#include "ompl_deform/io/InputFile.h"
+#include "ompl_deform/util/InputFile.h"
 
 #include <sys/stat.h>
 
@@ -6,9 +6,9 @@
 #include <cstring>
 #include <fstream>
 
-#include "ompl_deform/io/IoError.h"
+#include "ompl_deform/util/IoError.h"
 
-namespace ompl_deform::io {
+namespace ompl_deform::util {
 
 std::uint64_t InputFile::checkedSize(const std::string& path, std::uint64_t maxBytes,
                                      const std::string& what) {
@@ -59,4 +59,4 @@ InputFile::Line InputFile::getLine(std::istream& in, std::string& line, std::siz
   }
 }
 
-}  // namespace ompl_deform::io
+}  // namespace ompl_deform::util

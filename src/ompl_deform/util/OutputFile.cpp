@@ -1,4 +1,4 @@
-#include "ompl_deform/io/OutputFile.h"
+#include "ompl_deform/util/OutputFile.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -7,9 +7,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include "ompl_deform/io/IoError.h"
+#include "ompl_deform/util/IoError.h"
 
-namespace ompl_deform::io {
+namespace ompl_deform::util {
 namespace {
 
 const char* kindOf(mode_t mode) {
@@ -96,4 +96,4 @@ void OutputFile::checkAll(const std::vector<Named>& outputs, const std::vector<N
   }
 }
 
-}  // namespace ompl_deform::io
+}  // namespace ompl_deform::util

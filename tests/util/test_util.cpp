@@ -12,13 +12,13 @@
 #include <sstream>
 #include <string>
 
-#include "ompl_deform/io/InputFile.h"
-#include "ompl_deform/io/IoError.h"
-#include "ompl_deform/io/OutputFile.h"
+#include "ompl_deform/util/InputFile.h"
+#include "ompl_deform/util/IoError.h"
+#include "ompl_deform/util/OutputFile.h"
 
-using ompl_deform::io::InputFile;
-using ompl_deform::io::IoError;
-using ompl_deform::io::OutputFile;
+using ompl_deform::util::InputFile;
+using ompl_deform::util::IoError;
+using ompl_deform::util::OutputFile;
 namespace fs = std::filesystem;
 
 namespace {

@@ -4,10 +4,12 @@
 #include <fstream>
 #include <iterator>
 
-#include "Synthetic.h"
-#include "ompl_deform/cost/DataSet.h"
+#include "../gp/Synthetic.h"
+#include "ompl_deform/dataset/DataSet.h"
+#include "ompl_deform/dataset/DataSetError.h"
 
-using ompl_deform::cost::DataSet;
+using ompl_deform::dataset::DataSet;
+using ompl_deform::dataset::DataSetError;
 
 namespace {
 
@@ -115,7 +117,7 @@ TEST(DataSet, AppendSumsCounts) {
   EXPECT_EQ(a.size(), 15);
   EXPECT_EQ(a.info.trajectoriesDrawn, 15u);
   auto c = ompl_deform::gp::test::syntheticDataSet(5, 2, 2);
-  EXPECT_THROW(a.append(c), std::runtime_error);
+  EXPECT_THROW(a.append(c), DataSetError);
 }
 
 TEST(DataSet, SubsetKeepsRowsInOrderAndInfo) {
@@ -129,6 +131,6 @@ TEST(DataSet, SubsetKeepsRowsInOrderAndInfo) {
     EXPECT_EQ(s.costs[i], d.costs[rows[i]]);
     EXPECT_EQ(s.trajectoryIds[i], d.trajectoryIds[rows[i]]);
   }
-  EXPECT_THROW(d.subset({0, 10}), std::out_of_range);
-  EXPECT_THROW(d.subset({-1}), std::out_of_range);
+  EXPECT_THROW(d.subset({0, 10}), DataSetError);
+  EXPECT_THROW(d.subset({-1}), DataSetError);
 }

@@ -3,7 +3,7 @@
 #include <utility>
 #include <vector>
 
-namespace ompl_deform::io {
+namespace ompl_deform::util {
 
 /** \brief Checks of the paths a command writes, made before any work starts and again by the
     atomic writers just before they rename into place.
@@ -31,4 +31,4 @@ class OutputFile {
   static void checkAll(const std::vector<Named>& outputs, const std::vector<Named>& inputs);
 };
 
-}  // namespace ompl_deform::io
+}  // namespace ompl_deform::util

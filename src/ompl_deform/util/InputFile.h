@@ -3,7 +3,7 @@
 #include <istream>
 #include <string>
 
-namespace ompl_deform::io {
+namespace ompl_deform::util {
 
 /** \brief Size limits of the readers: every reader checks its file's size against a cap of
     its kind before reading, reads lines of bounded length and checks the counts a header
@@ -42,4 +42,4 @@ class InputFile {
   }
 };
 
-}  // namespace ompl_deform::io
+}  // namespace ompl_deform::util

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace ompl_deform::cost {
+namespace ompl_deform::dataset {
 
 /** \brief Self-description of a deformation-cost data set (thesis 5.5); see
     docs/dataset-format.md for the file layout. */
@@ -61,20 +61,21 @@ class DataSet {
   int size() const { return static_cast<int>(costs.size()); }
   /** \brief Input dimension implied by info.dim (3 or 5). */
   int inputDim() const { return info.dim == 2 ? 3 : 5; }
-  /** \brief Check shapes and values; throws std::runtime_error naming \p source and the row. */
+  /** \brief Check shapes and values; throws DataSetError naming \p source and the row. */
   void validate(const std::string& source = "data set") const;
-  /** \brief Write atomically (temporary file, then rename): never leaves half a file. */
+  /** \brief Write atomically (util::AtomicFileWriter): never leaves half a file; throws
+      DataSetError naming the path. */
   void save(const std::string& path) const;
   /** \brief Load and check magic, version, row count, end marker and values (radius > 0,
       theta in [0, 2 pi], phi in [-pi/2, pi/2], 0 <= l <= 2 radius, cost >= 0); the row count
       is checked against the file size before anything is allocated, lines are bounded
-      (io::InputFile). Errors name the file and line. */
+      (util::InputFile). Errors name the file and line. */
   static DataSet load(const std::string& path);
   /** \brief Standard FNV-1a 64-bit checksum of the canonical row text (the bytes save()
       writes), as hex; stored in the file and recorded by GP models that were trained on it. */
   std::string checksum() const;
   /** \brief The rows \p rows (indices into this set, in that order) with this set's info;
-      throws std::out_of_range for an index outside [0, size()). */
+      throws DataSetError for an index outside [0, size()). */
   DataSet subset(const std::vector<int>& rows) const;
   /** \brief Append the rows of \p other (same info apart from counts); counts are summed. */
   void append(const DataSet& other);
@@ -83,4 +84,4 @@ class DataSet {
 /** \brief Shared pointer to a data set. */
 using DataSetPtr = std::shared_ptr<DataSet>;
 
-}  // namespace ompl_deform::cost
+}  // namespace ompl_deform::dataset

@@ -1,2 +1,0 @@
-# Input and output path checks shared by every reader and writer (lowest module: no deps).
-ompl_deform_add_module(io)
