@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang-format clang-14 libclang-rt-14-dev
-  libeigen3-dev liblbfgspp-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libnanoflann-dev liblbfgspp-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev libtbb-dev
   libbullet-dev libfcl-dev libompl-dev liburdfdom-dev libboost-graph-dev liborocos-kdl-dev
   libopenmpi-dev openmpi-bin python3 python3-sklearn python3-numpy

@@ -1,0 +1,5 @@
+# Elasticity estimation from probing observations (thesis 4.1.3, 4.2): Trimmed ICP, the
+# surface error of Eq. 4.5, Rprop per sample and a joint Levenberg-Marquardt estimate.
+find_package(nanoflann REQUIRED)
+ompl_deform_add_module(estimation DEPS ompl_deform_fem Eigen3::Eigen)
+target_link_libraries(ompl_deform_estimation PRIVATE nanoflann::nanoflann)
