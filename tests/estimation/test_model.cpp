@@ -55,6 +55,11 @@ TEST(ProbeModel, ExactSensitivitiesEqualFiniteDifferences) {
       (model->displacement(E + hE, nu, node, f) - model->displacement(E - hE, nu, node, f)) /
       (2 * hE);
   EXPECT_LT((fdE + Q / E).norm(), 1e-5 * (Q / E).norm());
+  // The cached factorisation agrees with fem::StaticSolver, also for the sensitivity.
+  Eigen::VectorXd loads = Eigen::VectorXd::Zero(Q.size());
+  loads.segment<3>(3 * node) = f;
+  EXPECT_LT((model->solveLoads(E, nu, loads) - Q).norm(), 1e-9 * Q.norm());
+  EXPECT_LT((model->contactLoad(model->mesh().nodes()[node], f, "test") - loads).norm(), 1e-12);
   // Fixed nodes do not move.
   for (int v : model->fixedNodes()) EXPECT_EQ(dNu.segment<3>(3 * v).norm(), 0);
 }
@@ -92,4 +97,23 @@ TEST(ProbeModel, RejectsBadSamplesNamingTheRecord) {
   s = good;
   s.force.x() = NAN;
   expectError(s, "force is not finite");
+}
+
+// A contact point between nodes spreads the force over the nearest triangle's nodes.
+TEST(ProbeModel, ContactLoadIsBarycentric) {
+  const auto model = cube(3, 3);
+  const Eigen::Vector3d c(0.01, -0.02, 0.2), f(0, 0, -6);
+  const Eigen::VectorXd loads = model->contactLoad(c, f, "test");
+  Eigen::Vector3d total = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  int loaded = 0;
+  for (int i = 0; i < model->mesh().numNodes(); ++i) {
+    const Eigen::Vector3d fi = loads.segment<3>(3 * i);
+    if (fi.norm() == 0) continue;
+    ++loaded;
+    total += fi;
+    moment += (model->mesh().nodes()[i] - c).cross(fi);
+  }
+  EXPECT_EQ(loaded, 3);
+  EXPECT_LT((total - f).norm(), 1e-12);
+  EXPECT_LT(moment.norm(), 1e-12);  // applied at c
 }

@@ -17,6 +17,10 @@ namespace ompl_deform::estimation {
     current parameters, linearises the point residuals T_s p_i - q_j(i)(E, nu) with the exact
     static sensitivities (dQ/dE = -Q / E, dQ/dnu from ProbeModel::nuSensitivity) and takes a
     damped Gauss-Newton step, accepted only if the true objective (re-registered) decreases.
+    Each sample's registration and (optionally) its contact-point offsets are nuisance
+    parameters eliminated per sample by a Schur complement; the contact load's derivative
+    with respect to the contact point is that of the barycentric split (exact within a
+    triangle).
     The 95 % confidence intervals come from sigma^2 (J^T J)^-1 at the optimum, sigma^2 the
     residual variance; they treat the point residuals as independent, so they are narrow. */
 class JointEstimator {
@@ -33,6 +37,11 @@ class JointEstimator {
     double stepTolerance = 1e-6;
     /** \brief Bounds of the Poisson ratio. */
     double nuMin = 0.0, nuMax = 0.49;
+    /** \brief Also refine each sample's contact point (two offsets perpendicular to its
+        force, eliminated like the registration), which absorbs contact-point noise. */
+    bool refineContacts = true;
+    /** \brief Largest contact-point move per iteration (m). */
+    double maxContactStep = 0.01;
     /** \brief ICP options of the registrations (trimming 80 %). */
     TrimmedIcp::Options icp;
   };

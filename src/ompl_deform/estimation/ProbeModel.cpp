@@ -7,6 +7,7 @@
 
 #include "ompl_deform/estimation/EstimationError.h"
 #include "ompl_deform/fem/StaticSolver.h"
+#include "ompl_deform/fem/SurfaceMesh.h"
 
 namespace ompl_deform::estimation {
 
@@ -37,6 +38,7 @@ ProbeModel::ProbeModel(fem::TetMeshPtr mesh, const Options& options)
     for (int v : t) normals_[v] += areaNormal;
     if (isFixed_[t[0]] && isFixed_[t[1]] && isFixed_[t[2]]) continue;  // on the table
     for (int v : t) observed[v] = 1;
+    observedTriangles_.push_back(t);
     for (int i = 1; i < n; ++i)
       for (int j = 1; i + j < n; ++j) points_.push_back({t, Eigen::Vector3d(i, j, n - i - j) / n});
   }
@@ -47,6 +49,56 @@ ProbeModel::ProbeModel(fem::TetMeshPtr mesh, const Options& options)
   }
   if (freeSurfaceNodes_.empty())
     throw EstimationError("probe model: the mesh has no free surface node to load");
+  freeIndex_.assign(3 * X.size(), -1);
+  int nFree = 0;
+  for (size_t i = 0; i < X.size(); ++i)
+    if (!isFixed_[i])
+      for (int k = 0; k < 3; ++k) freeIndex_[3 * i + k] = nFree++;
+}
+
+int ProbeModel::closestTriangle(const Eigen::Vector3d& p, Eigen::Vector3d& closest) const {
+  const auto& X = mesh_->nodes();
+  int best = -1;
+  double bestD = std::numeric_limits<double>::infinity();
+  for (size_t t = 0; t < observedTriangles_.size(); ++t) {
+    const fem::Triangle& tri = observedTriangles_[t];
+    const Eigen::Vector3d c =
+        fem::SurfaceMesh::closestOnTriangle(p, X[tri[0]], X[tri[1]], X[tri[2]]);
+    const double d = (c - p).squaredNorm();
+    if (d < bestD) {
+      bestD = d;
+      best = static_cast<int>(t);
+      closest = c;
+    }
+  }
+  return best;
+}
+
+Eigen::VectorXd ProbeModel::contactLoad(const Eigen::Vector3d& contact,
+                                        const Eigen::Vector3d& force,
+                                        const std::string& record) const {
+  if (!contact.allFinite()) throw EstimationError(record + ": contact point is not finite");
+  Eigen::Vector3d c;
+  const fem::Triangle& t = observedTriangles_[closestTriangle(contact, c)];
+  const double distance = (c - contact).norm();
+  if (!(distance <= options_.maxContactDistance)) {
+    std::ostringstream s;
+    s << record << ": contact point (" << contact.transpose() << ") is " << distance
+      << " m from the observed surface (limit " << options_.maxContactDistance
+      << " m): it does not lie on the object's surface";
+    throw EstimationError(s.str());
+  }
+  const auto& X = mesh_->nodes();
+  // Barycentric weights of c in t.
+  const Eigen::Vector3d e0 = X[t[1]] - X[t[0]], e1 = X[t[2]] - X[t[0]], d = c - X[t[0]];
+  const double a = e0.dot(e0), b = e0.dot(e1), cc = e1.dot(e1), p = d.dot(e0), q = d.dot(e1);
+  const double det = a * cc - b * b;
+  const double w1 = (cc * p - b * q) / det, w2 = (a * q - b * p) / det;
+  const Eigen::Vector3d w(1 - w1 - w2, w1, w2);
+  Eigen::VectorXd loads = Eigen::VectorXd::Zero(3 * mesh_->numNodes());
+  for (int k = 0; k < 3; ++k)
+    if (!isFixed_[t[k]]) loads.segment<3>(3 * t[k]) += w[k] * force;
+  return loads;
 }
 
 std::vector<Eigen::Vector3d> ProbeModel::surfacePositions(const Eigen::VectorXd& Q) const {
@@ -108,8 +160,12 @@ void ProbeModel::checkSample(const Sample& sample) const {
                             " is not finite");
   if (!sample.force.allFinite()) throw EstimationError(sample.name + ": force is not finite");
   if (sample.force.norm() == 0) throw EstimationError(sample.name + ": force is zero");
-  const int node = contactNode(sample.contact, sample.name);
-  if (sample.force.dot(outwardNormal(node)) >= 0)
+  contactLoad(sample.contact, sample.force, sample.name);  // throws if off the surface
+  Eigen::Vector3d c;
+  const fem::Triangle& t = observedTriangles_[closestTriangle(sample.contact, c)];
+  const auto& X = mesh_->nodes();
+  const Eigen::Vector3d normal = (X[t[1]] - X[t[0]]).cross(X[t[2]] - X[t[0]]);
+  if (sample.force.dot(normal) >= 0)
     throw EstimationError(sample.name +
                           ": force does not push into the object (its component along the "
                           "inward surface normal at the contact is zero or negative)");
@@ -124,16 +180,48 @@ fem::FemModelPtr ProbeModel::femModel(double E, double nu) const {
       [&] { return std::make_shared<const fem::FemModel>(mesh_, m, fem::Formulation::Linear); });
 }
 
-Eigen::VectorXd ProbeModel::solve(const fem::FemModelPtr& model,
-                                  const Eigen::VectorXd& loads) const {
-  return asEstimationError([&] {
-    fem::StaticSolver solver(model);
-    solver.fixNodes(fixed_);
-    for (int i = 0; i < mesh_->numNodes(); ++i)
-      if (!isFixed_[i] && loads.segment<3>(3 * i).squaredNorm() > 0)
-        solver.addLoad(i, loads.segment<3>(3 * i));
-    return solver.solve().displacement;
-  });
+std::shared_ptr<const ProbeModel::Factor> ProbeModel::unitFactor(double nu) const {
+  {
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    for (const auto& [v, f] : factors_)
+      if (v == nu) return f;
+  }
+  const fem::FemModelPtr model = femModel(1.0, nu);
+  fem::FemModel::SparseMatrix K = model->stiffnessPattern();
+  model->assembleStiffness(model->identityRotations(), K);
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(K.nonZeros());
+  for (int r = 0; r < K.outerSize(); ++r)
+    for (fem::FemModel::SparseMatrix::InnerIterator it(K, r); it; ++it)
+      if (freeIndex_[it.row()] >= 0 && freeIndex_[it.col()] >= 0)
+        trip.emplace_back(freeIndex_[it.row()], freeIndex_[it.col()], it.value());
+  const int nFree = 3 * (mesh_->numNodes() - static_cast<int>(fixed_.size()));
+  Eigen::SparseMatrix<double> A(nFree, nFree);
+  A.setFromTriplets(trip.begin(), trip.end());
+  auto factor = std::make_shared<Factor>(A);
+  if (factor->info() != Eigen::Success)
+    throw EstimationError(
+        "probe model: the stiffness matrix is singular (nu = " + std::to_string(nu) + ")");
+  std::lock_guard<std::mutex> lock(cacheMutex_);
+  factors_.emplace_front(nu, factor);
+  if (factors_.size() > 6) factors_.pop_back();
+  return factor;
+}
+
+Eigen::VectorXd ProbeModel::solveLoads(double E, double nu, const Eigen::VectorXd& loads) const {
+  if (!(E > 0) || !std::isfinite(E))
+    throw EstimationError("probe model: Young's modulus must be finite and > 0");
+  if (loads.size() != 3 * mesh_->numNodes())
+    throw EstimationError("probe model: load vector has the wrong size");
+  const auto factor = unitFactor(nu);
+  Eigen::VectorXd b(factor->rows());
+  for (Eigen::Index i = 0; i < loads.size(); ++i)
+    if (freeIndex_[i] >= 0) b[freeIndex_[i]] = loads[i];
+  const Eigen::VectorXd u = factor->solve(b);
+  Eigen::VectorXd Q = Eigen::VectorXd::Zero(loads.size());
+  for (Eigen::Index i = 0; i < loads.size(); ++i)
+    if (freeIndex_[i] >= 0) Q[i] = u[freeIndex_[i]] / E;
+  return Q;
 }
 
 Eigen::VectorXd ProbeModel::displacement(double E, double nu, int node,
@@ -141,9 +229,12 @@ Eigen::VectorXd ProbeModel::displacement(double E, double nu, int node,
   if (node < 0 || node >= mesh_->numNodes() || isFixed_[node])
     throw EstimationError("probe model: load node " + std::to_string(node) +
                           " is out of range or fixed");
-  Eigen::VectorXd loads = Eigen::VectorXd::Zero(3 * mesh_->numNodes());
-  loads.segment<3>(3 * node) = force;
-  return solve(femModel(E, nu), loads);
+  return asEstimationError([&] {
+    fem::StaticSolver solver(femModel(E, nu));
+    solver.fixNodes(fixed_);
+    solver.addLoad(node, force);
+    return solver.solve().displacement;
+  });
 }
 
 Eigen::VectorXd ProbeModel::pushDown(double E, double nu, int node, double depth,
@@ -189,7 +280,7 @@ Eigen::VectorXd ProbeModel::stiffnessNuDerivativeTimes(double E, double nu,
 }
 
 Eigen::VectorXd ProbeModel::nuSensitivity(double E, double nu, const Eigen::VectorXd& Q) const {
-  return solve(femModel(E, nu), -stiffnessNuDerivativeTimes(E, nu, Q));
+  return solveLoads(E, nu, -stiffnessNuDerivativeTimes(E, nu, Q));
 }
 
 }  // namespace ompl_deform::estimation

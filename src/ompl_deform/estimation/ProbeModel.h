@@ -1,7 +1,11 @@
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/SparseCholesky>
 #include <array>
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 #include "ompl_deform/estimation/Sample.h"
@@ -20,9 +24,10 @@ namespace ompl_deform::estimation {
     points of a barycentric lattice on each such triangle, so that a simulated surface point
     is a fixed linear combination of three nodal displacements.
 
-    K is linear in E, so Q(E, nu) = Q(1, nu) / E and dQ/dE = -Q / E; dQ/dnu solves
-    K dQ/dnu = -(dK/dnu) Q with dK_e/dnu = V_e B_e^T (dC/dnu) B_e from the derivatives of the
-    Lame parameters. */
+    The estimators solve through solveLoads, which caches the factorisation of K(1, nu);
+    the probing simulation uses fem::StaticSolver. K is linear in E, so Q(E, nu) = Q(1, nu) / E and
+   dQ/dE = -Q / E; dQ/dnu solves K dQ/dnu = -(dK/dnu) Q with dK_e/dnu = V_e B_e^T (dC/dnu) B_e from
+   the derivatives of the Lame parameters. */
 class ProbeModel {
  public:
   /** \brief Parameters. */
@@ -69,6 +74,13 @@ class ProbeModel {
   /** \brief Free surface node nearest to \p contact; throws EstimationError naming \p record
       if it is farther than maxContactDistance or \p contact is not finite. */
   int contactNode(const Eigen::Vector3d& contact, const std::string& record) const;
+  /** \brief Nodal load vector (3n) of force \p force applied at \p contact: the contact is
+      projected onto the nearest observed surface triangle and the force split over its
+      nodes by barycentric weights (the share of fixed nodes goes to the table). Throws
+      EstimationError naming \p record if the contact is farther than maxContactDistance
+      from that triangle or not finite. */
+  Eigen::VectorXd contactLoad(const Eigen::Vector3d& contact, const Eigen::Vector3d& force,
+                              const std::string& record) const;
   /** \brief Area-weighted outward normal of the surface at \p node (unit length). */
   Eigen::Vector3d outwardNormal(int node) const;
   /** \brief Throw EstimationError naming the sample's record if it has no points, a point or
@@ -79,7 +91,11 @@ class ProbeModel {
   /** \brief Linear FEM model of the mesh with Young's modulus \p E (Pa) and Poisson ratio
       \p nu; throws EstimationError for an invalid material. */
   fem::FemModelPtr femModel(double E, double nu) const;
-  /** \brief Static displacements Q (3n) for force \p force at \p node. */
+  /** \brief Static displacements Q (3n) for the nodal \p loads (3n; loads on fixed nodes are
+      ignored) at (E, nu), by a factorisation of the free block of K(1, nu) that is cached
+      for the last few nu (K(E, nu) = E K(1, nu)). Thread safe. */
+  Eigen::VectorXd solveLoads(double E, double nu, const Eigen::VectorXd& loads) const;
+  /** \brief Static displacements Q (3n) for force \p force at \p node (fem::StaticSolver). */
   Eigen::VectorXd displacement(double E, double nu, int node, const Eigen::Vector3d& force) const;
   /** \brief Static displacements for the given prescribed displacement \p depth of \p node
       along -z (the probe pushing down) and the reaction force there in \p force. */
@@ -92,7 +108,9 @@ class ProbeModel {
   Eigen::VectorXd nuSensitivity(double E, double nu, const Eigen::VectorXd& Q) const;
 
  private:
-  Eigen::VectorXd solve(const fem::FemModelPtr& model, const Eigen::VectorXd& loads) const;
+  using Factor = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+  std::shared_ptr<const Factor> unitFactor(double nu) const;
+  int closestTriangle(const Eigen::Vector3d& p, Eigen::Vector3d& closest) const;
 
   fem::TetMeshPtr mesh_;
   Options options_;
@@ -101,6 +119,10 @@ class ProbeModel {
   std::vector<int> freeSurfaceNodes_;
   std::vector<SurfacePoint> points_;
   std::vector<Eigen::Vector3d> normals_;  // per node, area weighted, unnormalised
+  std::vector<fem::Triangle> observedTriangles_;
+  std::vector<int> freeIndex_;  // DOF -> index in the free block, -1 if fixed
+  mutable std::mutex cacheMutex_;
+  mutable std::deque<std::pair<double, std::shared_ptr<const Factor>>> factors_;
 };
 
 /** \brief Shared pointer to an immutable probe model. */

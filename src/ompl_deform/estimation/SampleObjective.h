@@ -18,12 +18,19 @@ class SampleObjective {
   SampleObjective(const ProbeModel& model, const Sample& sample, const SurfaceError& error);
   /** \brief Nodal displacements at (E, nu). */
   Eigen::VectorXd displacement(double E, double nu);
-  /** \brief Eq. 4.5 at (E, nu), with its registration. */
-  SurfaceError::Result evaluate(double E, double nu);
+  /** \brief Eq. 4.5 at (E, nu), with its registration (warm-started from the previous
+      evaluation's); the simulated surface points go to \p simulated if given. */
+  SurfaceError::Result evaluate(double E, double nu,
+                                std::vector<Eigen::Vector3d>* simulated = nullptr);
   /** \brief Eq. 4.5 at (E, nu). */
   double error(double E, double nu) { return evaluate(E, nu).error; }
-  /** \brief The node the force is applied to. */
-  int contactNode() const { return node_; }
+  /** \brief Move the assumed contact point to \p contact (the sample's is the start); throws
+      EstimationError if it is off the surface. */
+  void setContact(const Eigen::Vector3d& contact);
+  /** \brief The assumed contact point. */
+  const Eigen::Vector3d& contact() const { return contact_; }
+  /** \brief The nodal loads of the sample's force at the assumed contact point. */
+  const Eigen::VectorXd& loads() const { return loads_; }
   /** \brief The sample. */
   const Sample& sample() const { return sample_; }
   /** \brief The model. */
@@ -35,9 +42,11 @@ class SampleObjective {
   const ProbeModel& model_;
   const Sample& sample_;
   const SurfaceError& error_;
-  int node_;
+  Eigen::Vector3d contact_;
+  Eigen::VectorXd loads_;
   double cachedNu_ = -1;
   Eigen::VectorXd unit_;  // Q(1, cachedNu_)
+  Eigen::Isometry3d registration_ = Eigen::Isometry3d::Identity();
   int solves_ = 0;
 };
 

@@ -24,8 +24,9 @@ class SurfaceError {
   explicit SurfaceError(const TrimmedIcp::Options& icp);
   /** \brief Error with ICP trimming 80 %. */
   SurfaceError() : SurfaceError(TrimmedIcp::Options()) {}
-  /** \brief Err(simulated, observed). */
-  Result evaluate(const std::vector<Eigen::Vector3d>& observed, const PointIndex& simulated) const;
+  /** \brief Err(simulated, observed), the registration starting from \p initial. */
+  Result evaluate(const std::vector<Eigen::Vector3d>& observed, const PointIndex& simulated,
+                  const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity()) const;
   /** \brief The ICP used for the registration. */
   const TrimmedIcp& icp() const { return icp_; }
 

@@ -22,7 +22,7 @@ class TrimmedIcp {
     /** \brief Most iterations. */
     int maxIterations = 50;
     /** \brief Relative improvement of the trimmed MSE below which the iteration stops. */
-    double tolerance = 1e-9;
+    double tolerance = 1e-7;
   };
   /** \brief Outcome of an alignment. */
   struct Result {
