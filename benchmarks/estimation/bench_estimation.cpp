@@ -10,7 +10,7 @@
 // Usage: bench_estimation [--seeds N] [--cells C] [--lattice L] [--rprop-samples K]
 #include <CLI/CLI.hpp>
 
-#include <time.h>
+#include "../common/Timing.h"
 
 #include <chrono>
 #include <cmath>
@@ -25,18 +25,10 @@
 
 using namespace ompl_deform;
 using namespace ompl_deform::estimation;
-using Clock = std::chrono::steady_clock;
+using ompl_deform::bench::Clock;
 
-namespace {
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-double cpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-}  // namespace
+using bench::cpuSeconds;
+using bench::seconds;
 
 int main(int argc, char** argv) {
   int seeds = 3, cells = 5, lattice = 6, rpropSamples = 10;
@@ -105,7 +97,7 @@ int main(int argc, char** argv) {
       const double c0 = cpuSeconds();
       const Estimate est = JointEstimator(jo).estimate(*model, samples);
       jCpu += (cpuSeconds() - c0) / seeds;
-      jTime += since(t0) / seeds;
+      jTime += seconds(t0, Clock::now()) / seeds;
       jo.refineContacts = false;
       const Estimate fixed = JointEstimator(jo).estimate(*model, samples);
       fE += std::abs(fixed.youngsModulus - E) / E / seeds;

@@ -1,2 +1,10 @@
 file(GLOB estimation_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 ompl_deform_add_test(test_estimation estimation ${estimation_tests})
+# `ompl-deform estimate` end to end: synthetic samples -> material file and SVG; a bad
+# samples file fails naming its record and writes nothing; --help.
+if(TARGET ompl-deform)
+  add_test(NAME cli_estimate
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_estimate -P ${CMAKE_CURRENT_SOURCE_DIR}/EstimateCli.cmake)
+  set_tests_properties(cli_estimate PROPERTIES LABELS "estimation;cli" TIMEOUT 300)
+endif()

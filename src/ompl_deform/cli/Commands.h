@@ -22,4 +22,7 @@ void addPlanCommand(CLI::App& app);
 /** \brief Register `ompl-deform bench` (OMPL benchmark configs, OMPL .log files). */
 void addBenchCommand(CLI::App& app);
 
+/** \brief Register `ompl-deform estimate` (E and nu from probing samples, thesis 4.2). */
+void addEstimateCommand(CLI::App& app);
+
 }  // namespace ompl_deform::cli

@@ -1,0 +1,44 @@
+# Runs `ompl-deform estimate` on noise-free synthetic samples of a small cube and on a bad
+# samples file (EXE: the binary, WORK: a scratch folder).
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(common estimate --box 0.2 0.2 0.2 --cells 3 --lattice 3 --quiet)
+execute_process(COMMAND ${EXE} ${common} --synthesize ${WORK}/samples.txt --noise none
+    --material-out ${WORK}/material.yaml --surface-plot ${WORK}/error.svg --plot-grid 5
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit status ${rc}\nstdout: ${out}\nstderr: ${err}")
+endif()
+file(READ ${WORK}/material.yaml material)
+if(NOT material MATCHES "youngs_modulus: (99[0-9][0-9]|100[0-9][0-9])[.0-9e+-]*  # Pa")
+  message(FATAL_ERROR "E of the noise-free estimate is not within 1 % of 10000 Pa:\n${material}")
+endif()
+if(NOT out MATCHES "joint +E 100\\.[0-9]+ \\+- [0-9.]+ +N/dm\\^2  nu 0\\.(29|30)[0-9]")
+  message(FATAL_ERROR "no joint estimate near E = 100 N/dm^2, nu = 0.3 in:\n${out}")
+endif()
+file(READ ${WORK}/error.svg svg)
+if(NOT svg MATCHES "^<svg" OR NOT svg MATCHES "</svg>\n$")
+  message(FATAL_ERROR "error.svg is not a complete SVG")
+endif()
+# Re-read the written samples: same estimate.
+execute_process(COMMAND ${EXE} ${common} --samples ${WORK}/samples.txt --method joint
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out2 ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out2 MATCHES "joint +E 100\\.")
+  message(FATAL_ERROR "re-reading the samples failed (${rc}):\n${out2}\n${err}")
+endif()
+# A zero force: exit 1, the error names the file, line and sample, nothing is written.
+file(WRITE ${WORK}/bad.txt
+  "ompl_deform-samples 1\nsamples 1\nsample\nforce 0 0 0\ncontact 0 0 0.2\npoints 1\n0 0 0.2\n")
+execute_process(COMMAND ${EXE} ${common} --samples ${WORK}/bad.txt
+    --material-out ${WORK}/bad.yaml
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "bad.txt:3 \\(sample 1\\): force is zero")
+  message(FATAL_ERROR "bad samples: exit ${rc}, stderr: ${err}")
+endif()
+if(EXISTS ${WORK}/bad.yaml)
+  message(FATAL_ERROR "a failed run wrote bad.yaml")
+endif()
+execute_process(COMMAND ${EXE} estimate --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "--surface-plot")
+  message(FATAL_ERROR "estimate --help: exit ${rc}\n${out}")
+endif()
