@@ -1,0 +1,96 @@
+#include "ompl_deform/estimation/DepthCamera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "ompl_deform/estimation/EstimationError.h"
+
+namespace ompl_deform::estimation {
+
+DepthCamera::DepthCamera(const Options& o, const Eigen::Isometry3d& cameraToWorld)
+    : options_(o), pose_(cameraToWorld) {
+  if (o.width < 1 || o.height < 1 || o.width > 10000 || o.height > 10000)
+    throw EstimationError("depth camera: image size must lie in [1, 10000]");
+  if (!(o.fx > 0 && o.fy > 0) || !std::isfinite(o.cx) || !std::isfinite(o.cy))
+    throw EstimationError("depth camera: focal lengths must be > 0, principal point finite");
+  if (!(o.minRange > 0 && o.minRange < o.maxRange) || !std::isfinite(o.maxRange))
+    throw EstimationError("depth camera: need 0 < minRange < maxRange < infinity");
+  if (!(o.depthSigma >= 0)) throw EstimationError("depth camera: depthSigma must be >= 0");
+  if (!pose_.matrix().allFinite()) throw EstimationError("depth camera: pose is not finite");
+}
+
+Eigen::Isometry3d DepthCamera::lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                                      const Eigen::Vector3d& up) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  Eigen::Vector3d x = z.cross(up);
+  if (x.norm() < 1e-9) x = z.unitOrthogonal();
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);  // image down
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.translation() = eye;
+  return T;
+}
+
+std::vector<double> DepthCamera::depthImage(const fem::SurfaceMesh& mesh) const {
+  const Options& o = options_;
+  const int W = o.width, H = o.height;
+  std::vector<double> depth(static_cast<size_t>(W) * H, INFINITY);
+  const Eigen::Isometry3d worldToCamera = pose_.inverse();
+  std::vector<Eigen::Vector3d> v(mesh.vertices().size());
+  for (size_t i = 0; i < v.size(); ++i) v[i] = worldToCamera * mesh.vertices()[i];
+  const double nearClip = 1e-6;
+  for (const fem::Triangle& t : mesh.triangles()) {
+    const Eigen::Vector3d &a = v[t[0]], &b = v[t[1]], &c = v[t[2]];
+    if (a.z() < nearClip || b.z() < nearClip || c.z() < nearClip) continue;  // behind the camera
+    // Projected vertices; depth is interpolated as 1/z (perspective correct).
+    const Eigen::Vector2d pa(o.fx * a.x() / a.z() + o.cx, o.fy * a.y() / a.z() + o.cy);
+    const Eigen::Vector2d pb(o.fx * b.x() / b.z() + o.cx, o.fy * b.y() / b.z() + o.cy);
+    const Eigen::Vector2d pc(o.fx * c.x() / c.z() + o.cx, o.fy * c.y() / c.z() + o.cy);
+    const double area = (pb - pa).x() * (pc - pa).y() - (pb - pa).y() * (pc - pa).x();
+    if (std::abs(area) < 1e-12) continue;
+    const int u0 = std::max(0, static_cast<int>(std::floor(std::min({pa.x(), pb.x(), pc.x()}))));
+    const int u1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({pa.x(), pb.x(), pc.x()}))));
+    const int v0 = std::max(0, static_cast<int>(std::floor(std::min({pa.y(), pb.y(), pc.y()}))));
+    const int v1 = std::min(H - 1, static_cast<int>(std::ceil(std::max({pa.y(), pb.y(), pc.y()}))));
+    for (int y = v0; y <= v1; ++y)
+      for (int x = u0; x <= u1; ++x) {
+        const Eigen::Vector2d p(x + 0.5, y + 0.5);
+        auto edge = [](const Eigen::Vector2d& s, const Eigen::Vector2d& e,
+                       const Eigen::Vector2d& q) {
+          return (e - s).x() * (q - s).y() - (e - s).y() * (q - s).x();
+        };
+        const double wa = edge(pb, pc, p) / area, wb = edge(pc, pa, p) / area,
+                     wc = edge(pa, pb, p) / area;
+        if (wa < 0 || wb < 0 || wc < 0) continue;
+        const double z = 1.0 / (wa / a.z() + wb / b.z() + wc / c.z());
+        double& d = depth[static_cast<size_t>(y) * W + x];
+        d = std::min(d, z);
+      }
+  }
+  for (double& d : depth)
+    if (!(d >= o.minRange && d <= o.maxRange)) d = 0;
+  return depth;
+}
+
+std::vector<Eigen::Vector3d> DepthCamera::pointCloud(const fem::SurfaceMesh& mesh) const {
+  const Options& o = options_;
+  const std::vector<double> depth = depthImage(mesh);
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<Eigen::Vector3d> out;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x) {
+      double z = depth[static_cast<size_t>(y) * o.width + x];
+      if (z == 0) continue;
+      if (o.depthSigma > 0) z += o.depthSigma * normal(rng);
+      const Eigen::Vector3d p((x + 0.5 - o.cx) / o.fx * z, (y + 0.5 - o.cy) / o.fy * z, z);
+      out.push_back(pose_ * p);
+    }
+  return out;
+}
+
+}  // namespace ompl_deform::estimation
