@@ -169,7 +169,11 @@ Estimate JointEstimator::estimate(const ProbeModel& model, const std::vector<Sam
           Eigen::Vector3d move = dl[6] * B.u + dl[7] * B.v;
           if (move.norm() > options_.maxContactStep) move *= options_.maxContactStep / move.norm();
           previous.push_back(objectives[s]->contact());
-          objectives[s]->setContact(objectives[s]->contact() + move);
+          try {
+            objectives[s]->setContact(objectives[s]->contact() + move);
+          } catch (const EstimationError&) {
+            // The move would leave the surface: keep this sample's contact point.
+          }
         }
       const Linearisation T = problem.evaluate(std::exp(trialLnE), trialNu, false, est.solves);
       if (T.cost > L.cost)
