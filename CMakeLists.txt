@@ -17,6 +17,8 @@ option(OMPL_DEFORM_FEM_ONLY "Build only the FEM library, its CLI-free tests (san
 option(OMPL_DEFORM_BUILD_FUZZERS
   "Build the libFuzzer targets in fuzz/ (Clang only; implies OMPL_DEFORM_SANITIZE)" OFF)
 option(OMPL_DEFORM_TSAN "Build with ThreadSanitizer (not with OMPL_DEFORM_SANITIZE)" OFF)
+option(OMPL_DEFORM_BUILD_ROS
+  "Build plugins/ (pluginlib plugins, planner allocator, ROS 1 node) when ROS is found" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(OMPL_DEFORM_BUILD_FUZZERS)
@@ -60,6 +62,9 @@ endif()
 if(OMPL_DEFORM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(OMPL_DEFORM_BUILD_ROS AND NOT OMPL_DEFORM_FEM_ONLY)
+  add_subdirectory(plugins)
 endif()
 if(OMPL_DEFORM_BUILD_BENCHMARKS AND NOT OMPL_DEFORM_FEM_ONLY)
   add_subdirectory(benchmarks)

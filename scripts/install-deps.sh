@@ -8,6 +8,9 @@ packages=(
   libgtest-dev libbenchmark-dev libtbb-dev
   libbullet-dev libfcl-dev libompl-dev liburdfdom-dev libboost-graph-dev liborocos-kdl-dev
   libopenmpi-dev openmpi-bin python3 python3-sklearn python3-numpy
+  # plugins/: pluginlib plugins and the ROS 1 node with its live-master test
+  pluginlib-dev libclass-loader-dev libroscpp-dev libnav-msgs-dev libstd-msgs-dev
+  python3-rosmaster python3-roslaunch python3-rosgraph python3-catkin rospack-tools
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -55,6 +55,38 @@ cost::DeformableObjectPtr SceneSetup::loadObject(const Scene& scene, const Defor
                       "with `ompl-deform generate` and use a built-in object for simulation");
 }
 
+std::vector<DeformationCostFunctionPtr> SceneSetup::loadPredictors(const Scene& scene) {
+  std::vector<DeformationCostFunctionPtr> predictors;
+  for (const auto& d : scene.deformables) {
+    if (d.modelFile.empty()) continue;
+    try {
+      predictors.push_back(GpDeformationCost::load(scene.resolve(d.modelFile), d.name, d.pose));
+      if (predictors.back()->dimension() != scene.dimension)
+        throw PlanningError("model file '" + d.modelFile + "' is a dim " +
+                            std::to_string(predictors.back()->dimension()) +
+                            " model, the scene has dimension " + std::to_string(scene.dimension));
+    } catch (const std::exception& e) {
+      throw PlanningError(scene.source + ": deformable '" + d.name + "': " + e.what());
+    }
+  }
+  return predictors;
+}
+
+DeformationCostObjectivePtr SceneSetup::makeObjective(
+    const ob::SpaceInformationPtr& si, const Scene& scene,
+    const std::vector<DeformationCostFunctionPtr>& costs, double alpha, double riskFactor,
+    const StateGeometryPtr& geometry) {
+  if (costs.size() != scene.deformables.size())
+    throw PlanningError(scene.source + ": " + std::to_string(costs.size()) +
+                        " cost functions for " + std::to_string(scene.deformables.size()) +
+                        " deformables");
+  auto objective = std::make_shared<DeformationCostObjective>(si, costs, alpha, geometry);
+  objective->setRiskFactor(riskFactor);
+  for (std::size_t i = 0; i < scene.deformables.size(); ++i)
+    objective->setObjectWeight(i, scene.deformables[i].costWeight);
+  return objective;
+}
+
 SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
     : scene_(scene), options_(options) {
   space_ = std::make_shared<SceneSpace>(scene_);
@@ -69,18 +101,7 @@ SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
   si->setMotionValidator(
       std::make_shared<ClearanceMotionValidator>(si, world_, space_->geometry()));
 
-  for (const auto& d : scene_.deformables) {
-    if (d.modelFile.empty()) continue;
-    try {
-      predictors_.push_back(GpDeformationCost::load(scene_.resolve(d.modelFile), d.name, d.pose));
-      if (predictors_.back()->dimension() != scene_.dimension)
-        throw PlanningError("model file '" + d.modelFile + "' is a dim " +
-                            std::to_string(predictors_.back()->dimension()) +
-                            " model, the scene has dimension " + std::to_string(scene_.dimension));
-    } catch (const std::exception& e) {
-      throw PlanningError(scene_.source + ": deformable '" + d.name + "': " + e.what());
-    }
-  }
+  predictors_ = loadPredictors(scene_);
 
   ob::OptimizationObjectivePtr objective;
   if (options_.view == PlanningView::Aware || options_.view == PlanningView::Online) {
@@ -94,10 +115,7 @@ SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
       for (const auto& s : simulators()) costs.push_back(s);
     }
     deformation_ =
-        std::make_shared<DeformationCostObjective>(si, costs, options_.alpha, space_->geometry());
-    deformation_->setRiskFactor(options_.riskFactor);
-    for (std::size_t i = 0; i < scene_.deformables.size(); ++i)
-      deformation_->setObjectWeight(i, scene_.deformables[i].costWeight);
+        makeObjective(si, scene_, costs, options_.alpha, options_.riskFactor, space_->geometry());
     objective = deformation_;
   } else {
     objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);

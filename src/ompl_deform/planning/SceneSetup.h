@@ -92,6 +92,16 @@ class SceneSetup {
       object's height in dimension 2 (as DataSetGenerator::defaultRobot), else a sphere or
       box. */
   static cost::RobotShape simulationRobot(const Scene& scene, const cost::DeformableObject& object);
+  /** \brief GP predictors of the deformables of \p scene that have a model file, in scene
+      order (errors name the scene, instance and file). */
+  static std::vector<DeformationCostFunctionPtr> loadPredictors(const Scene& scene);
+  /** \brief Deformation objective over \p si with \p costs (one per deformable of \p scene,
+      else PlanningError), \p alpha, \p riskFactor and the scene's cost weights; \p geometry
+      as in DeformationCostObjective. */
+  static DeformationCostObjectivePtr makeObjective(
+      const ompl::base::SpaceInformationPtr& si, const Scene& scene,
+      const std::vector<DeformationCostFunctionPtr>& costs, double alpha, double riskFactor,
+      const StateGeometryPtr& geometry = nullptr);
   /** \brief Deformable object of instance \p d (ObjectLibrary name or mesh file). */
   static cost::DeformableObjectPtr loadObject(const Scene& scene, const DeformableInstance& d);
 
