@@ -71,6 +71,9 @@ set_target_properties(ompl_deform_planner PROPERTIES
 install(TARGETS ompl_deform_plugin_support ompl_deform_plugins LIBRARY DESTINATION lib)
 install(TARGETS ompl_deform_planner RUNTIME DESTINATION lib/ompl_deform_plugins)
 install(DIRECTORY include/ompl_deform_plugins DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The catkin workspace marker (as catkin's install spaces have) lets roslaunch find the node
+# under a prefix named in CMAKE_PREFIX_PATH.
+install(FILES ${OMPL_DEFORM_PLUGINS_PREFIX}/.catkin DESTINATION .)
 install(FILES package.xml ompl_deform_plugins.xml DESTINATION share/ompl_deform_plugins)
 install(FILES launch/ompl_deform_planner.launch DESTINATION share/ompl_deform_plugins/launch)
 install(FILES ${OMPL_DEFORM_PLUGINS_PREFIX}/${index}/packages/ompl_deform_plugins
