@@ -39,7 +39,7 @@ file(WRITE ${OMPL_DEFORM_PLUGINS_PREFIX}/.catkin "")
 add_library(ompl_deform_plugin_support SHARED
   src/ParameterMap.cpp src/DeformationPlanner.cpp src/SceneObjective.cpp src/PlannerAllocator.cpp
   src/DeformationPRMstarFactory.cpp src/DeformationCostObjectiveFactory.cpp
-  src/DeformableStateValidityCheckerFactory.cpp src/RoadmapPlanner.cpp)
+  src/DeformableStateValidityCheckerFactory.cpp src/RoadmapPlanner.cpp src/OccupancyGrid.cpp)
 add_library(ompl_deform::plugin_support ALIAS ompl_deform_plugin_support)
 target_include_directories(ompl_deform_plugin_support PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -4,6 +4,8 @@
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 
+#include <ompl/util/RandomNumbers.h>
+
 #include <cmath>
 
 #include "ompl_deform_plugins/PluginError.h"
@@ -62,6 +64,10 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh) : nh_(nh) {
   o.timeLimit = numberParam("time_limit", o.timeLimit);
   nh_.param<std::string>("collision", o.collision, o.collision);
   nh_.param<std::string>("frame_id", frameId_, "map");
+  int seed = 0;
+  if (nh_.hasParam("seed") && (!nh_.getParam("seed", seed) || seed < 0))
+    throw PluginError("parameter ~seed must be an integer >= 0");
+  if (seed > 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
   ROS_INFO("ompl_deform_planner: building a roadmap of %u milestones on %s", o.milestones,
            o.scene.c_str());
   planner_ = std::make_unique<RoadmapPlanner>(o);
@@ -70,7 +76,36 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh) : nh_(nh) {
   costPub_ = nh_.advertise<std_msgs::Float64>("deformation_cost", 1, true);
   statusPub_ = nh_.advertise<std_msgs::String>("status", 1, true);
   service_ = nh_.advertiseService("make_plan", &PlannerNode::makePlan, this);
+  mapSub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);
   ROS_INFO("ompl_deform_planner: ready, %zu milestones", planner_->milestoneCount());
+}
+
+void PlannerNode::publishStatus(const std::string& status) {
+  std_msgs::String m;
+  m.data = status;
+  statusPub_.publish(m);
+}
+
+void PlannerNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& map) {
+  try {
+    if (!map->header.frame_id.empty() && map->header.frame_id != frameId_)
+      throw PluginError("map: unknown frame '" + map->header.frame_id +
+                        "' (the planner plans in '" + frameId_ + "')");
+    OccupancyGrid grid;
+    grid.width = map->info.width;
+    grid.height = map->info.height;
+    grid.resolution = map->info.resolution;
+    grid.origin = toIsometry(map->info.origin, "map origin");
+    grid.data = map->data;
+    planner_->setMap(grid);
+    nh_.setParam("roadmap_builds", static_cast<int>(planner_->roadmapBuilds()));
+    ROS_INFO("ompl_deform_planner: map of %u x %u cells, roadmap rebuilt", grid.width, grid.height);
+    publishStatus("ok: map of " + std::to_string(grid.width) + " x " + std::to_string(grid.height) +
+                  " cells");
+  } catch (const std::exception& e) {
+    ROS_WARN("ompl_deform_planner: map rejected: %s", e.what());
+    publishStatus(std::string("failed: ") + e.what());
+  }
 }
 
 bool PlannerNode::makePlan(nav_msgs::GetPlan::Request& request,
@@ -92,8 +127,6 @@ bool PlannerNode::makePlan(nav_msgs::GetPlan::Request& request,
   response.plan.header.stamp = ros::Time::now();
   for (const auto& pose : plan.poses)
     response.plan.poses.push_back(toMessage(pose, response.plan.header));
-  std_msgs::String status;
-  status.data = (plan.success ? "ok: " : "failed: ") + plan.message;
   if (plan.success)
     ROS_INFO("ompl_deform_planner: %s", plan.message.c_str());
   else
@@ -103,7 +136,7 @@ bool PlannerNode::makePlan(nav_msgs::GetPlan::Request& request,
   nh_.setParam("roadmap_builds", static_cast<int>(planner_->roadmapBuilds()));
   pathPub_.publish(response.plan);
   costPub_.publish(cost);
-  statusPub_.publish(status);
+  publishStatus((plan.success ? "ok: " : "failed: ") + plan.message);
   return true;
 }
 

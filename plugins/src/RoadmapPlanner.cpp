@@ -16,22 +16,30 @@ namespace odp = ompl_deform::planning;
 
 namespace ompl_deform_plugins {
 
-RoadmapPlanner::RoadmapPlanner(const RoadmapPlannerOptions& options)
-    : timeLimit_(options.timeLimit) {
+RoadmapPlanner::RoadmapPlanner(const RoadmapPlannerOptions& options) : options_(options) {
   if (!(options.timeLimit > 0) || !std::isfinite(options.timeLimit))
     throw PluginError("time limit must be finite and > 0");
   if (options.milestones == 0) throw PluginError("the roadmap needs at least one milestone");
+  scene_ = odp::Scene::load(options.scene);
+  build(scene_);
+}
+
+void RoadmapPlanner::build(const odp::Scene& scene) {
   odp::SetupOptions o;
   o.view = odp::PlanningView::Aware;
-  o.alpha = options.alpha;
-  o.riskFactor = options.riskFactor;
-  o.collision = options.collision;
-  setup_ = std::make_unique<odp::SceneSetup>(odp::Scene::load(options.scene), o);
-  planner_ = setup_->setPlanner("deformation_prmstar");
-  setup_->simpleSetup()->setup();
-  static_cast<odp::DeformationPRMstar&>(*planner_).growRoadmap(options.milestones);
+  o.alpha = options_.alpha;
+  o.riskFactor = options_.riskFactor;
+  o.collision = options_.collision;
+  auto setup = std::make_unique<odp::SceneSetup>(scene, o);
+  ob::PlannerPtr planner = setup->setPlanner("deformation_prmstar");
+  setup->simpleSetup()->setup();
+  static_cast<odp::DeformationPRMstar&>(*planner).growRoadmap(options_.milestones);
+  setup_ = std::move(setup);
+  planner_ = planner;
   ++roadmapBuilds_;
 }
+
+void RoadmapPlanner::setMap(const OccupancyGrid& grid) { build(sceneWithGrid(scene_, grid)); }
 
 std::size_t RoadmapPlanner::milestoneCount() const {
   return static_cast<const odp::DeformationPRMstar&>(*planner_).milestoneCount();
@@ -84,11 +92,11 @@ RoadmapPlan RoadmapPlanner::plan(const Eigen::Isometry3d& start, const Eigen::Is
     ss.setStartAndGoalStates(s, g, setup_->scene().goalTolerance);
     planner_->clearQuery();
     const ob::PlannerStatus status = ss.solve(ob::plannerOrTerminationCondition(
-        ob::timedPlannerTerminationCondition(timeLimit_),
+        ob::timedPlannerTerminationCondition(options_.timeLimit),
         ob::exactSolnPlannerTerminationCondition(ss.getProblemDefinition())));
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath())
-      throw PluginError("no path from start to goal within " + std::to_string(timeLimit_) + " s (" +
-                        status.asString() + ")");
+      throw PluginError("no path from start to goal within " + std::to_string(options_.timeLimit) +
+                        " s (" + status.asString() + ")");
   } catch (const std::exception& e) {
     result.message = e.what();
     return result;

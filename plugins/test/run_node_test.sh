@@ -31,7 +31,7 @@ for _ in $(seq 100); do
   sleep 0.2
 done
 setsid roslaunch ompl_deform_plugins ompl_deform_planner.launch scene:="$scene" \
-  milestones:=1500 &
+  milestones:=3000 seed:=1 &
 groups+=($!)
 "$client"
 rc=$?
@@ -53,4 +53,5 @@ start_error no_scene "missing parameter ~scene"
 start_error missing_scene_file "/nonexistent/scene.yaml" _scene:=/nonexistent/scene.yaml
 start_error zero_milestones "~milestones must be in [1, 1e7]" _scene:="$scene" _milestones:=0
 start_error text_alpha "~alpha is not a number" _scene:="$scene" _alpha:=high
+start_error negative_seed "~seed must be an integer >= 0" _scene:="$scene" _seed:=-3
 exit $rc

@@ -6,6 +6,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <limits>
 
 #include <ompl_deform/planning/CollisionWorld.h>
@@ -13,6 +15,7 @@
 
 #include "PluginTestScene.h"
 #include "ompl_deform_plugins/DeformationPlanner.h"
+#include "ompl_deform_plugins/OccupancyGrid.h"
 #include "ompl_deform_plugins/PlannerAllocator.h"
 #include "ompl_deform_plugins/PluginError.h"
 #include "ompl_deform_plugins/RoadmapPlanner.h"
@@ -164,4 +167,95 @@ TEST_F(RoadmapPlannerTest, AlphaChangesTheRouteWithoutRebuildingTheRoadmap) {
   // A higher price of deformation: no more deformation, no shorter path.
   EXPECT_LE(high.predictedDeformation, low.predictedDeformation + 1e-9);
   EXPECT_GE(high.length, low.length - 1e-9);
+}
+
+namespace {
+
+/** A 40 x 30 grid of 0.1 m cells over the corridor with rows 3 and 4 occupied from x = 2.0 m
+    to 2.9 m (cells 20 .. 28), i.e. the box [2.0, 2.9] x [0.3, 0.5]. */
+OccupancyGrid corridorGrid() {
+  OccupancyGrid g;
+  g.width = 40;
+  g.height = 30;
+  g.resolution = 0.1;
+  g.data.assign(std::size_t(g.width) * g.height, 0);
+  for (std::uint32_t row : {3u, 4u})
+    for (std::uint32_t col = 20; col <= 28; ++col) g.data[row * g.width + col] = 100;
+  g.data[5 * g.width + 30] = -1;  // unknown: free
+  g.data[6 * g.width + 30] = 64;  // below the threshold: free
+  return g;
+}
+
+}  // namespace
+
+TEST(OccupancyGridScene, OccupiedRunsBecomeBoxes) {
+  const auto scene = odp::Scene::load(test::corridorScene());
+  const odp::Scene withMap = sceneWithGrid(scene, corridorGrid());
+  ASSERT_EQ(withMap.obstacles.size(), scene.obstacles.size() + 2);
+  for (std::size_t i = scene.obstacles.size(); i < withMap.obstacles.size(); ++i) {
+    const odp::RigidObstacle& box = withMap.obstacles[i];
+    EXPECT_NEAR(box.pose.translation().x(), 2.45, 1e-12);
+    EXPECT_NEAR(box.size.x(), 0.9, 1e-12);
+    EXPECT_NEAR(box.size.y(), 0.1, 1e-12);
+    EXPECT_NEAR(box.size.z(), scene.extrusionHeight, 1e-12);
+  }
+  EXPECT_NEAR(withMap.obstacles[scene.obstacles.size()].pose.translation().y(), 0.35, 1e-12);
+  EXPECT_NEAR(withMap.obstacles.back().pose.translation().y(), 0.45, 1e-12);
+  // A rotated origin turns the boxes with it: a quarter turn about (4, 0) maps grid x to world y.
+  OccupancyGrid turned = corridorGrid();
+  turned.origin.translation() = Eigen::Vector3d(4, 0, 0);
+  turned.origin.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const odp::Scene t = sceneWithGrid(scene, turned);
+  EXPECT_NEAR(t.obstacles.back().pose.translation().x(), 4 - 0.45, 1e-12);
+  EXPECT_NEAR(t.obstacles.back().pose.translation().y(), 2.45, 1e-12);
+}
+
+TEST(OccupancyGridScene, MalformedMapsAreClearErrors) {
+  const auto scene = odp::Scene::load(test::corridorScene());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    std::function<void(OccupancyGrid&)> spoil;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {[](OccupancyGrid& g) { g.data.resize(50); }, "40 x 30 cells but 50 values"},
+      {[](OccupancyGrid& g) { g.width = 41; }, "41 x 30 cells but 1200 values"},
+      {[](OccupancyGrid& g) { g.resolution = 0; }, "resolution must be finite and > 0"},
+      {[&](OccupancyGrid& g) { g.resolution = nan; }, "resolution must be finite and > 0"},
+      {[&](OccupancyGrid& g) { g.origin.translation().x() = nan; }, "origin is not finite"},
+      {[](OccupancyGrid& g) { g.data[7] = 101; }, "cell 7 has value 101"},
+      {[](OccupancyGrid& g) { g.width = g.height = 100000; }, "more than 1e8"},
+  };
+  for (const Case& c : cases) {
+    OccupancyGrid g = corridorGrid();
+    c.spoil(g);
+    const std::string e = errorOf([&] { sceneWithGrid(scene, g); });
+    EXPECT_NE(e.find(c.expect), std::string::npos) << c.expect << ": " << e;
+  }
+}
+
+TEST(OccupancyGridScene, PlannerUsesTheMapAndKeepsItsRoadmapOnABadOne) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::RNG::setSeed(4);
+  RoadmapPlannerOptions o;
+  o.scene = test::corridorScene();
+  o.milestones = 300;
+  RoadmapPlanner planner(o);
+  OccupancyGrid bad = corridorGrid();
+  bad.data.pop_back();
+  EXPECT_THROW(planner.setMap(bad), PluginError);
+  EXPECT_EQ(planner.roadmapBuilds(), 1u);
+  EXPECT_TRUE(planner.plan(at(2.45, 0.4), at(1.4, 2.6), 0.5, 0).success);
+  planner.setMap(corridorGrid());
+  EXPECT_EQ(planner.roadmapBuilds(), 2u);
+  const RoadmapPlan blocked = planner.plan(at(2.45, 0.4), at(1.4, 2.6), 0.5, 0);
+  EXPECT_FALSE(blocked.success);
+  EXPECT_NE(blocked.message.find("in collision"), std::string::npos) << blocked.message;
+  const RoadmapPlan ok = planner.plan(at(1.4, 0.4), at(1.4, 2.6), 0.5, 0);
+  ASSERT_TRUE(ok.success) << ok.message;
+  // No state of the new path lies in the mapped box (grown by the robot's radius 0.15).
+  for (const auto& p : ok.poses) {
+    const Eigen::Vector3d x = p.translation();
+    EXPECT_FALSE(x.x() > 1.85 && x.x() < 3.05 && x.y() > 0.15 && x.y() < 0.65) << x.transpose();
+  }
 }

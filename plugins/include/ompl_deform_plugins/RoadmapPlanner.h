@@ -6,6 +6,8 @@
 
 #include <ompl_deform/planning/SceneSetup.h>
 
+#include "ompl_deform_plugins/OccupancyGrid.h"
+
 namespace ompl_deform_plugins {
 
 /** \brief Options of a RoadmapPlanner. */
@@ -53,6 +55,10 @@ class RoadmapPlanner {
       under \p alpha and \p riskFactor. */
   RoadmapPlan plan(const Eigen::Isometry3d& start, const Eigen::Isometry3d& goal, double alpha,
                    double riskFactor);
+  /** \brief Replace the map: the scene file's obstacles plus the occupied cells of \p grid
+      (sceneWithGrid), and build a new roadmap on it. Throws PluginError for a bad grid and
+      then keeps the current map and roadmap. */
+  void setMap(const OccupancyGrid& grid);
   /** \brief The scene setup (its space information checks states and motions). */
   const ompl_deform::planning::SceneSetup& setup() const { return *setup_; }
   /** \brief Milestones in the roadmap (query milestones included). */
@@ -64,11 +70,15 @@ class RoadmapPlanner {
   /** \brief State values of \p pose in the layout of SceneSpace::stateSize; throws
       PluginError for a non-finite pose or an invalid quaternion. */
   std::vector<double> stateValues(const Eigen::Isometry3d& pose, const std::string& what) const;
+  /** \brief Set up \p scene and build its roadmap. */
+  void build(const ompl_deform::planning::Scene& scene);
+
+  RoadmapPlannerOptions options_;
+  ompl_deform::planning::Scene scene_;
 
   std::unique_ptr<ompl_deform::planning::SceneSetup> setup_;
   ompl::base::PlannerPtr planner_;
   unsigned roadmapBuilds_ = 0;
-  double timeLimit_ = 5;
 };
 
 }  // namespace ompl_deform_plugins
