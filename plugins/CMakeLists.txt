@@ -1,9 +1,26 @@
 # Plugins of the planning classes: a pluginlib plugin library, a MoveIt-shaped planner
 # allocator and the ompl_deform_planner ROS 1 node (plugins/README.md).
-# Debian's ROS CMake code runs Python helpers: they need the Python that sees Debian's ROS
-# modules.
-if(NOT PYTHON_EXECUTABLE AND Python3_EXECUTABLE)
-  set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE FILEPATH "Python of the ROS CMake helpers")
+if(OMPL_DEFORM_TSAN OR OMPL_DEFORM_BUILD_FUZZERS)
+  message(STATUS "plugins: skipped in ThreadSanitizer and fuzzer builds")
+  return()
+endif()
+# pluginlib's CMake code (ament_cmake_core) runs Python helpers that import Debian's
+# ament_package, which a pyenv python3 first on PATH does not see: use /usr/bin/python3 unless
+# Python3_EXECUTABLE names another, and skip the folder if that one cannot import it either.
+if(NOT TARGET Python3::Interpreter)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  if(Python3_EXECUTABLE)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import ament_package"
+      RESULT_VARIABLE ament_python_rc OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(NOT Python3_EXECUTABLE OR NOT ament_python_rc EQUAL 0)
+    message(STATUS "plugins: ${Python3_EXECUTABLE} cannot import ament_package (Debian's "
+      "pluginlib needs it; configure with -DPython3_EXECUTABLE=/usr/bin/python3): skipping the "
+      "plugins and the ROS node")
+    return()
+  endif()
 endif()
 find_package(pluginlib QUIET)
 find_package(class_loader QUIET)
