@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "ompl_deform_plugins/PluginError.h"
 
@@ -29,9 +30,12 @@ double ParameterReader::number(const std::string& key, double fallback, double l
   const std::string& text = params_.at(key);
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < lo || v > hi)
-    throw PluginError(owner_ + ": parameter '" + key + "' must be a number in [" +
-                      std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text + "'");
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream m;
+    m << owner_ << ": parameter '" << key << "' must be a number in [" << lo << ", " << hi
+      << "], got '" << text << "'";
+    throw PluginError(m.str());
+  }
   return v;
 }
 

@@ -6,7 +6,6 @@
 #include <tuple>
 
 #include <ompl_deform/planning/DeformationPRMstar.h>
-#include <ompl_deform/planning/PlanningError.h>
 
 #include "ompl_deform_plugins/PluginError.h"
 

@@ -96,7 +96,10 @@ TEST(PlannerAllocator, BadParametersAreClearErrors) {
     c = corridorConfig();
     c["alpha"] = bad;
     e = errorOf([&] { allocateDeformationPlanner(si, "p", c); });
-    EXPECT_NE(e.find("'alpha'"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find("planner p: parameter 'alpha' must be a number in [0, 1], got '" +
+                     std::string(bad) + "'"),
+              std::string::npos)
+        << bad << ": " << e;
   }
   c = corridorConfig();
   c["scene"] = "/nonexistent/scene.yaml";
