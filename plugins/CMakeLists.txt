@@ -16,9 +16,9 @@ if(NOT TARGET Python3::Interpreter)
       RESULT_VARIABLE ament_python_rc OUTPUT_QUIET ERROR_QUIET)
   endif()
   if(NOT Python3_EXECUTABLE OR NOT ament_python_rc EQUAL 0)
-    message(STATUS "plugins: ${Python3_EXECUTABLE} cannot import ament_package (Debian's "
-      "pluginlib needs it; configure with -DPython3_EXECUTABLE=/usr/bin/python3): skipping the "
-      "plugins and the ROS node")
+    message(STATUS "plugins: ${Python3_EXECUTABLE} cannot import ament_package, which "
+      "Debian's pluginlib needs (scripts/install-deps.sh installs it; or name a Python that has "
+      "it with -DPython3_EXECUTABLE): skipping the plugins and the ROS node")
     return()
   endif()
 endif()
