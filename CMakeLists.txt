@@ -22,6 +22,8 @@ OFF instruments only the fuzz targets' own files (a quicker build for short runs
 option(OMPL_DEFORM_TSAN "Build with ThreadSanitizer (not with OMPL_DEFORM_SANITIZE)" OFF)
 option(OMPL_DEFORM_PCH "Precompile the heavy headers of each library and test folder (faster \
 clean builds; off by default, as it hides missing includes)" OFF)
+option(OMPL_DEFORM_BUILD_ROS
+  "Build plugins/ (pluginlib plugins, planner allocator, ROS 1 node) when ROS is found" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(OMPL_DEFORM_BUILD_FUZZERS)
@@ -67,6 +69,9 @@ endif()
 if(OMPL_DEFORM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(OMPL_DEFORM_BUILD_ROS AND NOT OMPL_DEFORM_FEM_ONLY)
+  add_subdirectory(plugins)
 endif()
 if(OMPL_DEFORM_BUILD_BENCHMARKS AND NOT OMPL_DEFORM_FEM_ONLY)
   add_subdirectory(benchmarks)
