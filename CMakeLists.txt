@@ -10,6 +10,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+option(BUILD_SHARED_LIBS "Build shared libraries (OFF: static archives)" ON)
 option(OMPL_DEFORM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMPL_DEFORM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_DEFORM_BUILD_BENCHMARKS "Build peer benchmarks (needs Bullet)" ON)
@@ -50,6 +51,8 @@ if(OMPL_DEFORM_TSAN)
 endif()
 
 include(GNUInstallDirs)
+# Installed programs find the installed libraries relative to themselves (relocatable prefix).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(OmplDeformModule)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -80,15 +83,36 @@ if(OMPL_DEFORM_BUILD_FUZZERS AND NOT OMPL_DEFORM_FEM_ONLY)
   add_subdirectory(fuzz)
 endif()
 
-# Package export: find_package(ompl_deform) gives ompl_deform::<module> targets.
+# Package export: find_package(ompl_deform [COMPONENTS <module>...]) gives
+# ompl_deform::<module> targets (cmake/ompl_deformConfig.cmake.in).
 include(CMakePackageConfigHelpers)
+get_property(OMPL_DEFORM_BUILT_MODULES GLOBAL PROPERTY OMPL_DEFORM_MODULES)
+if(BUILD_SHARED_LIBS)
+  set(OMPL_DEFORM_STATIC FALSE)
+else()
+  set(OMPL_DEFORM_STATIC TRUE)
+endif()
 configure_package_config_file(cmake/ompl_deformConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/ompl_deformConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_deform)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ompl_deformConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
-install(EXPORT ompl_deformTargets NAMESPACE ompl_deform::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_deform)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ompl_deformConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/ompl_deformConfigVersion.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/ompl_deformConfigVersion.cmake cmake/OmplTarget.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_deform)
+
+# pkg-config: ompl_deform.pc links every built module.
+set(OMPL_DEFORM_PC_LIBS "")
+foreach(module ${OMPL_DEFORM_BUILT_MODULES})
+  string(PREPEND OMPL_DEFORM_PC_LIBS "-lompl_deform_${module} ")
+endforeach()
+configure_file(cmake/ompl_deform.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ompl_deform.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ompl_deform.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# Data a user runs the installed tool on: models, example scenes, FEM scenes and benchmark
+# configs, in the layout the scene files' relative paths expect.
+install(DIRECTORY demos/models demos/scenes demos/fem
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_deform/demos)
+install(DIRECTORY benchmarks/configs DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_deform/benchmarks)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/ompl_deform)

@@ -1,7 +1,7 @@
 # Plugins of the planning classes: a pluginlib plugin library, a MoveIt-shaped planner
 # allocator and the ompl_deform_planner ROS 1 node (plugins/README.md).
-if(OMPL_DEFORM_TSAN OR OMPL_DEFORM_BUILD_FUZZERS)
-  message(STATUS "plugins: skipped in ThreadSanitizer and fuzzer builds")
+if(OMPL_DEFORM_TSAN)
+  message(STATUS "plugins: skipped in ThreadSanitizer builds")
   return()
 endif()
 # pluginlib's CMake code (ament_cmake_core) runs Python helpers that import Debian's

@@ -4,13 +4,14 @@
 #include <string>
 
 #include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/util/Version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "ompl-deform: motion planning through deformable objects (FEM, GP cost "
       "functions, OMPL planners)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "ompl-deform 0.1.0");
+  app.set_version_flag("--version", "ompl-deform " OMPL_DEFORM_VERSION);
   ompl_deform::cli::addSimulateCommand(app);
   ompl_deform::cli::addGenerateCommand(app);
   ompl_deform::cli::addTrainCommand(app);

@@ -3,7 +3,7 @@
 # (NeighbourIndex.cpp says why).
 find_package(nlohmann_json REQUIRED)
 ompl_deform_add_module(gp DEPS ompl_deform_dataset Eigen3::Eigen nlohmann_json::nlohmann_json
-  Threads::Threads)
+  Threads::Threads INTERNAL FastMath.h PCH <Eigen/Dense> <vector> <string>)
 # The branch-free asin and the small Cholesky vectorise only when sqrt needs no errno path and
 # both sides of a select may be computed; neither flag changes a result (no reassociation).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -1,0 +1,16 @@
+# A user of the FEM library only: find_package(ompl_deform COMPONENTS fem) needs Eigen and
+# nothing of OMPL, FCL, Bullet or yaml-cpp, and imports fem and util only.
+cmake_minimum_required(VERSION 3.16)
+project(ompl_deform_downstream_fem LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(ompl_deform REQUIRED COMPONENTS fem)
+foreach(t ompl_deform::planning ompl_deform::gp ompl::ompl)
+  if(TARGET ${t})
+    message(FATAL_ERROR "COMPONENTS fem imported ${t}")
+  endif()
+endforeach()
+if(DEFINED ompl_FOUND OR DEFINED yaml-cpp_FOUND OR DEFINED fcl_FOUND)
+  message(FATAL_ERROR "COMPONENTS fem looked for OMPL, yaml-cpp or FCL")
+endif()
+add_executable(downstream_fem_only ../main.cpp)
+target_link_libraries(downstream_fem_only PRIVATE ompl_deform::fem)
