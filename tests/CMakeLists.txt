@@ -7,23 +7,49 @@ include(GoogleTest)
 set(OMPL_DEFORM_THREADED_TESTS test_cost_generator test_cost_objects test_gp
   test_planning_scene test_planning_objective test_planning_prm test_planning_setup)
 add_custom_target(threaded_tests)
-# ompl_deform_add_test(<name> <module> <sources...>)
+# ompl_deform_add_test(<name> <module> <sources...>): the one way to register a GoogleTest
+# executable. Test files are named test_<subject>.cpp; sources are relative to the calling
+# folder (or absolute, e.g. library sources compiled into a test) and are listed explicitly: a
+# missing one, or a test_*.cpp under tests/ that no executable lists, is a configure error. The
+# executable links ompl_deform::<module> (the CLI has no library: its sources are listed with
+# the test's). OMPL_DEFORM_TEST_PROPERTIES, if set by the caller: extra test properties of this
+# executable's tests (e.g. RUN_SERIAL for tests that check time limits).
 function(ompl_deform_add_test name module)
+  set(srcs)
+  foreach(src ${ARGN})
+    get_filename_component(path ${src} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    if(NOT EXISTS ${path})
+      message(FATAL_ERROR "ompl_deform_add_test(${name}): source ${path} does not exist")
+    endif()
+    get_filename_component(file ${path} NAME)
+    string(FIND ${path} "${PROJECT_SOURCE_DIR}/tests/" in_tests)
+    if(in_tests EQUAL 0 AND NOT file MATCHES "^test_[a-z0-9_]+\\.cpp$")
+      message(FATAL_ERROR "ompl_deform_add_test(${name}): ${path}: test files are named "
+        "test_<subject>.cpp")
+    endif()
+    list(APPEND srcs ${path})
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY OMPL_DEFORM_TEST_SOURCES ${srcs})
   if(OMPL_DEFORM_TSAN AND NOT name IN_LIST OMPL_DEFORM_THREADED_TESTS)
     return()
   endif()
   set(labels ${module})
-  add_executable(${name} ${ARGN})
+  add_executable(${name} ${srcs})
   if(name IN_LIST OMPL_DEFORM_THREADED_TESTS)
     list(APPEND labels threads)
     add_dependencies(threaded_tests ${name})
   endif()
-  target_link_libraries(${name} PRIVATE ompl_deform::${module} GTest::gtest_main)
+  if(TARGET ompl_deform::${module})
+    target_link_libraries(${name} PRIVATE ompl_deform::${module})
+  elseif(module STREQUAL "cli")
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  else()
+    message(FATAL_ERROR "ompl_deform_add_test(${name}): no library ompl_deform::${module}")
+  endif()
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     OMPL_DEFORM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # OMPL_DEFORM_TEST_PROPERTIES: extra test properties of this executable's tests (e.g.
-  # RUN_SERIAL for tests that check time limits).
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60
     ${OMPL_DEFORM_TEST_PROPERTIES})
 endfunction()
@@ -33,6 +59,17 @@ if(NOT OMPL_DEFORM_FEM_ONLY)
   foreach(module cost gp planning cli)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
       add_subdirectory(${module})
+    endif()
+  endforeach()
+endif()
+# Every test file is in some executable (only checked when all modules are built).
+if(NOT OMPL_DEFORM_FEM_ONLY)
+  get_property(registered GLOBAL PROPERTY OMPL_DEFORM_TEST_SOURCES)
+  file(GLOB_RECURSE test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+  foreach(f ${test_files})
+    if(NOT f IN_LIST registered)
+      message(FATAL_ERROR "${f} is in no test executable: list it in an "
+        "ompl_deform_add_test() call of its folder's CMakeLists.txt")
     endif()
   endforeach()
 endif()

@@ -3,11 +3,8 @@ if(NOT TARGET ompl-deform)
   return()
 endif()
 # ProgressBar is compiled into the test directly (the CLI has no library).
-add_executable(test_cli_progress test_progress_bar.cpp
+ompl_deform_add_test(test_cli_progress cli test_progress_bar.cpp
   ${PROJECT_SOURCE_DIR}/src/ompl_deform/cli/ProgressBar.cpp)
-target_include_directories(test_cli_progress PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(test_cli_progress PRIVATE GTest::gtest_main)
-gtest_discover_tests(test_cli_progress PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 set(gen_script ${CMAKE_CURRENT_SOURCE_DIR}/GenerateIdentity.cmake)
 # Serial, --threads 2, --shard 0/2 + 1/2 + --merge, and a killed-then-resumed run: identical files.
 add_test(NAME cli_generate_identity

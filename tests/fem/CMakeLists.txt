@@ -1,2 +1,3 @@
-file(GLOB fem_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-ompl_deform_add_test(test_fem fem ${fem_tests})
+ompl_deform_add_test(test_fem fem test_bad_input.cpp test_block_ldlt.cpp test_corotation.cpp
+  test_dynamics.cpp test_elastica.cpp test_mesh_io.cpp test_output_files.cpp test_statics.cpp
+  test_verlet_stability.cpp test_voxel_mesher.cpp)

@@ -1,5 +1,6 @@
-file(GLOB gp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-ompl_deform_add_test(test_gp gp ${gp_tests})
+ompl_deform_add_test(test_gp gp test_cost_model.cpp test_data_set.cpp test_exact_gp.cpp
+  test_fast_math.cpp test_file_format.cpp test_kernel.cpp test_neighbour_index.cpp
+  test_project_data_accuracy.cpp test_target_transform.cpp test_trajectory_features.cpp)
 # `ompl-deform train` / `evaluate` with the log target on the shipped curtain data set.
 if(TARGET ompl-deform)
   set(gp_cli_data ${PROJECT_SOURCE_DIR}/demos/models/curtain_2d.ds)

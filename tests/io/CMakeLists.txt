@@ -1,2 +1,1 @@
-file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-ompl_deform_add_test(test_io io ${io_tests})
+ompl_deform_add_test(test_io io test_io.cpp)

@@ -1,26 +1,17 @@
-# Planning tests: one executable per topic; a topic's files are listed here (missing files are
-# skipped so that topics can land one by one).
-function(planning_test name)
-  set(srcs)
-  foreach(src ${ARGN})
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-      list(APPEND srcs ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-    endif()
-  endforeach()
-  if(srcs)
-    ompl_deform_add_test(${name} planning ${srcs})
-  endif()
-endfunction()
-planning_test(test_planning_geometry test_state_geometry.cpp)
-planning_test(test_planning_scene test_scene.cpp test_collision.cpp test_validity.cpp)
-planning_test(test_planning_objective test_cost_functions.cpp test_objective.cpp
+# Planning tests: one executable per topic.
+ompl_deform_add_test(test_planning_geometry planning test_state_geometry.cpp)
+ompl_deform_add_test(test_planning_scene planning test_scene.cpp test_collision.cpp
+  test_validity.cpp)
+ompl_deform_add_test(test_planning_objective planning test_cost_functions.cpp test_objective.cpp
   test_path_simulation.cpp)
-planning_test(test_planning_prm test_prm.cpp test_roadmap_io.cpp test_parallel_for.cpp)
-planning_test(test_planning_setup test_setup.cpp test_baselines.cpp)
-planning_test(test_planning_bench test_benchmark_config.cpp)
+ompl_deform_add_test(test_planning_prm planning test_prm.cpp test_roadmap_io.cpp
+  test_parallel_for.cpp)
+ompl_deform_add_test(test_planning_setup planning test_setup.cpp test_baselines.cpp)
+ompl_deform_add_test(test_planning_bench planning test_benchmark_config.cpp)
 # These check solve()'s time limits: nothing else may run beside them.
 set(OMPL_DEFORM_TEST_PROPERTIES RUN_SERIAL TRUE)
-planning_test(test_planning_contract test_planner_contract.cpp test_objective_honoured.cpp)
+ompl_deform_add_test(test_planning_contract planning test_planner_contract.cpp
+  test_objective_honoured.cpp)
 unset(OMPL_DEFORM_TEST_PROPERTIES)
-planning_test(test_planning_motion test_motion_validation.cpp)
-planning_test(test_planning_agreement test_path_cost_agreement.cpp)
+ompl_deform_add_test(test_planning_motion planning test_motion_validation.cpp)
+ompl_deform_add_test(test_planning_agreement planning test_path_cost_agreement.cpp)
