@@ -53,6 +53,7 @@ function(ompl_deform_add_test name module)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60
     ${OMPL_DEFORM_TEST_PROPERTIES})
 endfunction()
+add_subdirectory(format)
 add_subdirectory(io)
 add_subdirectory(fem)
 if(NOT OMPL_DEFORM_FEM_ONLY)
