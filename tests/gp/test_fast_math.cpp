@@ -27,7 +27,7 @@ TEST(FastMath, AsinMatchesStdAsin) {
   }
 }
 
-TEST(FastMath, CholeskyAndSolveMatchEigen) {
+TEST(FastMath, CholeskyMatchesEigen) {
   std::mt19937 rng(3);
   std::normal_distribution<double> nd;
   for (int n : {1, 2, 7, 19, 33, 50, 64}) {
@@ -39,11 +39,6 @@ TEST(FastMath, CholeskyAndSolveMatchEigen) {
     ASSERT_TRUE(FastMath::choleskyInPlace(l.data(), n, n));
     const Eigen::MatrixXd lower = l.triangularView<Eigen::Lower>();
     EXPECT_LT((lower * lower.transpose() - a).norm(), 1e-12 * a.norm()) << n;
-    Eigen::VectorXd r(n);
-    for (int i = 0; i < n; ++i) r[i] = nd(rng);
-    Eigen::VectorXd x = r;
-    FastMath::forwardSolve(l.data(), n, n, x.data());
-    EXPECT_LT((lower * x - r).norm(), 1e-10 * (1 + r.norm())) << n;
   }
   Eigen::MatrixXd indefinite(2, 2);
   indefinite << 1, 2, 2, 1;

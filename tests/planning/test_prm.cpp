@@ -580,6 +580,39 @@ TEST(DeformationPRMstar, SolveImprovesUntilTheLimit) {
   EXPECT_NEAR(pdef->getSolutionPath()->cost(w.objective).value(), truth, 1e-9 * (1 + truth));
 }
 
+// constructRoadmap (og::PRM's build step): grows until the termination condition holds, then
+// costs every edge although the condition is already true; the first query is the optimum.
+TEST(DeformationPRMstar, ConstructRoadmapGrowsUntilTheConditionAndCostsEveryEdge) {
+  World w = makeWorld(0.5);
+  auto planner = std::make_shared<DeformationPRMstar>(w.si);
+  planner->setThreads(2);
+  planner->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
+  planner->setup();
+  const std::size_t target = planner->milestoneCount() + 300;
+  planner->constructRoadmap(
+      ob::PlannerTerminationCondition([&] { return planner->milestoneCount() >= target; }));
+  EXPECT_EQ(planner->milestoneCount(), target);
+  const auto costs = planner->edgeCosts();
+  ASSERT_GT(costs.size(), 300u);
+  for (const auto& e : costs) {
+    ASSERT_TRUE(e.costed) << e.u << "-" << e.v;
+    const ob::State *a = planner->milestoneState(e.u), *b = planner->milestoneState(e.v);
+    EXPECT_NEAR(e.weight, truthWeight(w, a, b), 1e-12 * (1 + e.weight));
+    EXPECT_NEAR(e.weightReverse, truthWeight(w, b, a), 1e-12 * (1 + e.weightReverse));
+  }
+  auto pdef = makeQuery(w, 1, 1, 9, 9);
+  planner->setProblemDefinition(pdef);
+  ASSERT_EQ(planner->solve(ob::exactSolnPlannerTerminationCondition(pdef)),
+            ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_LE(planner->milestoneCount(), target + 2);  // only the query milestones were added
+  ob::PlannerData pd(w.si);
+  planner->getPlannerData(pd);
+  const double truth = truthCost(pd, adjacency(pd, [&](const ob::State* a, const ob::State* b) {
+                                   return truthWeight(w, a, b);
+                                 }));
+  EXPECT_NEAR(planner->lastSolutionCost(), truth, 1e-9 * (1 + truth));
+}
+
 // An objective with negative motion costs is reported (CRASH), not thrown through solve().
 TEST(DeformationPRMstar, NegativeWeightsAreReported) {
   struct Negative : ob::OptimizationObjective {

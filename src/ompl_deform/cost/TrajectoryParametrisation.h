@@ -63,8 +63,6 @@ class TrajectoryParametrisation {
   double radius() const { return radius_; }
   /** \brief Height z of the plane of the bounding circle (dim 2 only; ignored for dim 3). */
   double planeHeight() const { return planeHeight_; }
-  /** \brief Set the height of the plane of the bounding circle. */
-  void setPlaneHeight(double z) { planeHeight_ = z; }
   /** \brief Length of an input vector: 3 (dim 2) or 5 (dim 3). */
   int inputDim() const { return dim_ == 2 ? 3 : 5; }
 

@@ -56,14 +56,4 @@ TetMesh BoxMesher::mesh(const Eigen::Vector3d& size, const Eigen::Vector3i& cell
   return TetMesh(std::move(nodes), std::move(tets), false, "box mesher");
 }
 
-TetMesh BoxMesher::meshWithCellSize(const Eigen::Vector3d& size, double cellSize,
-                                    const Eigen::Vector3d& center) {
-  if (!(cellSize > 0) || !std::isfinite(cellSize))
-    throw FemError("box mesher: cell size must be finite and positive");
-  Eigen::Vector3i cells;
-  for (int a = 0; a < 3; ++a)
-    cells[a] = std::max(1, static_cast<int>(std::lround(size[a] / cellSize)));
-  return mesh(size, cells, center);
-}
-
 }  // namespace ompl_deform::fem

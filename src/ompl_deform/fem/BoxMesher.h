@@ -16,9 +16,6 @@ class BoxMesher {
   /** \brief Mesh a box of extent \p size with \p cells cubes per axis, centred at \p center. */
   static TetMesh mesh(const Eigen::Vector3d& size, const Eigen::Vector3i& cells,
                       const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
-  /** \brief Mesh a box choosing cells per axis so that cubes are about \p cellSize wide. */
-  static TetMesh meshWithCellSize(const Eigen::Vector3d& size, double cellSize,
-                                  const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
   /** \brief The 5-tet split of the unit cube with corners numbered x + 2y + 4z; \p odd selects
       the mirrored split used on cells whose index sum is odd. */
   static const int (&cubeSplit(bool odd))[5][4];

@@ -104,8 +104,6 @@ void DynamicSimulator::setExternalForce(int node, const Eigen::Vector3d& force) 
   forces_.emplace_back(node, force);
 }
 
-void DynamicSimulator::clearExternalForces() { forces_.clear(); }
-
 void DynamicSimulator::setState(const Eigen::VectorXd& positions,
                                 const Eigen::VectorXd& velocities) {
   if (positions.size() != x_.size() || !positions.allFinite())

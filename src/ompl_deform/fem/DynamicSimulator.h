@@ -65,10 +65,8 @@ class DynamicSimulator {
       the basis [normal, tangent, tangent]; Verlet projects the node onto the plane. Ignored
       for fixed and kinematic nodes. */
   void setContactPlane(int node, const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
-  /** \brief Constant external point force (N) on \p node until cleared. */
+  /** \brief Constant external point force (N) on \p node for all later steps. */
   void setExternalForce(int node, const Eigen::Vector3d& force);
-  /** \brief Remove all external point forces. */
-  void clearExternalForces();
   /** \brief Advance one time step. Throws FemError if the state becomes non-finite. A step
       from exact rest with no kinematic targets, point forces or gravity is skipped (it would
       leave the state exactly unchanged). */

@@ -41,8 +41,6 @@ class FemModel {
 
   /** \brief The mesh. */
   const TetMesh& mesh() const { return *mesh_; }
-  /** \brief Shared pointer to the mesh. */
-  const TetMeshPtr& meshPtr() const { return mesh_; }
   /** \brief The material. */
   const Material& material() const { return material_; }
   /** \brief The element formulation. */

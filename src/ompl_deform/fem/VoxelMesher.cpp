@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <sstream>
 
 #include "ompl_deform/fem/BoxMesher.h"
 #include "ompl_deform/fem/FemError.h"
@@ -205,21 +204,6 @@ bool voteInside(const TriangleBvh& bvh, const Vec3& p, const std::vector<Vec3>& 
 }
 
 }  // namespace
-
-std::string VoxelMeshReport::summary() const {
-  std::ostringstream s;
-  s << "voxel mesher: grid " << cells.x() << "x" << cells.y() << "x" << cells.z() << " of "
-    << cellSize.x() << " x " << cellSize.y() << " x " << cellSize.z() << ", " << insideCells
-    << " centres inside in " << components << " component(s)";
-  if (droppedCubes > 0) s << " (" << droppedCubes << " cubes outside the largest dropped)";
-  s << ", kept " << keptCubes << " cubes -> " << tets << " tets, " << nodes << " nodes; volume "
-    << volume << " (voxels " << voxelVolume << ", surface " << surfaceVolume << ")";
-  if (smoothedNodes > 0 || rejectedMoves > 0)
-    s << "; smoothing moved " << smoothedNodes << " nodes, undid " << rejectedMoves
-      << " moves, max node-surface distance " << maxSurfaceDistance;
-  if (ambiguousRays > 0) s << "; " << ambiguousRays << " grazing rays abstained";
-  return s.str();
-}
 
 VoxelMesher::VoxelMesher(const VoxelMesherOptions& options) : options_(options) {
   const auto& o = options_;

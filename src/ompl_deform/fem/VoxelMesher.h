@@ -81,8 +81,6 @@ struct VoxelMeshReport {
   int rejectedMoves = 0;
   /** \brief Largest distance of a boundary node to the surface after smoothing. */
   double maxSurfaceDistance = 0.0;
-  /** \brief One-paragraph human-readable summary. */
-  std::string summary() const;
 };
 
 /** \brief Tetrahedral mesh from a triangle surface mesh by voxelisation (thesis 4.1.2, after

@@ -172,14 +172,4 @@ bool FastMath::choleskyInPlace(double* a, int n, int lda, int extraRows) {
   return true;
 }
 
-OMPL_DEFORM_CLONES
-void FastMath::forwardSolve(const double* l, int n, int lda, double* b) {
-  for (int j = 0; j < n; ++j) {
-    const double* cj = l + static_cast<long>(j) * lda;
-    const double x = b[j] / cj[j];
-    b[j] = x;
-    for (int i = j + 1; i < n; ++i) b[i] -= x * cj[i];
-  }
-}
-
 }  // namespace ompl_deform::gp

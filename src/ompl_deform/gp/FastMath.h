@@ -41,8 +41,6 @@ class FastMath {
       forward solves done with the factorisation. Returns false, leaving \p a partly
       overwritten, if A is not numerically positive definite. */
   static bool choleskyInPlace(double* a, int n, int lda, int extraRows = 0);
-  /** \brief Solve L x = b in place for the lower factor \p l of choleskyInPlace. */
-  static void forwardSolve(const double* l, int n, int lda, double* b);
 };
 
 }  // namespace ompl_deform::gp

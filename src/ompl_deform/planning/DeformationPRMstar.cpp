@@ -382,7 +382,6 @@ bool DeformationPRMstar::costPending(const ob::PlannerTerminationCondition& ptc)
   for (std::size_t i = 0; i < started; ++i) edges_[batch[i]].costed = true;
   pending_.assign(batch.begin() + static_cast<std::ptrdiff_t>(started), batch.end());
   edgeCostSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  edgeCostBatch_ = started;
   return pending_.empty();
 }
 

@@ -164,8 +164,6 @@ class DeformationPRMstar : public ompl::base::Planner {
   std::size_t milestoneCount() const;
   /** \brief Wall time in s of the last edge-costing batch. */
   double edgeCostSeconds() const { return edgeCostSeconds_; }
-  /** \brief Edges costed in the last batch (each in both directions). */
-  std::size_t edgeCostBatchSize() const { return edgeCostBatch_; }
   /** \brief State of milestone \p i (index as in EdgeCosts). */
   const ompl::base::State* milestoneState(std::size_t i) const;
   /** \brief Costs of both directions of every edge, one entry per undirected edge (edges
@@ -244,7 +242,6 @@ class DeformationPRMstar : public ompl::base::Planner {
   double alpha_ = -1, riskFactor_ = -1;  // < 0: take the objective's
   unsigned maxNearestNeighbors_ = 0, threads_ = 0;
   double edgeCostSeconds_ = 0;
-  std::size_t edgeCostBatch_ = 0;
   std::pair<std::size_t, std::size_t> lastLoadDropped_{0, 0};
 
   ompl::base::Cost bestCost_;                                  // best solution of the current query

@@ -64,8 +64,6 @@ class GpDeformationCost : public DeformationCostFunction {
 
   /** \brief The model. */
   const gp::CostModel& model() const { return *model_; }
-  /** \brief The model's shared pointer (one model may be placed many times). */
-  const gp::CostModelPtr& modelPtr() const { return model_; }
   /** \brief The parametrisation (model dimension and radius, plane z = 0). */
   const cost::TrajectoryParametrisation& parametrisation() const { return param_; }
 

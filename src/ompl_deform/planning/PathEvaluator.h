@@ -63,10 +63,6 @@ struct PathCost {
   double predictedObjective(double alpha) const {
     return alpha * pricedDeformation + (1 - alpha) * travelLength;
   }
-  /** \brief alpha * simulatedCost + (1 - alpha) * travelLength. */
-  double simulatedObjective(double alpha) const {
-    return alpha * simulatedCost + (1 - alpha) * travelLength;
-  }
 };
 
 /** \brief How predicted deformation is priced in PathCost::pricedDeformation, as in

@@ -65,8 +65,6 @@ class SimulatedDeformationCost : public DeformationCostFunction {
   gp::Prediction segmentCost(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
   /** \brief The simulator (object frame). */
   const cost::ContactSimulator& simulator() const { return *simulator_; }
-  /** \brief The simulator's shared pointer. */
-  const cost::ContactSimulatorPtr& simulatorPtr() const { return simulator_; }
   /** \brief The parametrisation (dimension, radius, plane z = 0). */
   const cost::TrajectoryParametrisation& parametrisation() const { return param_; }
   /** \brief Grid of the cache keys in m (default 1e-6). Not thread safe; clears the cache. */
