@@ -12,7 +12,7 @@ namespace ompl_deform::fem {
     Written by hand because Eigen's sparse Cholesky (SimplicialLDLT) works entry by entry and a
     supernodal one would need CHOLMOD: on FEM matrices, fixed-size 3x3 kernels on a symbolic
     pattern analysed once (approximate minimum degree on the node graph, Eigen::AMDOrdering)
-    factorise about 3x faster, read the values straight from the row-major matrix (no copy, no
+    factorise faster, read the values straight from the row-major matrix (no copy, no
     permuted copy), and skip nodes whose rows and columns are identity (Dirichlet nodes), which
     contact makes common. analyzePattern() once per pattern, then factorize() per matrix. */
 class BlockLdltFactor {

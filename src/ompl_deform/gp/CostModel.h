@@ -42,9 +42,9 @@ struct CostModelOptions {
   /** \brief Output warp of the GP strategies: "none" (GPs on the costs), "log" (GPs on
       z = log(1 + y / c), see TargetTransform) or "auto" (default): "log" for the GP
       strategies, "none" for IDW, which always interpolates the costs. The log target is the
-      default because it is the more accurate on every simulated data set measured (10-fold
-      by trajectory, GPD-NN M 50, sMSE none -> log: foam cube 6,000 0.24 -> 0.19, three fold
-      splits; foam cube 1,500 0.36 -> 0.31; curtain 4,693 0.34 -> 0.34 with MAE 112 -> 97). */
+      default because it was the more accurate in 10-fold cross-validation by trajectory on
+      every simulated data set tried (figures: docs/performance.md); "none" models the raw,
+      heavy-tailed costs. */
   std::string target = "auto";
   /** \brief c of the log target; <= 0: the median of the non-zero training costs. */
   double targetScale = 0;
@@ -53,13 +53,13 @@ struct CostModelOptions {
   std::string backTransform = "median";
   /** \brief Kernel features (FeatureKind): "endpoints", "chord" or "auto" (default): "chord"
       for the GP strategies on 3D data, "endpoints" otherwise (2D data, IDW, and se_geodesic,
-      whose great-circle distance needs end points on the sphere). Measured with `ompl-deform
-      evaluate` (10 folds by trajectory, M 50), sMSE endpoints -> chord: foam cube 1,500
-      GPD-NN 0.274 -> 0.190 (0.18-0.19 over three fold splits), GPD-SE 0.265 -> 0.173; foam
-      cube 6,000 GPD-NN 0.191 -> 0.171. On the curtain 4,693 (all test rows per fold) GPD-NN
-      0.354 -> 0.370, hence endpoints in 2D. Trained on the foam cube, the NN kernel's
-      length-scales put the cost on the midpoint (0.11-0.18) and the progress (0.14), hardly on
-      the horizontal direction (300-530). */
+      whose great-circle distance needs end points on the sphere). Chord features separate
+      where a line passes from where it points (see FeatureKind), which in 3D is what the
+      cost of a straight crossing depends on; on 2D data the end-point features do as well.
+      The default follows 10-fold cross-validation by trajectory with `ompl-deform evaluate`
+      (figures: docs/performance.md); `ompl-deform evaluate --features endpoints` or
+      `--features chord` scores either kind on another data set before training with it
+      (`ompl-deform train --features`). */
   std::string features = "auto";
 };
 

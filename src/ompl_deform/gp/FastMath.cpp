@@ -124,8 +124,8 @@ inline void gramLowerTransposed(const double* p, int n, int qDyn, double* t, dou
 
 OMPL_DEFORM_CLONES
 void FastMath::gramLower(const double* p, int n, int q, double* k, int ldk) {
-  // Hand-written: Eigen's general product spends 3.5 us on 50 x 8 times 8 x 50 (2.6 us for
-  // the triangular view), this 1.1 us (AVX2), by vectorising over rows with q fixed.
+  // Hand-written, faster than Eigen's general product at these sizes (docs/performance.md):
+  // vectorised over rows with q fixed.
   constexpr int kStack = 2048;
   double stack[kStack];
   std::vector<double> heap;

@@ -28,13 +28,13 @@ struct TrainOptions {
       order. */
   int threads = 0;
   /** \brief Lower bound of sigma_n relative to the RMS of the targets (the upper bound is the
-      RMS). The default 0.1 (noise variance >= 1 % of the targets' variance) is below the
-      measured repeatability of every simulated cost (cost_roughness: sMSE floor 0.01 foam
-      cube, 0.17 curtain) and keeps the optimiser out of the interpolating optimum
-      (sigma_n -> 0, short length-scales) that the log marginal likelihood of 1,000 sparse
-      rows often prefers and that local GPs on the dense full set predict worse from (10-fold
-      by trajectory: curtain 4,693 GPD-NN 0.55 -> 0.34, foam cube 6,000 log target 0.208 ->
-      0.194). 1e-3 was the bound before. */
+      RMS). The default 0.1 (noise variance >= 1 % of the targets' variance) lies below the
+      repeatability of the simulated costs (benchmarks/cost/cost_roughness) and keeps the
+      optimiser out of the interpolating optimum (sigma_n -> 0, short length-scales) that the
+      log marginal likelihood of 1,000 sparse rows often prefers and that local GPs on the
+      dense full set predict worse from. Smaller values let the noise shrink towards
+      interpolation, larger ones smooth more. The cross-validated figures behind the default
+      are in docs/performance.md. */
   double minNoiseRatio = 0.1;
   /** \brief Seed of restart starts and subsets. */
   std::uint64_t seed = 1;

@@ -11,8 +11,8 @@ namespace ompl_deform::gp {
 namespace {
 
 /* Points per leaf at most. Leaves are scanned with a loop over their points that vectorises,
-   so large leaves pay: 64 measured 3 % faster than 32 and 6 % faster than 16 on the foam cube
-   and curtain sets (GPD-NN, M = 50). */
+   so large leaves pay: 64 is the fastest of 16, 32 and 64 on the shipped data sets
+   (GPD-NN, M = 50; docs/performance.md). */
 constexpr int kLeafSize = 64;
 
 /* The k nearest so far as a bounded max-heap on (squared distance, index), so that ties rank

@@ -19,11 +19,11 @@ namespace ompl_deform::gp {
       error if the Gaussian is right, but exponential in s^2;
     - variance (both): c^2 e^(2 m + s^2) (e^(s^2) - 1), the lognormal variance.
 
-    Why median: by 10-fold cross-validation of GPD-NN (M = 25, 50) on the shipped curtain 2D
-    and foam cube 3D data sets, folds by trajectory and by row (benchmarks/gp/gp_warp_cv), the
-    two back-transforms differ in sMSE by at most 0.013 (well inside the fold-to-fold spread),
-    the median has the lower MAE in 7 of 8 cases, and it cannot blow up when s^2 is large (the
-    mean grows as e^(s^2 / 2), e.g. far from the data or with poorly trained hyperparameters).
+    Why median: in cross-validation on the shipped data sets the two back-transforms score
+    alike (benchmarks/gp/gp_warp_cv; figures: docs/performance.md), and the median cannot
+    blow up when s^2 is large, whereas the mean grows as e^(s^2 / 2), e.g. far from the data
+    or with poorly trained hyperparameters. Use "mean" when an unbiased estimate of the
+    expected cost matters more than robustness.
 
     The transform "none" is the identity (mean m, variance s^2). Copyable, immutable and thread
     safe. */
