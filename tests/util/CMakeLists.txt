@@ -1,2 +1,1 @@
-file(GLOB util_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-ompl_deform_add_test(test_util util ${util_tests})
+ompl_deform_add_test(test_util util test_util.cpp test_number_parser.cpp)

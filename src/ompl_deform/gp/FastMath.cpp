@@ -124,8 +124,8 @@ inline void gramLowerTransposed(const double* p, int n, int qDyn, double* t, dou
 
 OMPL_DEFORM_CLONES
 void FastMath::gramLower(const double* p, int n, int q, double* k, int ldk) {
-  // Hand-written: Eigen's general product spends 3.5 us on 50 x 8 times 8 x 50 (2.6 us for
-  // the triangular view), this 1.1 us (AVX2), by vectorising over rows with q fixed.
+  // Hand-written, faster than Eigen's general product at these sizes (docs/performance.md):
+  // vectorised over rows with q fixed.
   constexpr int kStack = 2048;
   double stack[kStack];
   std::vector<double> heap;
@@ -170,16 +170,6 @@ bool FastMath::choleskyInPlace(double* a, int n, int lda, int extraRows) {
     for (int r = j + 1; r < rows; ++r) cj[r] *= inv;
   }
   return true;
-}
-
-OMPL_DEFORM_CLONES
-void FastMath::forwardSolve(const double* l, int n, int lda, double* b) {
-  for (int j = 0; j < n; ++j) {
-    const double* cj = l + static_cast<long>(j) * lda;
-    const double x = b[j] / cj[j];
-    b[j] = x;
-    for (int i = j + 1; i < n; ++i) b[i] -= x * cj[i];
-  }
 }
 
 }  // namespace ompl_deform::gp
