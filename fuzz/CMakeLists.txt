@@ -41,11 +41,9 @@ endfunction()
 file(GLOB scene_seeds ${src}/demos/scenes/*.yaml)
 ompl_deform_add_fuzzer(scene LIBS ompl_deform_planning SEEDS ${scene_seeds})
 
-# The simulate command has no library: its scene reader is compiled into the target.
-find_package(yaml-cpp REQUIRED)
+# The FEM scene reader (fem::SimulationScene) with the object library of cost.
 file(GLOB fem_scene_seeds ${src}/demos/fem/*.yaml ${src}/tests/data/cli/*.yaml)
-ompl_deform_add_fuzzer(fem_scene LIBS ompl_deform_cost yaml-cpp SEEDS ${fem_scene_seeds}
-  SOURCES ${src}/src/ompl_deform/cli/SimulateCommand.cpp)
+ompl_deform_add_fuzzer(fem_scene LIBS ompl_deform_cost SEEDS ${fem_scene_seeds})
 
 file(GLOB dataset_seeds ${src}/demos/models/*.ds)
 ompl_deform_add_fuzzer(dataset LIBS ompl_deform_dataset SEEDS ${dataset_seeds})

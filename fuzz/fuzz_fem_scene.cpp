@@ -4,11 +4,14 @@
 #include <string_view>
 
 #include "FuzzInput.h"
-#include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/cost/ObjectSceneSource.h"
+#include "ompl_deform/fem/SimulationScene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = ompl_deform::fuzz::writeInput(
       std::string_view(reinterpret_cast<const char*>(data), size), "scene.yaml");
-  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::cli::checkSimulateScene(path); });
+  const ompl_deform::cost::ObjectSceneSource objects;
+  ompl_deform::fuzz::expectCleanResult(
+      [&] { ompl_deform::fem::SimulationScene::read(path, &objects); });
   return 0;
 }
