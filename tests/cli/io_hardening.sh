@@ -66,7 +66,7 @@ non_regular_outputs)
   expect_error "--out: fifo: output exists and is a FIFO" \
     "$EXE" simulate "$SRC/demos/fem/cantilever_static.yaml" --out fifo
   expect_error "--svg: fifo: output exists and is a FIFO" \
-    "$EXE" evaluate --data "$DS" --svg fifo --folds 0
+    "$EXE" evaluate --data "$DS" --svg fifo --no-cv
   [ -p fifo ] || fail "fifo is no longer a FIFO"
   [ -c /dev/null ] || fail "/dev/null is no longer a character device"
   ;;
@@ -80,7 +80,7 @@ output_is_input)
   ln -s data.ds symlink.ds
   expect_error "is the input --data" "$EXE" train --data symlink.ds --out data.ds
   expect_error "--svg: data.ds is the input --data" \
-    "$EXE" evaluate --data data.ds --svg data.ds --folds 0
+    "$EXE" evaluate --data data.ds --svg data.ds --no-cv
   expect_error "--predictions: data.ds is the input --data" \
     "$EXE" evaluate --data data.ds --predictions data.ds
   unchanged data.ds data.orig

@@ -50,4 +50,29 @@ if(TARGET ompl-deform)
     COMMAND $<TARGET_FILE:ompl-deform> evaluate --data ${gp_cli_data} --split rows)
   set_tests_properties(gp_cli_evaluate_split_unknown PROPERTIES LABELS "gp;cli" TIMEOUT 60
     PASS_REGULAR_EXPRESSION "--split: rows not in \\{trajectory,row\\}")
+  # evaluate says which rows it scores; folds outside [2, trajectories] exit 1 naming --folds.
+  add_test(NAME gp_cli_evaluate_scored_rows
+    COMMAND $<TARGET_FILE:ompl-deform> evaluate --data ${gp_cli_data} --folds 2 --kernels nn
+      --strategies idw --max-test 20)
+  set_tests_properties(gp_cli_evaluate_scored_rows PROPERTIES LABELS "gp;cli" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "scored rows: the [0-9]+ of [0-9]+ rows with non-zero cost")
+  foreach(case "zero|0|--folds: 0 folds: cross-validation needs at least 2"
+               "negative|-3|--folds: -3 folds: cross-validation needs at least 2"
+               "too_many|100000|--folds: 100000 folds but .*curtain_2d.ds has only [0-9]+ trajectories")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 folds)
+    list(GET parts 2 regex)
+    add_test(NAME gp_cli_evaluate_folds_${name}
+      COMMAND sh -c "\"$0\" evaluate --data \"$1\" --folds $2 --strategies idw 2>&1; echo exit=$?"
+        $<TARGET_FILE:ompl-deform> ${gp_cli_data} ${folds})
+    set_tests_properties(gp_cli_evaluate_folds_${name} PROPERTIES LABELS "gp;cli" TIMEOUT 60
+      PASS_REGULAR_EXPRESSION "${regex}.*exit=1")
+  endforeach()
+  # train and evaluate share their defaults, and the help shows them.
+  foreach(cmd train evaluate)
+    add_test(NAME gp_cli_${cmd}_help_defaults COMMAND $<TARGET_FILE:ompl-deform> ${cmd} --help)
+    set_tests_properties(gp_cli_${cmd}_help_defaults PROPERTIES LABELS "gp;cli"
+      PASS_REGULAR_EXPRESSION "--max-train INT=1000 .*--max-full INT=3000 .*--restarts INT=3 .*--min-noise FLOAT:[^\n]*=0.1")
+  endforeach()
 endif()

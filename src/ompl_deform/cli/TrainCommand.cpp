@@ -14,12 +14,15 @@
 namespace ompl_deform::cli {
 namespace {
 
+/* Defaults are gp::CostModelOptions' (shared with `evaluate`). */
 struct TrainArgs {
-  std::string data, out, kernel = "nn", strategy = "gpd", target = "auto", backTransform = "median",
-                         features = "auto";
-  double targetScale = 0, minNoise = 0.1;
-  int neighbors = 0, maxTrain = 1000, maxFull = 3000, restarts = 3, localIterations = 20;
-  std::uint64_t seed = 1;
+  const gp::CostModelOptions defaults;
+  std::string data, out, kernel = defaults.kernel, strategy = "gpd", target = defaults.target,
+                         backTransform = defaults.backTransform, features = defaults.features;
+  double targetScale = defaults.targetScale, minNoise = defaults.train.minNoiseRatio;
+  int neighbors = 0, maxTrain = defaults.maxTrainSamples, maxFull = defaults.maxFullSamples,
+      restarts = defaults.train.restarts, localIterations = defaults.localIterations;
+  std::uint64_t seed = defaults.train.seed;
   bool keepZeros = false, quiet = false;
 };
 
@@ -98,12 +101,14 @@ void addTrainCommand(CLI::App& app) {
   c->add_option("--out", a->out, "Model file to write")->required();
   c->add_option("--kernel", a->kernel,
                 "Covariance: se (trajectory SE, chordal), nn, se_ard, se_geodesic")
-      ->check(CLI::IsMember({"se", "nn", "se_ard", "se_geodesic"}));
+      ->check(CLI::IsMember({"se", "nn", "se_ard", "se_geodesic"}))
+      ->capture_default_str();
   c->add_option("--strategy", a->strategy,
                 "gpd (local GPs), gpo (locally optimised), gpf (full), idw")
-      ->check(CLI::IsMember({"gpd", "gpo", "gpf", "idw"}));
+      ->check(CLI::IsMember({"gpd", "gpo", "gpf", "idw"}))
+      ->capture_default_str();
   c->add_option("--neighbors", a->neighbors,
-                "M nearest neighbours (default 25 in 2D, 50 in 3D, 10 for idw)")
+                "M nearest neighbours (default 0: 25 in 2D, 50 in 3D, 10 for idw)")
       ->check(CLI::Range(0, gp::CostModel::kMaxNeighbors));
   c->add_option("--target", a->target,
                 "Output warp of the GP strategies: none (GPs on the costs), log (GPs on "
@@ -112,7 +117,7 @@ void addTrainCommand(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "none", "log"}))
       ->capture_default_str();
   c->add_option("--target-scale", a->targetScale,
-                "c of --target log (default: median of the non-zero training costs)");
+                "c of --target log (default 0: the median of the non-zero training costs)");
   c->add_option("--back-transform", a->backTransform,
                 "Cost of a log-target prediction N(m, s^2): median c (e^m - 1) (robust) or mean "
                 "c (e^(m + s^2/2) - 1)")
@@ -125,10 +130,12 @@ void addTrainCommand(CLI::App& app) {
                 "idw and se_geodesic)")
       ->check(CLI::IsMember({"auto", "endpoints", "chord"}))
       ->capture_default_str();
-  c->add_option("--max-train", a->maxTrain, "Rows used to train hyperparameters")
+  c->add_option("--max-train", a->maxTrain, "Rows used to train hyperparameters (as in evaluate)")
       ->capture_default_str();
-  c->add_option("--max-full", a->maxFull, "Rows a full GP conditions on")->capture_default_str();
-  c->add_option("--restarts", a->restarts, "Optimiser restarts")->capture_default_str();
+  c->add_option("--max-full", a->maxFull, "Rows a full GP conditions on (as in evaluate)")
+      ->capture_default_str();
+  c->add_option("--restarts", a->restarts, "Optimiser restarts (as in evaluate)")
+      ->capture_default_str();
   c->add_option("--min-noise", a->minNoise,
                 "Lower bound of the noise sd sigma_n relative to the RMS of the training targets")
       ->check(CLI::Range(1e-6, 0.99))
@@ -136,8 +143,8 @@ void addTrainCommand(CLI::App& app) {
   c->add_option("--local-iterations", a->localIterations, "GPO iterations per query")
       ->capture_default_str();
   c->add_option("--seed", a->seed, "Seed of subsets and restarts")->capture_default_str();
-  c->add_flag("--keep-zeros", a->keepZeros, "Train on zero-cost rows too");
-  c->add_flag("--quiet", a->quiet, "No progress output");
+  c->add_flag("--keep-zeros", a->keepZeros, "Train on zero-cost rows too (default: left out)");
+  c->add_flag("--quiet", a->quiet, "No progress output (default: progress on stderr)");
   c->callback([a] { runTrain(*a); });
 }
 
