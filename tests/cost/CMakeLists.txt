@@ -5,3 +5,4 @@ ompl_deform_add_test(test_cost_objects cost test_object_library.cpp
   test_parametrisation.cpp)
 ompl_deform_add_test(test_cost_contact cost test_contact.cpp)
 ompl_deform_add_test(test_cost_generator cost test_generator.cpp)
+ompl_deform_add_test(test_cost_sharding cost test_sharded_generation.cpp)

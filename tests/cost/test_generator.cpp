@@ -9,42 +9,14 @@
 #include <fstream>
 #include <iterator>
 
+#include "GeneratorTestUtil.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
 
 namespace ompl_deform::cost {
 namespace {
 
 namespace fs = std::filesystem;
-
-DeformableObjectPtr cube() {
-  static const DeformableObjectPtr obj =
-      std::make_shared<DeformableObject>(ObjectLibrary::make("foam_cube"));
-  return obj;
-}
-
-/** Small and fast: 6 trajectories through the foam cube with a 4 cm sphere and 2 cm steps. */
-GeneratorSettings small(int count = 6) {
-  GeneratorSettings s;
-  s.dim = 3;
-  s.count = count;
-  s.seed = 7;
-  s.rowsPerTrajectory = 4;
-  s.robot = RobotShape::sphere(0.04);
-  s.contact.stepLength = 0.02;
-  s.contact.referenceStep = 0.02;
-  return s;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-std::string tempPath(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("ompl_deform_gen_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
+using namespace test;  // NOLINT: cube(), small(), readFile(), tempPath()
 
 std::string mergeError(const std::vector<std::pair<std::string, DataSet>>& shards) {
   try {

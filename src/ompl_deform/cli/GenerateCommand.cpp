@@ -17,6 +17,7 @@
 #include "ompl_deform/cli/ProgressBar.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/cost/ShardedGeneration.h"
 #include "ompl_deform/io/OutputFile.h"
 
 #ifdef OMPL_DEFORM_WITH_MPI
@@ -186,118 +187,118 @@ struct MpiSession {
   ~MpiSession() { MPI_Finalize(); }
 };
 
+/** The collectives of cost::ShardedGeneration over MPI_COMM_WORLD. */
+class MpiCommunicator : public cost::ShardCommunicator {
+ public:
+  explicit MpiCommunicator(const MpiSession& mpi) : mpi_(mpi) {}
+  int rank() const override { return mpi_.rank; }
+  int size() const override { return mpi_.size; }
+  int allMin(int value) override {
+    int worst = value;
+    MPI_Allreduce(&value, &worst, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    return worst;
+  }
+  /** Counts, then ids, costs and inputs (row-major) to rank 0. */
+  std::vector<cost::ShardRows> gatherRows(const cost::ShardRows& mine) override {
+    const int d = mine.dim, n = mine.size(), size = mpi_.size, root = mpi_.rank == 0;
+    std::vector<int> counts(size), offsets(size);
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    int total = 0;
+    for (int r = 0; r < size; ++r) {
+      offsets[r] = total;
+      total += counts[r];
+    }
+    std::vector<std::int64_t> allIds(root ? total : 0);
+    std::vector<double> allX(root ? static_cast<size_t>(total) * d : 0), allY(root ? total : 0);
+    MPI_Gatherv(mine.ids.data(), n, MPI_INT64_T, allIds.data(), counts.data(), offsets.data(),
+                MPI_INT64_T, 0, MPI_COMM_WORLD);
+    MPI_Gatherv(mine.costs.data(), n, MPI_DOUBLE, allY.data(), counts.data(), offsets.data(),
+                MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    std::vector<int> countsX(size), offsetsX(size);
+    for (int r = 0; r < size; ++r) {
+      countsX[r] = counts[r] * d;
+      offsetsX[r] = offsets[r] * d;
+    }
+    MPI_Gatherv(mine.inputs.data(), n * d, MPI_DOUBLE, allX.data(), countsX.data(), offsetsX.data(),
+                MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    std::vector<cost::ShardRows> out;
+    if (!root) return out;
+    for (int r = 0; r < size; ++r) {
+      cost::ShardRows rows;
+      rows.dim = d;
+      rows.ids.assign(allIds.begin() + offsets[r], allIds.begin() + offsets[r] + counts[r]);
+      rows.costs.assign(allY.begin() + offsets[r], allY.begin() + offsets[r] + counts[r]);
+      rows.inputs.assign(allX.begin() + offsetsX[r], allX.begin() + offsetsX[r] + countsX[r]);
+      out.push_back(std::move(rows));
+    }
+    return out;
+  }
+  int broadcast(int value) override {
+    MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    return value;
+  }
+
+ private:
+  const MpiSession& mpi_;
+};
+
 /** Rank r simulates shard r/size; rank 0 gathers the rows and writes the merged file. */
 void runMpi(const GenerateOptions& o, const MpiSession& mpi) {
-  // status: 1 complete, 0 interrupted, -1 failed (every rank takes part in every collective).
-  int status = 1;
-  std::string error;
-  DataSet shard;
-  std::unique_ptr<DataSetGenerator> gen;
-  std::string checkpoint =
-      o.out + ".rank" + std::to_string(mpi.rank) + "of" + std::to_string(mpi.size) + ".partial";
-  try {
-    if (!o.shard.empty()) optionError("--shard", "cannot be combined with mpirun (ranks shard)");
-    auto s = makeSettings(o);
-    io::OutputFile::checkAll({{"--out", o.out}, {"--out (checkpoint)", checkpoint}}, inputsOf(o));
-    const auto obj = loadObject(o);
-    s.shardIndex = mpi.rank;
-    s.shardCount = mpi.size;
-    if (!o.threadsGiven) s.threads = 1;
-    gen = std::make_unique<DataSetGenerator>(obj, s);
-    const std::size_t total = gen->shardIds().size();
-    std::unique_ptr<ProgressBar> bar;
-    if (mpi.rank == 0) {
-      describe(*gen, *obj, total);
-      std::cout << "MPI: " << mpi.size << " ranks, each simulates one shard (progress: rank 0)\n"
-                << std::flush;
-      if (!o.quiet)
-        bar = std::make_unique<ProgressBar>(total, "rank 0/" + std::to_string(mpi.size));
-    }
-    auto res = gen->run(checkpoint, [&](const cost::GenerationProgress& p) {
-      if (bar) {
-        if (p.done == p.resumed) bar->start(p.resumed);
-        bar->update(p.done);
-      }
-      return !gInterrupted.load();
-    });
-    if (bar) bar->finish();
-    status = res.complete ? 1 : 0;
-    if (!res.complete) error = interruptedMessage(checkpoint, res.data.size() / o.rows, total);
-    shard = std::move(res.data);
-  } catch (const std::exception& e) {
-    status = -1;
-    error = e.what();
-  }
-  int worst = status;
-  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  if (worst < 1) {
-    if (status < 1) std::cerr << "ompl-deform: rank " << mpi.rank << ": " << error << "\n";
-    throw std::runtime_error(worst == 0 ? "MPI run interrupted; rerun the same mpirun command "
-                                          "to resume"
-                                        : "MPI run failed on at least one rank");
-  }
-  // Gather the rows: counts, then ids, inputs (row-major) and costs.
-  const int d = shard.inputDim();
-  int n = shard.size();
-  std::vector<int> counts(mpi.size), offsets(mpi.size);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::vector<std::int64_t> ids(shard.trajectoryIds.begin(), shard.trajectoryIds.end());
-  std::vector<double> x(static_cast<size_t>(n) * d), y(shard.costs.data(), shard.costs.data() + n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < d; ++j) x[static_cast<size_t>(i) * d + j] = shard.inputs(i, j);
-  int total = 0;
-  for (int r = 0; r < mpi.size; ++r) {
-    offsets[r] = total;
-    total += counts[r];
-  }
-  std::vector<std::int64_t> allIds(mpi.rank == 0 ? total : 0);
-  std::vector<double> allX(mpi.rank == 0 ? static_cast<size_t>(total) * d : 0),
-      allY(mpi.rank == 0 ? total : 0);
-  MPI_Gatherv(ids.data(), n, MPI_INT64_T, allIds.data(), counts.data(), offsets.data(), MPI_INT64_T,
-              0, MPI_COMM_WORLD);
-  MPI_Gatherv(y.data(), n, MPI_DOUBLE, allY.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
-              MPI_COMM_WORLD);
-  std::vector<int> countsX(mpi.size), offsetsX(mpi.size);
-  for (int r = 0; r < mpi.size; ++r) {
-    countsX[r] = counts[r] * d;
-    offsetsX[r] = offsets[r] * d;
-  }
-  MPI_Gatherv(x.data(), n * d, MPI_DOUBLE, allX.data(), countsX.data(), offsetsX.data(), MPI_DOUBLE,
-              0, MPI_COMM_WORLD);
-  int saved = 1;
-  if (mpi.rank == 0) {
-    try {
-      std::vector<std::pair<std::string, DataSet>> shards;
-      for (int r = 0; r < mpi.size; ++r) {
-        DataSet ds;
-        ds.info = shard.info;
-        ds.info.simulation["shard"] = std::to_string(r) + "/" + std::to_string(mpi.size);
-        ds.inputs.resize(counts[r], d);
-        ds.costs.resize(counts[r]);
-        for (int i = 0; i < counts[r]; ++i) {
-          const size_t k = static_cast<size_t>(offsets[r] + i);
-          ds.trajectoryIds.push_back(allIds[k]);
-          ds.costs[i] = allY[k];
-          for (int j = 0; j < d; ++j) ds.inputs(i, j) = allX[k * d + j];
+  using cost::ShardedGeneration;
+  MpiCommunicator comm(mpi);
+  std::unique_ptr<ProgressBar> bar;
+  const auto res = ShardedGeneration::run(
+      comm, o.out,
+      [&](int rank, int size) {
+        if (!o.shard.empty())
+          optionError("--shard", "cannot be combined with mpirun (ranks shard)");
+        auto s = makeSettings(o);
+        io::OutputFile::checkAll(
+            {{"--out", o.out},
+             {"--out (checkpoint)", ShardedGeneration::checkpointPath(o.out, rank, size)}},
+            inputsOf(o));
+        const auto obj = loadObject(o);
+        s.shardIndex = rank;
+        s.shardCount = size;
+        if (!o.threadsGiven) s.threads = 1;
+        return std::make_unique<DataSetGenerator>(obj, s);
+      },
+      [&](const DataSetGenerator& gen, std::size_t total) {
+        if (mpi.rank != 0) return;
+        describe(gen, gen.simulator().object(), total);
+        std::cout << "MPI: " << mpi.size << " ranks, each simulates one shard (progress: rank 0)\n"
+                  << std::flush;
+        if (!o.quiet)
+          bar = std::make_unique<ProgressBar>(total, "rank 0/" + std::to_string(mpi.size));
+      },
+      [&](const cost::GenerationProgress& p) {
+        if (bar) {
+          if (p.done == p.resumed) bar->start(p.resumed);
+          bar->update(p.done);
         }
-        shards.emplace_back("rank " + std::to_string(r), std::move(ds));
-      }
-      const DataSet merged = DataSetGenerator::merge(shards);
-      merged.save(o.out);
-      std::cout << "wrote " << o.out << ": " << merged.size() << " rows of "
-                << gen->keptIds().size() << " trajectories from " << mpi.size << " ranks, checksum "
-                << merged.checksum() << "\n";
-    } catch (const std::exception& e) {
-      error = e.what();
-      saved = 0;
-    }
+        return !gInterrupted.load();
+      });
+  if (bar) bar->finish();
+  using Status = ShardedGeneration::Status;
+  if (res.run != Status::Complete) {
+    if (res.local != Status::Complete)
+      std::cerr << "ompl-deform: rank " << mpi.rank << ": "
+                << (res.local == Status::Interrupted
+                        ? interruptedMessage(res.checkpoint, res.done, res.total)
+                        : res.error)
+                << "\n";
+    throw std::runtime_error(res.run == Status::Interrupted
+                                 ? "MPI run interrupted; rerun the same mpirun command to resume"
+                                 : "MPI run failed on at least one rank");
   }
-  MPI_Bcast(&saved, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (!saved) {
-    if (mpi.rank == 0) throw std::runtime_error(error);
+  if (!res.written) {
+    if (mpi.rank == 0) throw std::runtime_error(res.writeError);
     throw std::runtime_error("rank 0 could not write " + o.out);
   }
-  std::remove(checkpoint.c_str());
+  if (mpi.rank == 0)
+    std::cout << "wrote " << o.out << ": " << res.merged.size() << " rows of " << res.trajectories
+              << " trajectories from " << mpi.size << " ranks, checksum " << res.merged.checksum()
+              << "\n";
 }
 #endif
 
@@ -369,45 +370,49 @@ void addGenerateCommand(CLI::App& app) {
   auto o = std::make_shared<GenerateOptions>();
   cmd->add_option("--object", o->object,
                   "built-in object (ball, curtain, foam_cube, foam_mat, rubber_duck, teddy) or a "
-                  "mesh file (.obj/.stl/.node/.ele/.msh)");
-  cmd->add_option("--dim", o->dim, "2: planar trajectories (z = 0 plane), 3: spatial");
-  cmd->add_option("--count", o->count, "number N of simulated (kept) trajectories");
-  cmd->add_option("--seed", o->seed, "seed of the trajectory sampler")
+                  "mesh file (.obj/.stl/.node/.ele/.msh); required");
+  cmd->add_option("--dim", o->dim, "2: planar trajectories (z = 0 plane), 3: spatial; required");
+  cmd->add_option("--count", o->count, "number N of simulated (kept) trajectories; required");
+  cmd->add_option("--seed", o->seed, "seed of the trajectory sampler; required")
       ->each([o](const std::string&) { o->seedGiven = true; });
-  cmd->add_option("--out", o->out, "output data-set file (docs/dataset-format.md)");
+  cmd->add_option("--out", o->out, "output data-set file (docs/dataset-format.md); required");
   cmd->add_option("--rows", o->rows,
                   "rows per trajectory: cumulative cost at random lengths l, the last the whole "
                   "chord")
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "worker threads (0: all cores; 1 per rank under MPI)")
+      ->capture_default_str()
       ->each([o](const std::string&) { o->threadsGiven = true; });
   cmd->add_option("--shard", o->shard,
                   "i/n: simulate only the kept trajectories k with k % n == i (merge the n shard "
-                  "files with --merge)");
+                  "files with --merge; default: the whole data set)");
   cmd->add_option("--robot", o->robot,
                   "robot body: sphere:R, cylinder:R:ZMIN:ZMAX or box:HX:HY:HZ (default: dim 2 "
                   "cylinder:0.15 over the object's height, dim 3 sphere:0.05)");
   cmd->add_option("--radius", o->radius,
                   "radius of the bounding circle/sphere in m (default: object's bounding radius "
                   "+ robot radius + 0.02)");
-  cmd->add_option("--step-length", o->stepLength, "robot advance per simulation step in m (0.01)");
-  cmd->add_option("--max-time-step", o->maxTimeStep, "largest FEM time step in s (0.005)");
+  cmd->add_option("--step-length", o->stepLength,
+                  "robot advance per simulation step in m (default 0: 0.01)");
+  cmd->add_option("--max-time-step", o->maxTimeStep,
+                  "largest FEM time step in s (default 0: 0.005)");
   cmd->add_option("--contact", o->contact,
                   "contact response: sliding (frictionless, nodes slide along the robot) or held "
                   "(nodes held at their closest surface point, the first release's)")
       ->capture_default_str();
-  cmd->add_option("--youngs-modulus", o->youngsModulus, "Young's modulus in Pa (mesh files)");
-  cmd->add_option("--poisson-ratio", o->poissonRatio, "Poisson ratio (mesh files)");
-  cmd->add_option("--density", o->density, "density in kg/m^3 (mesh files)");
+  cmd->add_option("--youngs-modulus", o->youngsModulus,
+                  "Young's modulus in Pa (mesh files; default 0: 1e4)");
+  cmd->add_option("--poisson-ratio", o->poissonRatio, "Poisson ratio (mesh files; default 0: 0.3)");
+  cmd->add_option("--density", o->density, "density in kg/m^3 (mesh files; default 0: 100)");
   cmd->add_option("--anchor", o->anchor, "fixed nodes of a mesh file: bottom, top or none")
       ->capture_default_str();
   cmd->add_option("--voxel-cells", o->voxelCells, "voxel cells along the longest axis (.obj/.stl)")
       ->capture_default_str();
-  cmd->add_flag("-q,--quiet", o->quiet, "no progress bar");
+  cmd->add_flag("-q,--quiet", o->quiet, "no progress bar (default: a progress bar)");
   cmd->add_option("--merge", o->merge,
                   "merge mode: write the data set OUT from the shard files given as arguments "
-                  "(checks they come from one run and are complete)");
-  cmd->add_option("shards", o->shardFiles, "shard files (with --merge)");
+                  "(checks they come from one run and are complete; default: generate)");
+  cmd->add_option("shards", o->shardFiles, "shard files (with --merge; default: none)");
   cmd->callback([o] { runGenerate(*o); });
 }
 
