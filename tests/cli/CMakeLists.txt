@@ -8,6 +8,13 @@ add_executable(test_cli_progress test_progress_bar.cpp
 target_include_directories(test_cli_progress PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(test_cli_progress PRIVATE GTest::gtest_main)
 gtest_discover_tests(test_cli_progress PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+# ompl-deform predict against gp::CostModel::predict (the binary is run as a user runs it).
+add_executable(test_cli_predict test_cli_predict.cpp)
+target_link_libraries(test_cli_predict PRIVATE ompl_deform_gp GTest::gtest_main)
+target_compile_definitions(test_cli_predict PRIVATE OMPL_DEFORM_EXE="$<TARGET_FILE:ompl-deform>"
+  OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_predict ompl-deform)
+gtest_discover_tests(test_cli_predict PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 set(gen_script ${CMAKE_CURRENT_SOURCE_DIR}/GenerateIdentity.cmake)
 # Serial, --threads 2, --shard 0/2 + 1/2 + --merge, and a killed-then-resumed run: identical files.
 add_test(NAME cli_generate_identity

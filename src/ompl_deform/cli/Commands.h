@@ -6,15 +6,15 @@ namespace ompl_deform::cli {
 
 /** \brief Register `ompl-deform simulate` (FEM statics and dynamics from a scene file). */
 void addSimulateCommand(CLI::App& app);
-/** \brief Read and validate the `simulate` scene \p sceneFile without running it (the FEM scene
-    fuzz target); throws std::runtime_error naming the file and line. */
-void checkSimulateScene(const std::string& sceneFile);
 /** \brief Register `ompl-deform generate` (deformation-cost data sets, thesis 5.5). */ void
 addGenerateCommand(CLI::App& app);
 /** \brief Register `ompl-deform train` (GP cost model from a data set). */ void addTrainCommand(
     CLI::App& app);
 /** \brief Register `ompl-deform evaluate` (cross-validated GP scores). */ void addEvaluateCommand(
     CLI::App& app);
+
+/** \brief Register `ompl-deform predict` (a model's mean and sd for rows from a CSV file). */
+void addPredictCommand(CLI::App& app);
 
 /** \brief Register `ompl-deform plan` (plans under the deformation-aware view and baselines). */
 void addPlanCommand(CLI::App& app);

@@ -115,6 +115,10 @@ std::string countColumns(const std::string& line) {
 
 }  // namespace
 
+std::string DataSet::inputRangeError(int dim, const double* x, double radius) {
+  return rangeError(inputNames(dim), x, dim == 2 ? 3 : 5, radius);
+}
+
 void DataSet::validate(const std::string& source) const {
   if (info.dim != 2 && info.dim != 3)
     throw std::runtime_error(source + ": field 'dim' must be 2 or 3, is " +

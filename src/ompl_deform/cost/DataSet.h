@@ -70,6 +70,10 @@ class DataSet {
       is checked against the file size before anything is allocated, lines are bounded
       (io::InputFile). Errors name the file and line. */
   static DataSet load(const std::string& path);
+  /** \brief Why the inputDim() inputs \p x of a row of a dim-\p dim data set with radius
+      \p radius lie outside the parametrisation (theta in [0, 2 pi], phi in [-pi/2, pi/2],
+      0 <= l <= 2 radius), naming the column; "" if they do not. */
+  static std::string inputRangeError(int dim, const double* x, double radius);
   /** \brief Standard FNV-1a 64-bit checksum of the canonical row text (the bytes save()
       writes), as hex; stored in the file and recorded by GP models that were trained on it. */
   std::string checksum() const;
