@@ -179,17 +179,20 @@ void addBenchCommand(CLI::App& app) {
   c->add_option("config", a->config, "benchmark config (.cfg)")
       ->required()
       ->check(CLI::ExistingFile);
-  c->add_option("--output", a->output, "log file prefix (overrides [benchmark] output)");
-  c->add_option("--runs", a->runs, "override run_count")->check(CLI::PositiveNumber);
-  c->add_option("--time", a->time, "override time_limit (s)")->check(CLI::PositiveNumber);
+  c->add_option("--output", a->output,
+                "log file prefix (default: [benchmark] output of the config)");
+  c->add_option("--runs", a->runs, "runs per planner (default: run_count of the config)")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--time", a->time, "time limit per run in s (default: time_limit of the config)")
+      ->check(CLI::PositiveNumber);
   c->add_option("--seed", a->seed, "OMPL random seed")->capture_default_str();
   c->add_option("--simplify", a->simplify,
                 "also record each solution simplified for up to this many s by the cost-aware "
                 "DeformationPathSimplifier, as 'simplified ...' properties (0: off)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  c->add_flag("--no-simulate", a->noSimulate, "do not simulate solution paths");
-  c->add_flag("-v,--verbose", a->verbose, "OMPL's informational output");
+  c->add_flag("--no-simulate", a->noSimulate, "do not simulate solution paths (default: simulate)");
+  c->add_flag("-v,--verbose", a->verbose, "OMPL's informational output (default: off)");
   c->callback([a] { runBench(*a); });
 }
 

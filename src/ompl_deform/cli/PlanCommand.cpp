@@ -172,7 +172,7 @@ void addPlanCommand(CLI::App& app) {
              return s;
            }())
       ->capture_default_str();
-  c->add_option("--set", a->params, "planner parameter NAME=VALUE (repeatable)");
+  c->add_option("--set", a->params, "planner parameter NAME=VALUE (repeatable; default: none)");
   c->add_option("--alpha", a->alpha, "alpha of Eq. 6.1 for views without @ALPHA")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
@@ -194,15 +194,20 @@ void addPlanCommand(CLI::App& app) {
       ->check(CLI::IsMember({"bullet", "fcl"}))
       ->capture_default_str();
   c->add_option("--seed", a->seed, "OMPL random seed")->capture_default_str();
-  c->add_option("--svg", a->svg, "write a top view of scene, roadmap and paths (SVG)");
-  c->add_option("--csv", a->csv, "write the paths' world points (CSV: view,index,x,y,z)");
-  c->add_option("--roadmap-in", a->roadmapIn,
-                "deformation_prmstar: answer the aware/ignore queries on this saved roadmap")
+  c->add_option("--svg", a->svg,
+                "write a top view of scene, roadmap and paths (SVG; default: not written)");
+  c->add_option("--csv", a->csv,
+                "write the paths' world points (CSV: view,index,x,y,z; default: not written)");
+  c->add_option(
+       "--roadmap-in", a->roadmapIn,
+       "deformation_prmstar: answer the aware/ignore queries on this saved roadmap (default: "
+       "none, build one)")
       ->check(CLI::ExistingFile);
   c->add_option("--roadmap-out", a->roadmapOut,
-                "deformation_prmstar: save the shared roadmap with its edge costs");
-  c->add_flag("--no-simulate", a->noSimulate, "skip simulating the paths");
-  c->add_flag("-v,--verbose", a->verbose, "OMPL's informational output");
+                "deformation_prmstar: save the shared roadmap with its edge costs (default: not "
+                "written)");
+  c->add_flag("--no-simulate", a->noSimulate, "skip simulating the paths (default: simulate)");
+  c->add_flag("-v,--verbose", a->verbose, "OMPL's informational output (default: off)");
   c->callback([a] { runPlan(*a); });
 }
 
