@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "TempFolderTest.h"
 #include "ompl_deform/navigation/NavigationError.h"
 #include "ompl_deform/navigation/OccupancyGrid.h"
 
@@ -16,15 +17,8 @@ using Cell = OccupancyGrid::Cell;
 
 namespace {
 
-class MapFiles : public ::testing::Test {
+class MapFiles : public TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("nav_map_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(path(name), std::ios::binary) << text;
@@ -38,7 +32,6 @@ class MapFiles : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 OccupancyGrid randomMap(unsigned w, unsigned h, std::mt19937& rng) {

@@ -19,6 +19,9 @@ addGenerateCommand(CLI::App& app);
 /** \brief Register `ompl-deform plan` (plans under the deformation-aware view and baselines). */
 void addPlanCommand(CLI::App& app);
 
+/** \brief Register `ompl-deform navigate-plan` (grid-map planning, thesis 6.3). */
+void addNavigatePlanCommand(CLI::App& app);
+
 /** \brief Register `ompl-deform bench` (OMPL benchmark configs, OMPL .log files). */
 void addBenchCommand(CLI::App& app);
 

@@ -136,14 +136,7 @@ void runPlan(const PlanArgs& a) {
     }
   }
   printPlanTable(std::cout, rows, !a.noSimulate);
-  if (!a.svg.empty()) {
-    picture.save(a.svg);
-    std::cout << "wrote " << a.svg << "\n";
-  }
-  if (!a.csv.empty()) {
-    writePathsCsv(a.csv, rows);
-    std::cout << "wrote " << a.csv << "\n";
-  }
+  writePlanOutputs(picture, a.svg, a.csv, rows);
 }
 
 }  // namespace

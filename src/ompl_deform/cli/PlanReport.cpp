@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "ompl_deform/cli/ScenePicture.h"
 #include "ompl_deform/cost/AtomicFile.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
 
@@ -125,6 +127,18 @@ void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows) {
         out << '"' << r.label << "\"," << i << ',' << r.points[i].x() << ',' << r.points[i].y()
             << ',' << r.points[i].z() << "\n";
   });
+}
+
+void writePlanOutputs(const ScenePicture& picture, const std::string& svg, const std::string& csv,
+                      const std::vector<PlanRow>& rows) {
+  if (!svg.empty()) {
+    picture.save(svg);
+    std::cout << "wrote " << svg << "\n";
+  }
+  if (!csv.empty()) {
+    writePathsCsv(csv, rows);
+    std::cout << "wrote " << csv << "\n";
+  }
 }
 
 std::vector<io::OutputFile::Named> sceneInputs(const planning::Scene& scene,

@@ -59,6 +59,12 @@ void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool si
 /** \brief Write the paths as CSV (view,index,x,y,z), atomically. */
 void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows);
 
+class ScenePicture;
+/** \brief Write \p picture to \p svg and \p rows to \p csv (each skipped if empty), saying so
+    on standard output. */
+void writePlanOutputs(const ScenePicture& picture, const std::string& svg, const std::string& csv,
+                      const std::vector<PlanRow>& rows);
+
 /** \brief \p extra plus the files \p scene reads (each deformable's model file and mesh
     object, resolved against the scene's folder): the inputs an output must not be. */
 std::vector<io::OutputFile::Named> sceneInputs(const planning::Scene& scene,

@@ -39,6 +39,32 @@ void ScenePicture::setRoadmap(std::vector<std::pair<Eigen::Vector3d, Eigen::Vect
   roadmapTotal_ = edges.size();
 }
 
+void ScenePicture::setMap(const navigation::OccupancyGrid& map) {
+  using Cell = navigation::OccupancyGrid::Cell;
+  mapRuns_.clear();
+  const double r = map.resolution();
+  for (unsigned iy = 0; iy < map.height(); ++iy)
+    for (unsigned ix = 0; ix < map.width();) {  // runs of equal non-free cells along a row
+      const Cell c = map.at(ix, iy);
+      unsigned end = ix + 1;
+      while (end < map.width() && map.at(end, iy) == c) ++end;
+      if (c != Cell::Free)
+        mapRuns_.push_back(
+            {{map.toWorld({ix * r, iy * r}), map.toWorld({end * r, iy * r}),
+              map.toWorld({end * r, (iy + 1) * r}), map.toWorld({ix * r, (iy + 1) * r})},
+             c == Cell::Occupied});
+      ix = end;
+    }
+}
+
+void ScenePicture::addDeformables(const std::vector<planning::DeformableInstance>& deformables,
+                                  double radius) {
+  for (const auto& d : deformables) {
+    scene_.deformables.push_back(d);
+    radii_.push_back(radius);
+  }
+}
+
 void ScenePicture::setBoundingRadius(std::size_t index, double radius) {
   radii_.at(index) = radius;
 }
@@ -59,6 +85,10 @@ std::string ScenePicture::svg() const {
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h + legend
     << "' font-family='sans-serif' font-size='13'>\n<rect x='" << m << "' y='" << m << "' width='"
     << w - 2 * m << "' height='" << h - 2 * m << "' fill='white' stroke='black'/>\n";
+  for (const auto& [q, occupied] : mapRuns_)
+    s << "<polygon points='" << X(q[0].x()) << "," << Y(q[0].y()) << " " << X(q[1].x()) << ","
+      << Y(q[1].y()) << " " << X(q[2].x()) << "," << Y(q[2].y()) << " " << X(q[3].x()) << ","
+      << Y(q[3].y()) << "' fill='" << (occupied ? "#555" : "#ccc") << "'/>\n";
   for (const auto& [a, b] : roadmap_)
     s << "<line x1='" << X(a.x()) << "' y1='" << Y(a.y()) << "' x2='" << X(b.x()) << "' y2='"
       << Y(b.y()) << "' stroke='#bbb' stroke-width='0.4' stroke-opacity='0.5'/>\n";

@@ -1,9 +1,11 @@
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ompl_deform/navigation/OccupancyGrid.h"
 #include "ompl_deform/planning/Scene.h"
 
 namespace ompl_deform::cli {
@@ -18,6 +20,11 @@ class ScenePicture {
   /** \brief Draw the roadmap edges (world xy of their end points; at most 4,000 of them, evenly
       thinned, with the total in the legend). */
   void setRoadmap(std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> edges);
+  /** \brief Draw \p map under the scene: occupied cells dark grey, unknown light grey. */
+  void setMap(const navigation::OccupancyGrid& map);
+  /** \brief Draw \p deformables too (e.g. the same objects in another placement), with the
+      bounding radius \p radius each. */
+  void addDeformables(const std::vector<planning::DeformableInstance>& deformables, double radius);
   /** \brief Bounding radius to draw around deformable \p index (0: none). */
   void setBoundingRadius(std::size_t index, double radius);
   /** \brief Add a path (world points) with a legend \p label and a CSS colour. An empty path is
@@ -40,6 +47,7 @@ class ScenePicture {
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmap_;
   std::size_t roadmapTotal_ = 0;
   std::vector<Path> paths_;
+  std::vector<std::pair<std::array<Eigen::Vector2d, 4>, bool>> mapRuns_;  // (corners, occupied)
 };
 
 }  // namespace ompl_deform::cli

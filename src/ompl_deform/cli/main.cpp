@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   ompl_deform::cli::addEvaluateCommand(app);
   ompl_deform::cli::addPlanCommand(app);
   ompl_deform::cli::addBenchCommand(app);
+  ompl_deform::cli::addNavigatePlanCommand(app);
   // CLI11 would show the main help for `ompl-deform estimate --help` and exit 0.
   const auto subcommands = app.get_subcommands([](const CLI::App*) { return true; });
   auto known = [&](const std::string& name) {

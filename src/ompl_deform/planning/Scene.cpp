@@ -440,7 +440,7 @@ Scene Scene::parse(const std::string& text, const std::string& sourceName) {
   if (!root || root.IsNull()) throw PlanningError(sourceName + ": empty scene file");
   r.checkKeys(root, "",
               {"dimension", "bounds", "plane_height", "extrusion_height", "robot", "obstacles",
-               "deformables", "start", "goal", "goal_tolerance"});
+               "deformables", "start", "goal", "goal_tolerance", "map"});
   Scene s;
   s.source = sourceName;
   const YAML::Node dimNode = r.required(root, "dimension", "");
@@ -454,6 +454,10 @@ Scene Scene::parse(const std::string& text, const std::string& sourceName) {
   if (const YAML::Node n = root["extrusion_height"]) {
     if (s.dimension != 2) r.fail(n, "extrusion_height", "is for dimension 2");
     s.extrusionHeight = r.positive(n, "extrusion_height");
+  }
+  if (const YAML::Node n = root["map"]) {
+    if (s.dimension != 2) r.fail(n, "map", "is for dimension 2");
+    s.map = existingFile(r, s, n, "map");
   }
   readBounds(r, r.required(root, "bounds", ""), s);
   readRobot(r, r.required(root, "robot", ""), s);

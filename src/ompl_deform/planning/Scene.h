@@ -104,6 +104,10 @@ struct Scene {
   std::vector<double> goal;
   /** \brief Goal tolerance of OMPL's GoalState (m). */
   double goalTolerance = 1e-6;
+  /** \brief Occupancy grid map (ROS map_server YAML, absolute path) of a navigation scene
+      (dimension 2; YAML key `map`), planned on by the navigation module; "" for none.
+      SceneSetup refuses scenes with a map (their static world is the grid). */
+  std::string map;
 
   /** \brief Read \p path; errors (PlanningError) name the file, line and key. Unknown keys and
       bad values are errors. */

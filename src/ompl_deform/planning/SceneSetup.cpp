@@ -57,6 +57,9 @@ cost::DeformableObjectPtr SceneSetup::loadObject(const Scene& scene, const Defor
 
 SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
     : scene_(scene), options_(options) {
+  if (!scene_.map.empty())
+    throw PlanningError(scene_.source + ": the scene names a map ('" + scene_.map +
+                        "'): plan it on the grid with `ompl-deform navigate-plan`");
   space_ = std::make_shared<SceneSpace>(scene_);
   setup_ = std::make_shared<og::SimpleSetup>(space_->space());
   const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
