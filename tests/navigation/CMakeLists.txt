@@ -2,3 +2,4 @@
 ompl_deform_add_test(test_navigation_map navigation test_occupancy_grid.cpp)
 ompl_deform_add_test(test_navigation_grid navigation test_grid_planner.cpp)
 ompl_deform_add_test(test_navigation_scene navigation test_navigation_scene.cpp)
+ompl_deform_add_test(test_navigation_laser navigation test_laser.cpp)
