@@ -72,6 +72,17 @@ TEST_F(EditedScene, BadScenesNameFileAndField) {
                 dir_ / "corridor.pgm");
   const std::string e = error("map: ../maps/corridor.yaml", "map: " + map);
   EXPECT_NE(e.find("bad.yaml:2: 'resolution'"), std::string::npos) << e;
+  // The scene key itself: dimension 2 only.
+  try {
+    planning::Scene::parse(
+        "dimension: 3\nmap: x.yaml\nbounds: {min: [0, 0, 0], max: [1, 1, 1]}\n"
+        "robot: {type: point}\nstart: [0.5, 0.5, 0.5]\ngoal: [0.6, 0.5, 0.5]\n",
+        (dir_ / "s3.yaml").string());
+    ADD_FAILURE() << "a map in dimension 3 was accepted";
+  } catch (const planning::PlanningError& e) {
+    EXPECT_NE(std::string(e.what()).find("s3.yaml:2: 'map' is for dimension 2"), std::string::npos)
+        << e.what();
+  }
   // The rigid-world setup refuses a scene whose static world is a map.
   EXPECT_THROW(planning::SceneSetup(planning::Scene::load(kScenes + "curtain_corridor_map.yaml"),
                                     planning::SetupOptions{}),

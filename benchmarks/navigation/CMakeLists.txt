@@ -1,0 +1,9 @@
+# Grid-planning benchmark of thesis 6.5.3 (edge costing and query time on the corridor map,
+# against plain A* on the same grid). Not a test: run build/benchmarks/navigation/bench_grid.
+if(NOT TARGET ompl_deform_navigation)
+  return()
+endif()
+add_executable(bench_grid bench_grid.cpp)
+target_link_libraries(bench_grid PRIVATE ompl_deform::navigation)
+target_include_directories(bench_grid PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
+target_compile_definitions(bench_grid PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
