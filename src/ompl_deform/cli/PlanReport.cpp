@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "ompl_deform/cli/ScenePicture.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/util/NumberParser.h"
@@ -124,8 +127,20 @@ void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows) {
   });
 }
 
+void writePlanOutputs(const ScenePicture& picture, const std::string& svg, const std::string& csv,
+                      const std::vector<PlanRow>& rows) {
+  if (!svg.empty()) {
+    picture.save(svg);
+    std::cout << "wrote " << svg << "\n";
+  }
+  if (!csv.empty()) {
+    writePathsCsv(csv, rows);
+    std::cout << "wrote " << csv << "\n";
+  }
+}
+
 std::vector<util::OutputFile::Named> sceneInputs(const planning::Scene& scene,
-                                                 std::vector<util::OutputFile::Named> extra) {
+                                               std::vector<util::OutputFile::Named> extra) {
   for (const auto& d : scene.deformables) {
     const std::string what = "deformable '" + d.name + "'";
     if (!d.modelFile.empty()) extra.emplace_back(what + " model", scene.resolve(d.modelFile));
