@@ -9,6 +9,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = ompl_deform::fuzz::writeInput(
       std::string_view(reinterpret_cast<const char*>(data), size), "input.cfg");
-  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::planning::BenchmarkConfig::load(path); });
+  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::planning::BenchmarkConfig::read(path); });
   return 0;
 }

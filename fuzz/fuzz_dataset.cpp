@@ -10,6 +10,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = ompl_deform::fuzz::writeInput(
       std::string_view(reinterpret_cast<const char*>(data), size), "input.ds");
-  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::dataset::DataSet::load(path); });
+  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::dataset::DataSet::read(path); });
   return 0;
 }

@@ -46,6 +46,6 @@ std::string restamp(const std::string& text) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = ompl_deform::fuzz::writeInput(
       restamp(std::string(reinterpret_cast<const char*>(data), size)), "input.gpm");
-  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::gp::CostModel::load(path); });
+  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::gp::CostModel::read(path); });
   return 0;
 }

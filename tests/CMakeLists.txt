@@ -4,8 +4,12 @@ include(GoogleTest)
 # DataSetGenerator, the GP's parallel training and prediction, the thread-safety tests): they
 # also carry the label "threads" and are what the ThreadSanitizer build (OMPL_DEFORM_TSAN)
 # builds and runs.
-set(OMPL_DEFORM_THREADED_TESTS test_cost_generator test_cost_objects test_gp
-  test_planning_scene test_planning_objective test_planning_prm test_planning_setup)
+set(OMPL_DEFORM_THREADED_TESTS test_cost_generator test_cost_sharding test_cost_objects test_gp
+  test_planning_scene test_planning_objective test_planning_prm test_planning_setup
+  test_planning_motion)
+# The test cases among them that start threads (scripts/test-all.sh runs these under TSan).
+set(OMPL_DEFORM_THREAD_TEST_REGEX "Parallel|Concurrent|Thread|Shard" CACHE STRING
+  "ctest -R regex of the test cases whose code starts threads")
 add_custom_target(threaded_tests)
 # ompl_deform_add_test(<name> <module> <sources...>): the one way to register a GoogleTest
 # executable. Test files are named test_<subject>.cpp; sources are relative to the calling

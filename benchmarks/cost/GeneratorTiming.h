@@ -15,7 +15,7 @@ struct GeneratorRates {
 
 /** \brief Time \p reps runs of DataSetGenerator::run for \p object with \p settings on
     \p threads threads. */
-inline GeneratorRates timeGenerator(const cost::DeformableObjectPtr& object,
+inline GeneratorRates timeGenerator(const cost::DeformableObjectConstPtr& object,
                                     cost::GeneratorSettings settings, int threads, int reps) {
   settings.threads = threads;
   std::vector<double> wall, cpu;

@@ -3,7 +3,7 @@
 // with both end points rotated by DELTA metres along the bounding circle (dim 2, about z) or
 // sphere (dim 3, about a fixed axis). A predictor that returned the shifted trajectory's cost
 // would score sMSE = mean (c - c')^2 / var(c); half of it estimates the noise floor that any
-// regression from neighbours DELTA apart cannot beat. Not a test: an experiment for issue #4.
+// regression from neighbors DELTA apart cannot beat. Not a test: an experiment for issue #4.
 //
 //   cost_roughness OBJECT DIM N DELTA     e.g. cost_roughness curtain 2 60 0.01
 #include <Eigen/Geometry>

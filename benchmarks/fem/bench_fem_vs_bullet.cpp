@@ -89,8 +89,8 @@ fem::Material benchMaterial() {
 }
 
 struct Scene {
-  fem::TetMeshPtr mesh;
-  fem::FemModelPtr model;
+  fem::TetMeshConstPtr mesh;
+  fem::FemModelConstPtr model;
   std::vector<int> fixed;
   std::vector<int> tip;
   double length = 0;

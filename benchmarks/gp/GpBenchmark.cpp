@@ -199,7 +199,7 @@ void benchmark(const dataset::DataSet& raw, const BenchOptions& opt) {
       std::cerr << "training GPF-" << K << " on " << train1000.size() << " rows\n";
       const auto gpf = fit(train1000, k, Strategy::Full, 1, sec, nullptr);
       rows.push_back(measure("GPF-" + K, *gpf, test, queries, sec));
-      // GPD: same hyperparameters (trained on <= 1000 rows), neighbours from all training rows.
+      // GPD: same hyperparameters (trained on <= 1000 rows), neighbors from all training rows.
       const auto gpd = fit(train, k, Strategy::Decomposition, 50, sec, gpf.get());
       rows.push_back(measure("GPD-" + K, *gpd, test, queries, sec));
       const auto gpo = fit(train, k, Strategy::LocalOptimisation, 50, sec, gpf.get());
@@ -309,7 +309,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (!writeFile.empty()) {
-      gp::test::syntheticDataSet(rowsN, dim, 42, 7, 0.02).save(writeFile);
+      gp::test::syntheticDataSet(rowsN, dim, 42, 7, 0.02).write(writeFile);
       std::cout << "wrote " << writeFile << "\n";
       return 0;
     }
@@ -323,7 +323,7 @@ int main(int argc, char** argv) {
       d3.info.object = "synthetic-3d";
       benchmark(d3, opt);
     }
-    for (const auto& f : files) benchmark(dataset::DataSet::load(f), opt);
+    for (const auto& f : files) benchmark(dataset::DataSet::read(f), opt);
   } catch (const std::exception& e) {
     std::cerr << "gp_benchmark: " << e.what() << "\n";
     return 1;

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const dataset::DataSet d = dataset::DataSet::load(data);
+    const dataset::DataSet d = dataset::DataSet::read(data);
     // Fixed hyperparameters (lengths 0.3 of the feature spread, beta 1, sigma_f and sigma_n
     // from the costs), so that builds compare exactly.
     CostModelOptions o;

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: gp_warp_cv FILE traj|row FOLDS M [M ...]\n";
     return 2;
   }
-  const dataset::DataSet d = dataset::DataSet::load(argv[1]);
+  const dataset::DataSet d = dataset::DataSet::read(argv[1]);
   const bool byTraj = std::string(argv[2]) == "traj";
   const int folds = std::atoi(argv[3]);
   std::vector<int> ms;

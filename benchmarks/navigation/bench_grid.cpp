@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   std::vector<double> costing, query, plainQuery;
   std::size_t edges = 0, touching = 0;
   for (int r = 0; r < repeats; ++r) {
-    auto setup = navigation::NavigationSetup::load(scene);
+    auto setup = navigation::NavigationSetup::read(scene);
     auto& ss = *setup->simpleSetup();
     ss.setup();
     const double t0 = bench::cpuSeconds();

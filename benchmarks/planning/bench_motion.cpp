@@ -49,10 +49,10 @@ ob::ScopedState<> randomValid(const SceneSpace& space, const ob::SpaceInformatio
 }
 
 void run(const std::string& file, const std::string& backend, bool shortMotions, const Args& a) {
-  const Scene scene = a.rigidView ? Scene::load(file).rigidView() : Scene::load(file);
+  const Scene scene = a.rigidView ? Scene::read(file).rigidView() : Scene::read(file);
   SceneSpace space(scene);
   auto si = std::make_shared<ob::SpaceInformation>(space.space());
-  const CollisionWorldPtr world = makeCollisionWorld(scene, backend);
+  const CollisionWorldConstPtr world = makeCollisionWorld(scene, backend);
   si->setStateValidityChecker(
       std::make_shared<DeformableStateValidityChecker>(si, world, space.geometry()));
   si->setStateValidityCheckingResolution(0.005);

@@ -482,7 +482,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) std::printf(" %s", argv[i]);
   std::printf("\nscene: %s; seed %u\n", a.scene.c_str(), a.seed);
   const auto t0 = Clock::now();
-  const Scene scene = Scene::load(a.scene);
+  const Scene scene = Scene::read(a.scene);
 
   auto run = [&](int f) {
     return std::find(a.figures.begin(), a.figures.end(), f) != a.figures.end();

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
 
   SetupOptions o;
   o.view = PlanningView::Ignore;
-  const SceneSetup setup(Scene::load(sceneFile), o);
+  const SceneSetup setup(Scene::read(sceneFile), o);
   const PathEvaluator eval = setup.evaluator(true);
   const auto& sims = setup.simulators();
   std::printf("%-20s %-14s %9s %9s %9s %9s\n", "path", "object", "GP J", "chords J", "inside J",

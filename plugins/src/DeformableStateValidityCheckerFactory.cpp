@@ -23,7 +23,7 @@ ompl::base::StateValidityCheckerPtr DeformableStateValidityCheckerFactory::creat
         "DeformableStateValidityChecker: parameter 'motion_validator' must be "
         "clearance or discrete, got '" +
         motion + "'");
-  const odp::CollisionWorldPtr world = odp::makeCollisionWorld(scene, backend);
+  const odp::CollisionWorldConstPtr world = odp::makeCollisionWorld(scene, backend);
   auto checker =
       std::make_shared<odp::DeformableStateValidityChecker>(si, world, scene.planeHeight);
   if (motion == "clearance")

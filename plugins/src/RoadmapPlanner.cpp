@@ -19,7 +19,7 @@ RoadmapPlanner::RoadmapPlanner(const RoadmapPlannerOptions& options) : options_(
   if (!(options.timeLimit > 0) || !std::isfinite(options.timeLimit))
     throw PluginError("time limit must be finite and > 0");
   if (options.milestones == 0) throw PluginError("the roadmap needs at least one milestone");
-  scene_ = odp::Scene::load(options.scene);
+  scene_ = odp::Scene::read(options.scene);
   build(scene_);
 }
 

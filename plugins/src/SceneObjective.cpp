@@ -12,7 +12,7 @@ namespace ompl_deform_plugins {
 odp::Scene loadScene(ParameterReader& reader) {
   const std::string path = reader.string("scene");
   try {
-    return odp::Scene::load(path);
+    return odp::Scene::read(path);
   } catch (const std::exception& e) {
     throw PluginError(std::string("parameter 'scene': ") + e.what());
   }
@@ -29,7 +29,7 @@ odp::DeformationCostObjectivePtr sceneObjective(const ompl::base::SpaceInformati
     throw PluginError(scene.source + ": a dimension " + std::to_string(scene.dimension) +
                       " scene for a state space of dimension " +
                       std::to_string(geometry->dimension()));
-  return odp::SceneSetup::makeObjective(si, scene, odp::SceneSetup::loadPredictors(scene), alpha,
+  return odp::SceneSetup::makeObjective(si, scene, odp::SceneSetup::readPredictors(scene), alpha,
                                         risk, geometry);
 }
 

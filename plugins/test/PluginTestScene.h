@@ -19,7 +19,7 @@ inline std::string corridorScene() {
 
 /** A SimpleSetup over the corridor's space with its start and goal (no checker yet). */
 inline ompl::geometric::SimpleSetupPtr corridorSetup() {
-  const auto scene = ompl_deform::planning::Scene::load(corridorScene());
+  const auto scene = ompl_deform::planning::Scene::read(corridorScene());
   const ompl_deform::planning::SceneSpace space(scene);
   auto ss = std::make_shared<ompl::geometric::SimpleSetup>(space.space());
   ss->setStartAndGoalStates(space.start(), space.goal(), scene.goalTolerance);

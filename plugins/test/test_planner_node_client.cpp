@@ -138,7 +138,7 @@ odp::SceneSetup& sceneSetup() {
   if (!setup) {
     std::string scene;
     EXPECT_TRUE(ros::param::get(kNode + "/scene", scene));
-    setup = std::make_unique<odp::SceneSetup>(odp::Scene::load(scene), odp::SetupOptions{});
+    setup = std::make_unique<odp::SceneSetup>(odp::Scene::read(scene), odp::SetupOptions{});
   }
   return *setup;
 }

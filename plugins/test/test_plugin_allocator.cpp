@@ -54,7 +54,7 @@ TEST(PlannerAllocator, InstallsTheDeformationObjectiveAndSolves) {
   ompl::RNG::setSeed(3);
   auto ss = test::corridorSetup();
   const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
-  const auto scene = odp::Scene::load(test::corridorScene());
+  const auto scene = odp::Scene::read(test::corridorScene());
   ss->setStateValidityChecker(std::make_shared<odp::DeformableStateValidityChecker>(
       si, odp::makeCollisionWorld(scene), scene.planeHeight));
   // As MoveIt does: path length on the problem definition before the planner sees it.
@@ -192,7 +192,7 @@ OccupancyGrid corridorGrid() {
 }  // namespace
 
 TEST(OccupancyGridScene, OccupiedRunsBecomeBoxes) {
-  const auto scene = odp::Scene::load(test::corridorScene());
+  const auto scene = odp::Scene::read(test::corridorScene());
   const odp::Scene withMap = sceneWithGrid(scene, corridorGrid());
   ASSERT_EQ(withMap.obstacles.size(), scene.obstacles.size() + 2);
   for (std::size_t i = scene.obstacles.size(); i < withMap.obstacles.size(); ++i) {
@@ -214,7 +214,7 @@ TEST(OccupancyGridScene, OccupiedRunsBecomeBoxes) {
 }
 
 TEST(OccupancyGridScene, MalformedMapsAreClearErrors) {
-  const auto scene = odp::Scene::load(test::corridorScene());
+  const auto scene = odp::Scene::read(test::corridorScene());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   struct Case {
     std::function<void(OccupancyGrid&)> spoil;

@@ -72,7 +72,7 @@ void checkModel(const std::string& model, const std::string& rowsText, int dim, 
   EXPECT_EQ(header,
             dim == 2 ? "theta_s,theta_e,l,mean,sd" : "theta_s,phi_s,theta_e,phi_e,l,mean,sd");
   ASSERT_EQ(static_cast<int>(rows.size()), n);
-  const gp::CostModelPtr m = gp::CostModel::load(model);
+  const gp::CostModelPtr m = gp::CostModel::read(model);
   const int d = dim == 2 ? 3 : 5;
   for (const auto& r : rows) {
     ASSERT_EQ(static_cast<int>(r.size()), d + 2);

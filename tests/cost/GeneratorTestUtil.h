@@ -11,8 +11,8 @@
 
 namespace ompl_deform::cost::test {
 
-inline DeformableObjectPtr cube() {
-  static const DeformableObjectPtr obj =
+inline DeformableObjectConstPtr cube() {
+  static const DeformableObjectConstPtr obj =
       std::make_shared<DeformableObject>(ObjectLibrary::make("foam_cube"));
   return obj;
 }

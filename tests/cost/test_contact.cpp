@@ -15,7 +15,7 @@
 namespace ompl_deform::cost {
 namespace {
 
-DeformableObjectPtr cube(double scaleE = 1.0) {
+DeformableObjectConstPtr cube(double scaleE = 1.0) {
   auto obj = ObjectLibrary::make("foam_cube");
   obj.material.youngsModulus *= scaleE;
   return std::make_shared<DeformableObject>(std::move(obj));

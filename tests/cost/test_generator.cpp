@@ -37,7 +37,7 @@ TEST(Generator, SerialThreadsShardsAndResumeGiveIdenticalFiles) {
   DataSetGenerator gen(cube(), small());
   ASSERT_TRUE(gen.generate(serial));
   EXPECT_FALSE(fs::exists(DataSetGenerator::checkpointPath(serial)));
-  const DataSet ds = DataSet::load(serial);
+  const DataSet ds = DataSet::read(serial);
   ASSERT_EQ(ds.size(), 6 * 4);
   EXPECT_EQ(ds.info.trajectoriesDrawn - ds.info.trajectoriesDiscarded, 6u);
   // Rows per trajectory: ids ascending, l ascending ending at the chord, costs cumulative.
@@ -70,11 +70,11 @@ TEST(Generator, SerialThreadsShardsAndResumeGiveIdenticalFiles) {
     s.shardCount = 2;
     const std::string path = tempPath("shard" + std::to_string(i) + ".ds");
     ASSERT_TRUE(DataSetGenerator(cube(), s).generate(path));
-    shards.emplace_back(path, DataSet::load(path));
+    shards.emplace_back(path, DataSet::read(path));
     EXPECT_EQ(shards.back().second.info.simulation.at("shard"), std::to_string(i) + "/2");
     EXPECT_EQ(shards.back().second.size(), 3 * 4);
   }
-  DataSetGenerator::merge(shards).save(merged);
+  DataSetGenerator::merge(shards).write(merged);
   EXPECT_EQ(readFile(serial), readFile(merged));
 
   // Interrupt after two trajectories, add a torn line as a kill mid-write would, resume.

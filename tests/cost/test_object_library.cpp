@@ -218,7 +218,7 @@ TEST(ObjectLibrary, FromStlAndTetGenFiles) {
 
   const auto cube = ObjectLibrary::make("foam_cube");
   const std::string base = tempPath("cube_tg");
-  fem::TetGenReader::write(cube.mesh, base);
+  fem::TetGenReader::write(base, cube.mesh);
   const auto back = ObjectLibrary::fromFile(base + ".node", cube.material);
   EXPECT_EQ(back.mesh.numTets(), 625);
   EXPECT_EQ(back.fixedNodes, cube.fixedNodes);

@@ -27,8 +27,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/** Nearest-neighbour distance of every point (brute force). */
-std::vector<double> nearestNeighbourDistances(const std::vector<Eigen::Vector3d>& p) {
+/** Nearest-neighbor distance of every point (brute force). */
+std::vector<double> nearestNeighborDistances(const std::vector<Eigen::Vector3d>& p) {
   std::vector<double> nn(p.size(), 1e300);
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t j = i + 1; j < p.size(); ++j) {
@@ -110,18 +110,18 @@ namespace {
 /** Checks the spacing of the spiral of \p n points; the two poles are treated apart. */
 void expectUniformAwayFromPoles(int n) {
   const auto all = TrajectoryParametrisation::spiralPoints(n);
-  // The plain spiral's only crowding: h is evenly spaced, so the pole and its neighbour at
+  // The plain spiral's only crowding: h is evenly spaced, so the pole and its neighbor at
   // h = -1 + 2 / (n - 1) are sqrt(2 (1 + h)) = 2 / sqrt(n - 1) apart, about 0.57 of the mean
   // spacing (closed form, exact).
   EXPECT_NEAR((all[1] - all[0]).norm(), 2.0 / std::sqrt(n - 1.0), 1e-12);
   EXPECT_NEAR((all[n - 2] - all[n - 1]).norm(), 2.0 / std::sqrt(n - 1.0), 1e-12);
   const std::vector<Eigen::Vector3d> p(all.begin() + 1, all.end() - 1);
-  const auto nn = nearestNeighbourDistances(p);
+  const auto nn = nearestNeighborDistances(p);
   const double minNn = *std::min_element(nn.begin(), nn.end());
   const double meanNn = mean(nn);
   EXPECT_GT(minNn / meanNn, 0.8) << "n = " << n;
   // A uniform point set on the unit sphere in hexagonal order has spacing
-  // sqrt(8 pi / (sqrt(3) n)); the mean nearest-neighbour distance is close to it.
+  // sqrt(8 pi / (sqrt(3) n)); the mean nearest-neighbor distance is close to it.
   const double hex = std::sqrt(8.0 * kPi / (std::sqrt(3.0) * n));
   EXPECT_NEAR(meanNn / hex, 1.0, 0.1) << "n = " << n;
 }
@@ -132,8 +132,8 @@ TEST(SpiralPoints, DistinctAndNearUniform) {
   const int n = 1000;
   const auto p = TrajectoryParametrisation::spiralPoints(n);
   ASSERT_EQ(p.size(), static_cast<std::size_t>(n));
-  const auto nn = nearestNeighbourDistances(p);
-  // n distinct points, the closest pair (a pole and its neighbour) at 2 / sqrt(n - 1).
+  const auto nn = nearestNeighborDistances(p);
+  // n distinct points, the closest pair (a pole and its neighbor) at 2 / sqrt(n - 1).
   EXPECT_NEAR(*std::min_element(nn.begin(), nn.end()), 2.0 / std::sqrt(n - 1.0), 1e-12);
   expectUniformAwayFromPoles(n);
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -155,8 +155,8 @@ TEST(SpiralPoints, DistinctAndNearUniform) {
 TEST(SpiralPoints, ThesisSetIsNearUniform) {
   expectUniformAwayFromPoles(5473);
   // Thesis 5.5: 5,473 points "with a minimum distance of approximately 10 cm" between
-  // neighbours; the unit-sphere mean spacing of 0.048 makes that a sphere of radius ~2 m.
-  const auto nn = nearestNeighbourDistances(TrajectoryParametrisation::spiralPoints(5473));
+  // neighbors; the unit-sphere mean spacing of 0.048 makes that a sphere of radius ~2 m.
+  const auto nn = nearestNeighborDistances(TrajectoryParametrisation::spiralPoints(5473));
   EXPECT_NEAR(mean(nn), 0.048, 0.002);
 }
 
@@ -523,7 +523,7 @@ TEST(Sampler, PointSets) {
     EXPECT_NEAR(std::hypot(p.x(), p.y()), 1.2, 1e-14);
     EXPECT_EQ(p.z(), 0.5);
   }
-  // 1 degree on a circle of radius r: neighbours 2 r sin(0.5 deg) apart.
+  // 1 degree on a circle of radius r: neighbors 2 r sin(0.5 deg) apart.
   EXPECT_NEAR((s2.points()[1] - s2.points()[0]).norm(), 2 * 1.2 * std::sin(kPi / 360), 1e-14);
   const TrajectorySampler s3(TrajectoryParametrisation(3, 2.0), 1);
   ASSERT_EQ(s3.points().size(), 5473u);

@@ -85,7 +85,7 @@ TEST(ShardedGeneration, ShardsUnionEqualsTheUnshardedDataSetBitwise) {
 }
 
 TEST(ShardedGeneration, PackAndUnpackKeepEveryValue) {
-  DataSet d;
+  dataset::DataSet d;
   d.info.dim = 2;
   d.inputs.resize(2, 3);
   d.inputs << 0.1, 0.2, 0.3, 1.0 / 3, 2.0 / 3, 1e-300;
@@ -95,7 +95,7 @@ TEST(ShardedGeneration, PackAndUnpackKeepEveryValue) {
   const ShardRows rows = ShardedGeneration::pack(d);
   EXPECT_EQ(rows.dim, 3);
   EXPECT_EQ(rows.inputs, (std::vector<double>{0.1, 0.2, 0.3, 1.0 / 3, 2.0 / 3, 1e-300}));
-  const DataSet back = ShardedGeneration::unpack(d.info, rows, 1, 4);
+  const dataset::DataSet back = ShardedGeneration::unpack(d.info, rows, 1, 4);
   EXPECT_EQ(back.info.simulation.at("shard"), "1/4");
   EXPECT_EQ(back.inputs, d.inputs);
   EXPECT_EQ(back.costs, d.costs);

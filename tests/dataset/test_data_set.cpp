@@ -18,7 +18,7 @@ using ompl_deform::gp::test::writeAll;
 
 void expectError(const std::string& path, const std::string& fragment) {
   try {
-    DataSet::load(path);
+    DataSet::read(path);
     FAIL() << "expected an error containing '" << fragment << "'";
   } catch (const std::exception& e) {
     const std::string w = e.what();
@@ -43,8 +43,8 @@ TEST(DataSet, SaveLoadRoundTripIsExact) {
     ds.info.simulation = {{"robot", "sphere"}, {"step", 0.01}};
     ds.info.youngsModulus = 1.5e4;
     const std::string path = ::testing::TempDir() + "/ds_rt.txt";
-    ds.save(path);
-    const DataSet r = DataSet::load(path);
+    ds.write(path);
+    const DataSet r = DataSet::read(path);
     EXPECT_EQ(r.info.object, "synthetic");
     EXPECT_EQ(r.info.dim, dim);
     EXPECT_EQ(r.info.simulation, ds.info.simulation);
@@ -63,7 +63,7 @@ TEST(DataSet, SaveLoadRoundTripIsExact) {
 TEST(DataSet, LoadErrorsNameFileAndLine) {
   const auto ds = ompl_deform::gp::test::syntheticDataSet(10, 2, 2);
   const std::string path = ::testing::TempDir() + "/ds_bad.txt";
-  ds.save(path);
+  ds.write(path);
   const std::string good = readAll(path);
   writeAll(path, replaceLine(good, 0, "ompl_deform_dataset 7"));
   expectError(path, ":1: data-set format version 7, this build reads 1 and 2");
@@ -95,7 +95,7 @@ TEST(DataSet, LoadErrorsNameFileAndLine) {
 TEST(DataSet, RowCountBeyondTheFileIsRejectedBeforeAllocating) {
   const auto ds = ompl_deform::gp::test::syntheticDataSet(10, 2, 2);
   const std::string path = ::testing::TempDir() + "/ds_rows.txt";
-  ds.save(path);
+  ds.write(path);
   const std::string good = readAll(path);
   writeAll(path, replaceLine(good, 2, "rows 100000000"));
   expectError(path, ":3: header says 100000000 rows, but the ");

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
     space->setBounds(bounds);
     og::SimpleSetup ss(space);
     const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
-    const odp::CollisionWorldPtr world = odp::makeCollisionWorld(scene, "bullet");
+    const odp::CollisionWorldConstPtr world = odp::makeCollisionWorld(scene, "bullet");
     auto checker =
         std::make_shared<odp::DeformableStateValidityChecker>(si, world, scene.planeHeight);
     ss.setStateValidityChecker(checker);
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     for (double x : {1.4, 2.6}) {
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
       pose.translation() = Eigen::Vector3d(x, 1.5, 0);
-      curtains.push_back(odp::GpDeformationCost::load(argv[1], "curtain", pose));
+      curtains.push_back(odp::GpDeformationCost::read(argv[1], "curtain", pose));
     }
     auto objective = std::make_shared<odp::DeformationCostObjective>(si, curtains, 0.5);
     for (std::size_t i = 0; i < curtains.size(); ++i) objective->setObjectWeight(i, 0.001);

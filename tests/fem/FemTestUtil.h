@@ -11,7 +11,7 @@
 namespace ompl_deform::fem::test {
 
 /** Box [0,L]x[-w/2,w/2]x[-h/2,h/2] meshed with the given cells. */
-inline TetMeshPtr bar(double L, double w, double h, const Eigen::Vector3i& cells) {
+inline TetMeshConstPtr bar(double L, double w, double h, const Eigen::Vector3i& cells) {
   return std::make_shared<TetMesh>(
       BoxMesher::mesh(Eigen::Vector3d(L, w, h), cells, Eigen::Vector3d(L / 2, 0, 0)));
 }

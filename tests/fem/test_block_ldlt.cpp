@@ -35,7 +35,7 @@ void makeIdentity(FemModel::SparseMatrix& a, const std::vector<char>& node) {
       if (node[r / 3] || node[it.col() / 3]) it.valueRef() = it.col() == r ? 1.0 : 0.0;
 }
 
-FemModelPtr boxModel() {
+FemModelConstPtr boxModel() {
   return std::make_shared<FemModel>(test::bar(1, 0.4, 0.3, {5, 3, 2}), test::material(1e5, 0.3));
 }
 

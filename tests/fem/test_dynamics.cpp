@@ -13,7 +13,7 @@ namespace ompl_deform::fem {
 namespace {
 
 struct Beam {
-  TetMeshPtr mesh = test::bar(1.0, 0.1, 0.1, {10, 1, 1});
+  TetMeshConstPtr mesh = test::bar(1.0, 0.1, 0.1, {10, 1, 1});
   std::vector<int> root = test::nodesOnPlane(*mesh, 0, 0.0);
 };
 
@@ -178,7 +178,7 @@ TEST(Dynamics, LaggedCholeskyAndJacobiPreconditionersAgree) {
 // bottom stays on the floor. Run axis-aligned and with everything rotated by R (an oblique
 // floor normal exercises the general rotated node basis).
 TEST(Dynamics, ContactPlaneIsFrictionless) {
-  const TetMeshPtr box = test::bar(0.2, 0.2, 0.1, {2, 2, 1});
+  const TetMeshConstPtr box = test::bar(0.2, 0.2, 0.1, {2, 2, 1});
   const std::vector<int> bottom = test::nodesOnPlane(*box, 2, -0.05);
   ASSERT_EQ(bottom.size(), 9u);
   Material mat = test::material(5e5, 0.3, 100);

@@ -55,7 +55,7 @@ TEST(Elastica, ShootingReferenceMatchesKnownLimits) {
 
 struct Cantilever {
   double b;  // square cross-section side; length 1, E = 1e6, nu = 0
-  TetMeshPtr mesh;
+  TetMeshConstPtr mesh;
   std::vector<int> tip;
   Cantilever(double side, int cells)
       : b(side), mesh(bar(1.0, side, side, {cells, 2, 2})), tip(nodesOnPlane(*mesh, 0, 1.0)) {}

@@ -163,14 +163,14 @@ TEST(TetGenReader, RoundTripReproducesBoxMesherExactly) {
   // Odd sizes and centre so that coordinates are not short decimals.
   TetMesh box = BoxMesher::mesh(Eigen::Vector3d(0.3, 1.0 / 3.0, 2.7), Eigen::Vector3i(3, 2, 4),
                                 Eigen::Vector3d(0.1, -1.0 / 7.0, 1e-3));
-  TetGenReader::write(box, dir / "box");
+  TetGenReader::write(dir / "box", box);
   EXPECT_EQ(dir.files(), (std::vector<std::string>{"box.ele", "box.node"}));
   TetMesh back = TetGenReader::read(dir / "box.ele");
   expectSameMesh(box, back);
   EXPECT_EQ(back.flippedTets(), 0);
   EXPECT_EQ(back.volume(), box.volume());
   // Writing with an extension writes the same pair.
-  TetGenReader::write(back, dir / "box.node");
+  TetGenReader::write(dir / "box.node", back);
   expectSameMesh(box, TetGenReader::read(dir / "box"));
   EXPECT_EQ(dir.files(), (std::vector<std::string>{"box.ele", "box.node"}));
 }
@@ -215,12 +215,12 @@ TEST(TetGenReader, FailedWriteLeavesNoFile) {
   MeshIoDir dir;
   TetMesh box = BoxMesher::mesh(Eigen::Vector3d(1, 1, 1), Eigen::Vector3i(1, 1, 1));
   // Target directory does not exist.
-  std::string msg = errorOf([&] { TetGenReader::write(box, dir / "missing_dir/box"); });
+  std::string msg = errorOf([&] { TetGenReader::write(dir / "missing_dir/box", box); });
   EXPECT_NE(msg.find("missing_dir/box.node"), std::string::npos) << msg;
   EXPECT_TRUE(dir.files().empty());
   // The .ele target is a directory, so its rename fails; no temporary file may remain.
   fs::create_directory(dir / "box.ele");
-  msg = errorOf([&] { TetGenReader::write(box, dir / "box"); });
+  msg = errorOf([&] { TetGenReader::write(dir / "box", box); });
   EXPECT_NE(msg.find("box.ele"), std::string::npos) << msg;
   for (const std::string& f : dir.files())
     EXPECT_EQ(f.find(".tmp"), std::string::npos) << "left over: " << f;
@@ -591,6 +591,6 @@ TEST(VtkWriter, FailedWriteKeepsOldFileAndLeavesNoTemporary) {
 TEST(MeshIo, GmshMeshWrittenAsTetGenReadsBackIdentical) {
   MeshIoDir dir;
   TetMesh m = GmshReader::read(data("cube_v41.msh"));
-  TetGenReader::write(m, dir / "cube");
+  TetGenReader::write(dir / "cube", m);
   expectSameMesh(m, TetGenReader::read(dir / "cube"));
 }

@@ -67,7 +67,7 @@ TEST(OutputFiles, WritersRefuseFifosDirectoriesAndDevNull) {
       {d / "dir.vtu", "a directory", [&] { VtkWriter::write(d / "dir.vtu", mesh); }},
       {d / "f.obj", "a FIFO", [&] { surface.writeObj(d / "f.obj"); }},
       {d / "f.stl", "a FIFO", [&] { surface.writeStlBinary(d / "f.stl"); }},
-      {d / "f.node", "a FIFO", [&] { TetGenReader::write(mesh, d / "f"); }},
+      {d / "f.node", "a FIFO", [&] { TetGenReader::write(d / "f", mesh); }},
   };
   for (const auto& c : cases) {
     const std::string msg = femError(c.write);

@@ -1,5 +1,5 @@
 ompl_deform_add_test(test_gp gp test_cost_model.cpp test_exact_gp.cpp
-  test_fast_math.cpp test_file_format.cpp test_kernel.cpp test_neighbour_index.cpp
+  test_fast_math.cpp test_file_format.cpp test_kernel.cpp test_neighbor_index.cpp
   test_project_data_accuracy.cpp test_target_transform.cpp test_trajectory_features.cpp
   test_cross_validation.cpp test_prediction_file.cpp)
 # `ompl-deform train` / `evaluate` with the log target on the shipped curtain data set.

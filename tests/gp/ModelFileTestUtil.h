@@ -25,7 +25,7 @@ inline std::string replaced(std::string s, const std::string& from, const std::s
 inline void expectLoadError(const std::string& path, const std::string& fragment,
                             const std::string& object = "") {
   try {
-    CostModel::load(path, object);
+    CostModel::read(path, object);
     FAIL() << "expected an error containing '" << fragment << "'";
   } catch (const std::exception& e) {
     const std::string w = e.what();

@@ -37,7 +37,7 @@ using ompl_deform::gp::test::expectLoadError;
 
 }  // namespace
 
-TEST(CostModel, GpdWithAllNeighboursEqualsGpf) {
+TEST(CostModel, GpdWithAllNeighborsEqualsGpf) {
   // Noisy targets keep K well conditioned, so both orderings agree to rounding.
   const auto train = test::syntheticDataSet(200, 2, 1, 0, 0.05);
   const auto q = test::syntheticDataSet(30, 2, 2);
@@ -90,8 +90,8 @@ TEST(CostModel, ModelFileRoundTrip) {
   for (Strategy s : {Strategy::Full, Strategy::Decomposition, Strategy::LocalOptimisation,
                      Strategy::InverseDistance}) {
     const auto m = CostModel::fit(train, options("nn", s, 20));
-    m->save(path);
-    const auto r = CostModel::load(path, "synthetic");
+    m->write(path);
+    const auto r = CostModel::read(path, "synthetic");
     EXPECT_EQ(r->strategy(), s);
     EXPECT_EQ(r->dataChecksum(), train.checksum());
     for (int t = 0; t < q.size(); ++t) {
@@ -107,7 +107,7 @@ TEST(CostModel, ModelFileRoundTrip) {
 TEST(CostModel, ModelFileRejections) {
   const auto train = test::syntheticDataSet(100, 2, 7);
   const std::string path = ::testing::TempDir() + "/model_bad.gpm";
-  CostModel::fit(train, options("se", Strategy::Full, 10))->save(path);
+  CostModel::fit(train, options("se", Strategy::Full, 10))->write(path);
   const std::string good = readAll(path);
   expectLoadError(path, "trained on object 'synthetic', expected 'curtain'", "curtain");
   writeAll(path, good.substr(0, good.size() / 2));

@@ -43,7 +43,7 @@ std::string dataSetText(const std::string& fields, const std::string& rows, int 
 
 std::string loadError(const std::string& path) {
   try {
-    dataset::DataSet::load(path);
+    dataset::DataSet::read(path);
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -71,7 +71,7 @@ TEST(DataSetFormat, ChecksumIsStandardFnv1aOverTheRowsAsWritten) {
   // Rows written by hand, not in the %.17g form the writer uses.
   const std::string rows = "0 1.0 2.50 0.5 3.0\n1 0.25 1.5e0 1 0\n";
   writeAll(path, dataSetText("\"radius\":1.0", rows, 2));
-  const dataset::DataSet ds = dataset::DataSet::load(path);
+  const dataset::DataSet ds = dataset::DataSet::read(path);
   EXPECT_EQ(ds.size(), 2);
   EXPECT_EQ(ds.inputs(0, 1), 2.5);
   EXPECT_EQ(ds.inputs(1, 1), 1.5);
@@ -80,7 +80,7 @@ TEST(DataSetFormat, ChecksumIsStandardFnv1aOverTheRowsAsWritten) {
   writeAll(path, dataSetText("\"radius\":1.0", rows, 2, fnv1aHex(canonical)));
   EXPECT_NE(loadError(path).find(":2: checksum mismatch"), std::string::npos) << loadError(path);
   // A saved file carries the standard hash of its own row bytes.
-  ds.save(path);
+  ds.write(path);
   const std::string text = readAll(path);
   EXPECT_EQ(text.rfind("ompl_deform_dataset 2\n", 0), 0u);
   const std::size_t begin = text.find("\nrows 2\n") + 8, end = text.rfind("end\n");
@@ -94,7 +94,7 @@ TEST(DataSetFormat, ShippedVersion1FilesAreStillRead) {
   for (const char* name : {"curtain_2d.ds", "foam_cube_3d.ds"}) {
     const std::string text = readAll(kDemo + name);
     ASSERT_EQ(text.rfind("ompl_deform_dataset 1\n", 0), 0u) << name;
-    const dataset::DataSet ds = dataset::DataSet::load(kDemo + name);
+    const dataset::DataSet ds = dataset::DataSet::read(kDemo + name);
     EXPECT_GT(ds.size(), 1000) << name;
     // Corrupting a row of a version 1 file is still caught (legacy checksum).
     std::string bad = text;
@@ -154,7 +154,7 @@ TEST(DataSetFormat, RowCountsAreCheckedAgainstTheFileSizeBeforeAllocating) {
 
 TEST(ModelFormat, Version4ChecksumsTheHeaderWithStandardFnv1a) {
   const std::string path = tempPath("model.gpm");
-  smallGpd(3)->save(path);
+  smallGpd(3)->write(path);
   const std::string text = readAll(path);
   ASSERT_EQ(text.rfind("ompl_deform_gp_model 4\n", 0), 0u);
   const std::size_t e2 = text.find('\n', text.find('\n') + 1);
@@ -163,7 +163,7 @@ TEST(ModelFormat, Version4ChecksumsTheHeaderWithStandardFnv1a) {
   const std::size_t e3 = text.find('\n', e2 + 1);
   const std::string payload = text.substr(e3 + 1, text.size() - 5 - (e3 + 1));
   EXPECT_NE(text.find("\"payload_checksum\":\"" + fnv1aHex(payload) + "\""), std::string::npos);
-  EXPECT_EQ(CostModel::load(path)->neighbors(), 10);
+  EXPECT_EQ(CostModel::read(path)->neighbors(), 10);
   // One byte of the radius changed: refused before the field is used.
   writeAll(path, replaced(text, "\"radius\":1.0", "\"radius\":9.0"));
   expectLoadError(path, "header checksum mismatch (lines 1-2 corrupt)");
@@ -174,7 +174,7 @@ TEST(ModelFormat, Version4ChecksumsTheHeaderWithStandardFnv1a) {
 
 TEST(ModelFormat, HeaderFieldsAreValidatedNamingTheField) {
   const std::string path = tempPath("fields.gpm");
-  smallGpd(4)->save(path);
+  smallGpd(4)->write(path);
   const std::string text = readAll(path);
   struct Case {
     std::string from, to, message;
@@ -210,9 +210,9 @@ TEST(ModelFormat, ShippedVersion3ModelsLoadAndRoundTripBitwise) {
   const std::string path = tempPath("demo_v4.gpm");
   for (const char* name : {"curtain_2d.gpm", "foam_cube_3d.gpm"}) {
     ASSERT_EQ(readAll(kDemo + name).rfind("ompl_deform_gp_model 3\n", 0), 0u) << name;
-    const auto v3 = CostModel::load(kDemo + name);
-    v3->save(path);
-    const auto v4 = CostModel::load(path);
+    const auto v3 = CostModel::read(kDemo + name);
+    v3->write(path);
+    const auto v4 = CostModel::read(path);
     const auto q = test::syntheticDataSet(30, v3->dim(), 11);
     for (int t = 0; t < q.size(); ++t) {
       Eigen::VectorXd x = q.inputs.row(t).transpose();

@@ -44,11 +44,11 @@ std::vector<std::vector<int>> foldsByTrajectory(const dataset::DataSet& d, int f
   return out;
 }
 
-/* Mean over 10 folds by trajectory of the sMSE of GPD-NN (library defaults, M neighbours)
+/* Mean over 10 folds by trajectory of the sMSE of GPD-NN (library defaults, M neighbors)
    and of IDW (M 10) on the committed data set \p file. */
 std::pair<double, double> crossValidatedSmse(const std::string& file, int neighbors) {
   const dataset::DataSet d =
-      dataset::DataSet::load(std::string(OMPL_DEFORM_SOURCE_DIR) + "/" + file);
+      dataset::DataSet::read(std::string(OMPL_DEFORM_SOURCE_DIR) + "/" + file);
   const int k = 10;
   const auto folds = foldsByTrajectory(d, k, 1);
   std::vector<double> nn, idw;

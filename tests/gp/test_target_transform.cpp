@@ -195,12 +195,12 @@ TEST(TargetTransform, ModelFileRoundTripIsBitwise) {
     CostModelOptions o = options("log", s);
     o.backTransform = s == Strategy::Full ? "mean" : "median";
     const auto m = CostModel::fit(train, o);
-    m->save(path);
+    m->write(path);
     const std::string text = readAll(path);
     EXPECT_EQ(text.rfind("ompl_deform_gp_model 4\n", 0), 0u);
     EXPECT_NE(text.find("\"target\":{\"back_transform\":\"" + o.backTransform + "\",\"scale\":"),
               std::string::npos);
-    const auto r = CostModel::load(path, "synthetic");
+    const auto r = CostModel::read(path, "synthetic");
     EXPECT_EQ(r->target().kind(), TargetTransform::Kind::Log);
     EXPECT_EQ(r->target().backTransform(), m->target().backTransform());
     EXPECT_EQ(r->target().scale(), m->target().scale());
@@ -218,7 +218,7 @@ TEST(TargetTransform, ModelFileRoundTripIsBitwise) {
 TEST(TargetTransform, VersionOneFilesLoadAsTargetNone) {
   // The first release's curtain demo model, a version 1 file kept as a fixture.
   const auto demo =
-      CostModel::load(std::string(OMPL_DEFORM_SOURCE_DIR) + "/tests/gp/data/curtain_2d_v1.gpm");
+      CostModel::read(std::string(OMPL_DEFORM_SOURCE_DIR) + "/tests/gp/data/curtain_2d_v1.gpm");
   EXPECT_EQ(demo->target().kind(), TargetTransform::Kind::None);
   EXPECT_GT(demo->predict(Eigen::Vector3d(0.5, 3.5, 1.0)).variance, 0.0);
   // A version 1 file written from a model with target none: same predictions.
@@ -227,7 +227,7 @@ TEST(TargetTransform, VersionOneFilesLoadAsTargetNone) {
   const std::string path = ::testing::TempDir() + "/model_v1.gpm";
   for (Strategy s : {Strategy::Full, Strategy::Decomposition}) {
     const auto m = CostModel::fit(train, options("none", s));
-    m->save(path);
+    m->write(path);
     const std::string v3 = asVersion3(readAll(path));
     // 2D models use the endpoint features, which versions 1 and 2 implied.
     const std::string v2 =
@@ -239,7 +239,7 @@ TEST(TargetTransform, VersionOneFilesLoadAsTargetNone) {
         "\"target\":{\"back_transform\":\"median\",\"scale\":1.0,\"transform\":\"none\"},", "");
     ASSERT_EQ(v1.find("\"target\""), std::string::npos);
     writeAll(path, v1);
-    const auto r = CostModel::load(path);
+    const auto r = CostModel::read(path);
     EXPECT_EQ(r->target().kind(), TargetTransform::Kind::None);
     for (int t = 0; t < q.size(); ++t) {
       EXPECT_EQ(m->predict(q.inputs.row(t).transpose().eval()).mean,

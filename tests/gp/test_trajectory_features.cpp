@@ -122,7 +122,7 @@ TEST(TrajectoryFeatures, CostModelDefaultsAndRefusals) {
   EXPECT_EQ(CostModel::fit(d2, chord2)->features(), FeatureKind::Chord);
 }
 
-TEST(TrajectoryFeatures, GpdWithAllNeighboursEqualsGpfOnChordFeatures) {
+TEST(TrajectoryFeatures, GpdWithAllNeighborsEqualsGpfOnChordFeatures) {
   const auto train = test::syntheticDataSet(120, 3, 3), q = test::syntheticDataSet(15, 3, 4);
   CostModelOptions o;
   o.features = "chord";
@@ -151,9 +151,9 @@ TEST(TrajectoryFeatures, ModelFilesRecordTheFeatures) {
   o.train.restarts = 1;
   const auto m = CostModel::fit(train, o);
   ASSERT_EQ(m->features(), FeatureKind::Chord);
-  m->save(path);
+  m->write(path);
   const std::string v3 = asVersion3(readAll(path));  // field edits need no header checksum
-  const auto r = CostModel::load(path);
+  const auto r = CostModel::read(path);
   EXPECT_EQ(r->features(), FeatureKind::Chord);
   for (int t = 0; t < q.size(); ++t) {
     const Eigen::VectorXd x = q.inputs.row(t).transpose();
@@ -163,7 +163,7 @@ TEST(TrajectoryFeatures, ModelFilesRecordTheFeatures) {
   // A version 2 file has no features: it is read as endpoints, which changes predictions.
   writeAll(path, replaced(replaced(v3, "ompl_deform_gp_model 3\n", "ompl_deform_gp_model 2\n"),
                           "\"features\":\"chord\",", ""));
-  const auto old = CostModel::load(path);
+  const auto old = CostModel::read(path);
   EXPECT_EQ(old->features(), FeatureKind::Endpoints);
   EXPECT_NE(old->predict(Eigen::VectorXd(q.inputs.row(0).transpose())).mean,
             m->predict(Eigen::VectorXd(q.inputs.row(0).transpose())).mean);

@@ -40,7 +40,7 @@ class EditedScene : public TempFolderTest {
   }
   std::string error(const std::string& from, const std::string& to) const {
     try {
-      navigation::NavigationSetup::load(edited(from, to));
+      navigation::NavigationSetup::read(edited(from, to));
     } catch (const navigation::NavigationError& e) {
       return e.what();
     }
@@ -84,7 +84,7 @@ TEST_F(EditedScene, BadScenesNameFileAndField) {
         << e.what();
   }
   // The rigid-world setup refuses a scene whose static world is a map.
-  EXPECT_THROW(planning::SceneSetup(planning::Scene::load(kScenes + "curtain_corridor_map.yaml"),
+  EXPECT_THROW(planning::SceneSetup(planning::Scene::read(kScenes + "curtain_corridor_map.yaml"),
                                     planning::SetupOptions{}),
                planning::PlanningError);
 }
@@ -114,10 +114,10 @@ double crossing(navigation::NavigationSetup& setup, double alpha) {
 // moved: 1.7-2.7 m and 2.9-3.9 m).
 TEST(NavigationScene, CorridorRoutesFollowAlpha) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  auto setup = navigation::NavigationSetup::load(kScenes + "curtain_corridor_map.yaml");
+  auto setup = navigation::NavigationSetup::read(kScenes + "curtain_corridor_map.yaml");
   EXPECT_NEAR(crossing(*setup, 0.0), 1.8, 0.06);  // straight through the lower curtain
   EXPECT_NEAR(crossing(*setup, 0.2), 2.4, 0.11);  // through the gap between the curtains
   EXPECT_GT(crossing(*setup, 0.8), 3.5 + 0.1);    // around the upper curtain
-  auto moved = navigation::NavigationSetup::load(kScenes + "curtain_corridor_map_moved.yaml");
+  auto moved = navigation::NavigationSetup::read(kScenes + "curtain_corridor_map_moved.yaml");
   EXPECT_LT(crossing(*moved, 0.2), 1.7);  // now below the lower curtain
 }

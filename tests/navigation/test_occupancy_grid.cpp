@@ -26,7 +26,7 @@ class MapFiles : public TempFolderTest {
   /** The message of the NavigationError load() throws for \p yaml ("" if none). */
   std::string loadError(const std::string& yaml) const {
     try {
-      OccupancyGrid::load(path(yaml));
+      OccupancyGrid::read(path(yaml));
     } catch (const NavigationError& e) {
       return e.what();
     }
@@ -57,8 +57,8 @@ TEST_F(MapFiles, RoundTripKeepsCellsAndFields) {
     OccupancyGrid g = randomMap(37, 23, rng);
     g.setNegate(negate);
     g.setThresholds(0.7, 0.1);
-    g.save(path("map.yaml"));
-    const OccupancyGrid r = OccupancyGrid::load(path("map.yaml"));
+    g.write(path("map.yaml"));
+    const OccupancyGrid r = OccupancyGrid::read(path("map.yaml"));
     EXPECT_EQ(r.width(), 37u);
     EXPECT_EQ(r.height(), 23u);
     EXPECT_EQ(r.resolution(), 0.05);
@@ -76,7 +76,7 @@ TEST_F(MapFiles, ReadsMapServerImagesRowsFromTheTop) {
   // P2, 3 x 2, maxval 255: the first image row is the top (iy = 1) row of the map.
   write("m.pgm", "P2\n# a comment\n3 2\n255\n0 254 205\n254 254 0\n");
   write("m.yaml", kYaml);
-  const OccupancyGrid g = OccupancyGrid::load(path("m.yaml"));
+  const OccupancyGrid g = OccupancyGrid::read(path("m.yaml"));
   EXPECT_EQ(g.at(0, 1), Cell::Occupied);
   EXPECT_EQ(g.at(1, 1), Cell::Free);
   EXPECT_EQ(g.at(2, 1), Cell::Unknown);
@@ -84,13 +84,13 @@ TEST_F(MapFiles, ReadsMapServerImagesRowsFromTheTop) {
   EXPECT_EQ(g.at(2, 0), Cell::Occupied);
   // negate: 0 is free, 255 occupied.
   write("n.yaml", "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n");
-  const OccupancyGrid n = OccupancyGrid::load(path("n.yaml"));
+  const OccupancyGrid n = OccupancyGrid::read(path("n.yaml"));
   EXPECT_EQ(n.at(0, 1), Cell::Free);
   EXPECT_EQ(n.at(1, 1), Cell::Occupied);
   // 16-bit binary image: maxval 1000, big-endian.
   write("w.pgm", std::string("P5 2 1 1000\n") + '\x03' + '\xe8' + '\x00' + '\x00');
   write("w.yaml", "image: w.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n");
-  const OccupancyGrid w = OccupancyGrid::load(path("w.yaml"));
+  const OccupancyGrid w = OccupancyGrid::read(path("w.yaml"));
   EXPECT_EQ(w.at(0, 0), Cell::Free);
   EXPECT_EQ(w.at(1, 0), Cell::Occupied);
 }
@@ -130,9 +130,9 @@ TEST_F(MapFiles, BadFilesNameFileAndField) {
 
 TEST_F(MapFiles, FailedSaveLeavesNoFile) {
   OccupancyGrid g(4, 4, 0.1);
-  EXPECT_THROW(g.save(path("no_such_dir/map.yaml")), NavigationError);
+  EXPECT_THROW(g.write(path("no_such_dir/map.yaml")), NavigationError);
   fs::create_directories(path("adir.yaml"));
-  EXPECT_THROW(g.save(path("adir.yaml"), path("img.pgm")), NavigationError);
+  EXPECT_THROW(g.write(path("adir.yaml"), path("img.pgm")), NavigationError);
   EXPECT_FALSE(fs::exists(path("img.pgm")));
   EXPECT_THROW(OccupancyGrid(0, 3, 0.1), NavigationError);
   EXPECT_THROW(OccupancyGrid(3, 3, 0.0), NavigationError);

@@ -67,8 +67,8 @@ TEST(DeformableSensorModel, Eq65CountsOfAHandMadeLog) {
   EXPECT_EQ(m.cellOf({5.55, 3.05, 0.0}, at(6, 3)), cell);
 
   const fs::path file = fs::temp_directory_path() / ("sensor_" + std::to_string(::getpid()));
-  m.save(file.string());
-  const DeformableSensorModel r = DeformableSensorModel::load(file.string());
+  m.write(file.string());
+  const DeformableSensorModel r = DeformableSensorModel::read(file.string());
   EXPECT_EQ(r.entries(), m.entries());
   for (unsigned b = 0; b < 3; ++b) {
     EXPECT_EQ(r.stats(cell, b).hit, m.stats(cell, b).hit);
@@ -76,10 +76,10 @@ TEST(DeformableSensorModel, Eq65CountsOfAHandMadeLog) {
     EXPECT_EQ(r.stats(cell, b).sumSq, m.stats(cell, b).sumSq);
   }
   std::ofstream(file) << "ompl_deform_sensor_model 9\n";
-  EXPECT_THROW(DeformableSensorModel::load(file.string()), NavigationError);
+  EXPECT_THROW(DeformableSensorModel::read(file.string()), NavigationError);
   std::ofstream(file) << "ompl_deform_sensor_model 1\n0.1 1 3 0 2\n205 0 1 1 0.5 0.25\n";
   try {
-    DeformableSensorModel::load(file.string());
+    DeformableSensorModel::read(file.string());
     ADD_FAILURE() << "truncated file accepted";
   } catch (const NavigationError& e) {
     EXPECT_NE(std::string(e.what()).find(":4: unexpected end"), std::string::npos) << e.what();

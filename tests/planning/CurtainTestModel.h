@@ -15,8 +15,8 @@
 namespace ompl_deform::planning::test {
 
 /** The curtain (1.0 m wide along x, 2 cm thick along y, 1.2 m high), shared. */
-inline cost::DeformableObjectPtr curtain() {
-  static const cost::DeformableObjectPtr obj =
+inline cost::DeformableObjectConstPtr curtain() {
+  static const cost::DeformableObjectConstPtr obj =
       std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make("curtain"));
   return obj;
 }
@@ -64,11 +64,11 @@ inline const dataset::DataSet& curtainData() {
   static const dataset::DataSet data = [] {
     const std::string path = cachePath("curtain_2d.ds");
     try {
-      if (std::filesystem::exists(path)) return dataset::DataSet::load(path);
+      if (std::filesystem::exists(path)) return dataset::DataSet::read(path);
     } catch (const std::exception&) {  // a stale or broken cache file: make it again
     }
     dataset::DataSet d = curtainGenerator().run().data;
-    d.save(path);  // atomic: parallel test processes never read half a file
+    d.write(path);  // atomic: parallel test processes never read half a file
     return d;
   }();
   return data;
@@ -79,7 +79,7 @@ inline gp::CostModelPtr curtainModel() {
   static const gp::CostModelPtr model = [] {
     const std::string path = cachePath("curtain_2d.gpm");
     try {
-      if (std::filesystem::exists(path)) return gp::CostModel::load(path, "curtain");
+      if (std::filesystem::exists(path)) return gp::CostModel::read(path, "curtain");
     } catch (const std::exception&) {
     }
     gp::CostModelOptions o;
@@ -88,8 +88,8 @@ inline gp::CostModelPtr curtainModel() {
     o.neighbors = 30;
     o.train.restarts = 2;
     gp::CostModelPtr m = gp::CostModel::fit(curtainData(), o);
-    m->save(path);
-    return gp::CostModel::load(path, "curtain");  // every process uses the saved model
+    m->write(path);
+    return gp::CostModel::read(path, "curtain");  // every process uses the saved model
   }();
   return model;
 }

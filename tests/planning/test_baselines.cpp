@@ -37,7 +37,7 @@ std::unique_ptr<SceneSetup> makeSetup(const std::string& scene, PlanningView vie
   o.view = view;
   o.collision = backend;
   o.alpha = alpha;
-  auto s = std::make_unique<SceneSetup>(Scene::load(scenePath(scene)), o);
+  auto s = std::make_unique<SceneSetup>(Scene::read(scenePath(scene)), o);
   s->setPlanner("deformation_prmstar");
   s->simpleSetup()->setup();
   if (auto* prm = dynamic_cast<DeformationPRMstar*>(s->simpleSetup()->getPlanner().get()))

@@ -25,7 +25,7 @@ std::string writeConfig(const std::string& name, const std::string& text) {
 // The message of the PlanningError thrown by loading \p text, or "" if none is thrown.
 std::string loadError(const std::string& text) {
   try {
-    BenchmarkConfig::load(writeConfig("bad.cfg", text));
+    BenchmarkConfig::read(writeConfig("bad.cfg", text));
   } catch (const PlanningError& e) {
     return e.what();
   }
@@ -55,7 +55,7 @@ rrtstar =
 
 TEST(BenchmarkConfig, ReadsOmplAppStyleConfig) {
   const std::string path = writeConfig("good.cfg", kGood);
-  const BenchmarkConfig c = BenchmarkConfig::load(path);
+  const BenchmarkConfig c = BenchmarkConfig::read(path);
   EXPECT_EQ(c.name, "corridor");
   EXPECT_EQ(c.scene, (fs::path(path).parent_path() / "scenes/corridor.yaml").string());
   ASSERT_EQ(c.views.size(), 3u);
@@ -117,7 +117,7 @@ TEST(BenchmarkConfig, NonRegularAndHugeConfigsAreRefused) {
   const std::string path = writeConfig("huge.cfg", "[problem]\n");
   ASSERT_EQ(::truncate(path.c_str(), 1ll << 31), 0);
   try {
-    BenchmarkConfig::load(path);
+    BenchmarkConfig::read(path);
     ADD_FAILURE() << "huge config accepted";
   } catch (const PlanningError& e) {
     EXPECT_NE(std::string(e.what()).find("benchmark config is 2147483648 bytes, larger than"),
@@ -130,7 +130,7 @@ TEST(BenchmarkConfig, NonRegularAndHugeConfigsAreRefused) {
   fs::remove(fifo);
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   try {
-    BenchmarkConfig::load(fifo);  // would block reading
+    BenchmarkConfig::read(fifo);  // would block reading
     ADD_FAILURE() << "FIFO accepted";
   } catch (const PlanningError& e) {
     EXPECT_NE(std::string(e.what()).find("benchmark config is not a regular file"),

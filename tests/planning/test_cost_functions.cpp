@@ -192,7 +192,7 @@ TEST(GpDeformationCost, MovingObjectAndSegmentTogetherKeepsTheCost3d) {
 
 TEST(GpDeformationCost, LoadNamesTheInstanceAndFile) {
   try {
-    GpDeformationCost::load("/nonexistent/model.gpm", "duck 1");
+    GpDeformationCost::read("/nonexistent/model.gpm", "duck 1");
     FAIL() << "no exception";
   } catch (const PlanningError& e) {
     const std::string what = e.what();
@@ -201,10 +201,10 @@ TEST(GpDeformationCost, LoadNamesTheInstanceAndFile) {
   }
   const auto path =
       (std::filesystem::temp_directory_path() / "ompl_deform_h2_curtain.gpm").string();
-  curtainModel()->save(path);
-  EXPECT_THROW(GpDeformationCost::load(path, "c", Eigen::Isometry3d::Identity(), "teddy"),
+  curtainModel()->write(path);
+  EXPECT_THROW(GpDeformationCost::read(path, "c", Eigen::Isometry3d::Identity(), "teddy"),
                PlanningError);
-  const auto f = GpDeformationCost::load(path, "c", Eigen::Isometry3d::Identity(), "curtain");
+  const auto f = GpDeformationCost::read(path, "c", Eigen::Isometry3d::Identity(), "curtain");
   const auto g = GpDeformationCost::create(curtainModel(), "c");
   EXPECT_EQ(f->segmentCost({0, -1, 0}, {0, 1, 0}).mean, g->segmentCost({0, -1, 0}, {0, 1, 0}).mean);
   std::filesystem::remove(path);
@@ -331,7 +331,7 @@ void print(const char* what, const Agreement& a) {
 // SMSE 0.023 (mean 15.7 vs 17.8 J), shipped curtain model 0.002 (36.1 vs 35.4 J), shipped
 // foam cube model 0.030 (7.5 vs 7.6 J), 98-100 % within 2 sigma. With the first release's
 // held contact the curtain models scored 0.47-0.48: meeting the curtain edge-on split it,
-// and neighbouring angles differed by hundreds of J. So: the GP must explain most of the
+// and neighboring angles differed by hundreds of J. So: the GP must explain most of the
 // variance (SMSE < 0.2, 1 being the trivial mean predictor), its variance must be honest
 // (>= 85 % within 2 sigma) and its mean unbiased within 3 standard errors.
 void expectAgreement(const Agreement& a) {
@@ -355,7 +355,7 @@ TEST(GpVsSimulation, HeldOutChordsOfTheShippedModel) {
   if (!std::filesystem::exists(path)) path = "/tmp/data/curtain_2d.gpm";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "no curtain_2d.gpm";
   const auto gpCost =
-      GpDeformationCost::load(path, "curtain", Eigen::Isometry3d::Identity(), "curtain");
+      GpDeformationCost::read(path, "curtain", Eigen::Isometry3d::Identity(), "curtain");
   const auto robot = cost::DataSetGenerator::defaultRobot(*curtain(), 2);
   const auto simCost = SimulatedDeformationCost::forModel(
       gpCost->model(), curtain(), robot, {}, "curtain", Eigen::Isometry3d::Identity(), 0);
@@ -370,7 +370,7 @@ TEST(GpVsSimulation, HeldOutChordsOfTheShippedFoamCubeModel) {
   if (!std::filesystem::exists(path)) path = "/tmp/data/foam_cube_3d.gpm";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "no foam_cube_3d.gpm";
   const auto gpCost =
-      GpDeformationCost::load(path, "cube", Eigen::Isometry3d::Identity(), "foam_cube");
+      GpDeformationCost::read(path, "cube", Eigen::Isometry3d::Identity(), "foam_cube");
   auto cube = std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make("foam_cube"));
   const auto robot = cost::DataSetGenerator::defaultRobot(*cube, 3);
   const auto simCost = SimulatedDeformationCost::forModel(gpCost->model(), cube, robot, {}, "cube",

@@ -36,7 +36,7 @@ struct World {
   Scene scene;
   SceneSpace space;
   ob::SpaceInformationPtr si;
-  CollisionWorldPtr world;
+  CollisionWorldConstPtr world;
   std::shared_ptr<ClearanceMotionValidator> clearance;
   std::shared_ptr<ob::DiscreteMotionValidator> discrete;
   World(const Scene& s, const std::string& backend)

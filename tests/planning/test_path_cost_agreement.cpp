@@ -75,7 +75,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 TEST(PathCostAgreement, PredictedMatchesSimulatedOnRandomCorridorCrossings) {
-  const Scene scene = Scene::load(kCorridor);
+  const Scene scene = Scene::read(kCorridor);
   ASSERT_EQ(scene.deformables.size(), 2u);
   SetupOptions options;
   options.view = PlanningView::Ignore;

@@ -523,7 +523,7 @@ TEST(DeformationPRMstar, PathLengthObjective) {
   }
 }
 
-// Parameters by name through ParamSet, and the PRM* neighbour rule / fixed k.
+// Parameters by name through ParamSet, and the PRM* neighbor rule / fixed k.
 TEST(DeformationPRMstar, ParametersByName) {
   World w = makeWorld(0.5);
   auto planner = std::make_shared<DeformationPRMstar>(w.si);
@@ -550,7 +550,7 @@ TEST(DeformationPRMstar, ParametersByName) {
     const double t = truthWeight(w, planner->milestoneState(e.u), planner->milestoneState(e.v));
     ASSERT_NEAR(e.weight, t, 1e-12 * (1 + t));
   }
-  // PRM* rule: milestone i (1-based) connects to at most ceil(e (1 + 1/d) log i) neighbours.
+  // PRM* rule: milestone i (1-based) connects to at most ceil(e (1 + 1/d) log i) neighbors.
   auto prm = std::make_shared<DeformationPRMstar>(w.si);
   prm->setProblemDefinition(makeQuery(w, 1, 1, 9, 9));
   prm->setup();

@@ -55,10 +55,10 @@ void expectSameCosts(const DeformationPRMstar::EdgeCosts& a,
   ASSERT_EQ(a.weightReverse, b.weightReverse);
 }
 
-// loadRoadmap(path) must throw a PlanningError naming the file and containing \p what.
+// readRoadmap(path) must throw a PlanningError naming the file and containing \p what.
 void expectRejected(DeformationPRMstar& planner, const std::string& path, const std::string& what) {
   try {
-    planner.loadRoadmap(path);
+    planner.readRoadmap(path);
     ADD_FAILURE() << path << " was accepted (expected: " << what << ")";
   } catch (const PlanningError& e) {
     const std::string msg = e.what();
@@ -96,7 +96,7 @@ TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
   auto a = planner(w);
   a->growRoadmap(400);
   const std::string file = tempFile("roundtrip.roadmap");
-  a->saveRoadmap(file);
+  a->writeRoadmap(file);
   std::ifstream probe(file + ".tmp." + std::to_string(::getpid()));
   EXPECT_FALSE(probe.good()) << "temporary file left behind";
   const std::string text = slurp(file);
@@ -104,7 +104,7 @@ TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
 
   const long calls = w.discs[0]->calls + w.discs[1]->calls;
   auto b = planner(w);
-  b->loadRoadmap(file);
+  b->readRoadmap(file);
   EXPECT_EQ(w.discs[0]->calls + w.discs[1]->calls, calls) << "loading re-evaluated costs";
   ASSERT_EQ(b->milestoneCount(), a->milestoneCount());
   ASSERT_EQ(b->edgeCount(), a->edgeCount());
@@ -133,7 +133,7 @@ TEST(RoadmapFile, RoundTripGivesIdenticalSolutions) {
   }
   // The query milestones are not saved: saving again gives the same file.
   const std::string again = tempFile("roundtrip2.roadmap");
-  b->saveRoadmap(again);
+  b->writeRoadmap(again);
   EXPECT_EQ(slurp(again), text);
   std::remove(file.c_str());
   std::remove(again.c_str());
@@ -145,7 +145,7 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
   auto a = planner(w);
   a->growRoadmap(100);
   const std::string good = tempFile("good.roadmap");
-  a->saveRoadmap(good);
+  a->writeRoadmap(good);
   const std::string text = slurp(good);
   auto b = planner(w);
   const std::size_t v = b->milestoneCount();
@@ -197,12 +197,12 @@ TEST(RoadmapFile, BadFilesAreRejectedNamingTheFile) {
   c.setup();
   c.growRoadmap(20);
   const std::string other = tempFile("r3.roadmap");
-  c.saveRoadmap(other);
+  c.writeRoadmap(other);
   expectRejected(*b, other, "state space");
 
   // Nothing was replaced by the failed loads.
   EXPECT_EQ(b->milestoneCount(), v);
-  b->loadRoadmap(good);
+  b->readRoadmap(good);
   EXPECT_EQ(b->milestoneCount(), a->milestoneCount());
   for (const auto& f : {good, truncated, cut, corrupt, foreign, version, badEdge, oneWay, other})
     std::remove(f.c_str());
@@ -243,12 +243,12 @@ TEST(RoadmapFile, MovedObjectsAreRecostedOnLoad) {
   auto a = planner(w);
   a->growRoadmap(200);
   const std::string file = tempFile("objects.roadmap");
-  a->saveRoadmap(file);
+  a->writeRoadmap(file);
   EXPECT_NE(slurp(file).find("\nobjects 2\no "), std::string::npos);
   w.discs[1]->setPose(DiscCost::translation(8, 8));
   const long calls = w.discs[0]->calls + w.discs[1]->calls;
   auto b = planner(w);
-  b->loadRoadmap(file);
+  b->readRoadmap(file);
   EXPECT_GT(w.discs[0]->calls + w.discs[1]->calls, calls) << "stale costs were adopted";
   for (const auto& e : b->edgeCosts()) {
     const double t = truthWeight(w, b->milestoneState(e.u), b->milestoneState(e.v));
@@ -266,10 +266,10 @@ TEST(RoadmapFile, CostKindMismatchRecosts) {
   a->setup();
   a->growRoadmap(100);
   const std::string file = tempFile("generic.roadmap");
-  a->saveRoadmap(file);
+  a->writeRoadmap(file);
   EXPECT_NE(slurp(file).find("\ncosts generic\n"), std::string::npos);
   auto b = planner(w);
-  b->loadRoadmap(file);
+  b->readRoadmap(file);
   for (const auto& e : b->edgeCosts()) {
     const double t = truthWeight(w, b->milestoneState(e.u), b->milestoneState(e.v));
     ASSERT_NEAR(e.weight, t, 1e-12 * (1 + t));
@@ -284,7 +284,7 @@ TEST(RoadmapFile, Version1FilesAreRejected) {
   auto a = planner(w);
   a->growRoadmap(50);
   const std::string file = tempFile("v2.roadmap");
-  a->saveRoadmap(file);
+  a->writeRoadmap(file);
   // Rewrite it as version 1 would have: header 1, edge lines with three costs, fresh checksum.
   std::istringstream in(slurp(file));
   std::string body, line;
@@ -319,10 +319,10 @@ TEST(RoadmapFile, BothDirectionsRoundTrip) {
   auto a = planner(w);
   a->growRoadmap(300);
   const std::string file = tempFile("directed.roadmap");
-  a->saveRoadmap(file);
+  a->writeRoadmap(file);
   const long calls = w.discs[0]->calls + w.discs[1]->calls;
   auto b = planner(w);
-  b->loadRoadmap(file);
+  b->readRoadmap(file);
   EXPECT_EQ(w.discs[0]->calls + w.discs[1]->calls, calls) << "loading re-evaluated costs";
   const auto ca = a->edgeCosts(), cb = b->edgeCosts();
   ASSERT_EQ(ca.size(), cb.size());
@@ -352,14 +352,14 @@ TEST(RoadmapFile, LoadedRoadmapIsRevalidatedAgainstTheScene) {
   auto a = planner(open);
   a->growRoadmap(600);
   const std::string file = tempFile("revalidate.roadmap");
-  a->saveRoadmap(file);
+  a->writeRoadmap(file);
 
   World closed = makeWorld(0.0, {{4.6, 0, 5.4, 2}, {4.6, 3, 5.4, 10}});  // the wide gap walled
   closed.space->setName(open.space->getName());
   auto b = planner(closed);
-  b->loadRoadmap(file);
+  b->readRoadmap(file);
   std::remove(file.c_str());
-  const auto [droppedMilestones, droppedEdges] = b->lastLoadDropped();
+  const auto [droppedMilestones, droppedEdges] = b->lastReadDropped();
   EXPECT_GT(droppedEdges, 0u);
   EXPECT_EQ(b->milestoneCount() + droppedMilestones, a->milestoneCount());
   auto blocked = [&](const ob::State* s, const ob::State* t) {
@@ -387,7 +387,7 @@ TEST(RoadmapFile, NonFiniteAndOutOfBoundsMilestones) {
   auto a = planner(w);
   a->growRoadmap(200);
   const std::string file = tempFile("nonfinite.roadmap");
-  a->saveRoadmap(file);
+  a->writeRoadmap(file);
   ompl_deform::planning::RoadmapFile f = ompl_deform::planning::RoadmapFile::read(file);
   f.vertices[3][0] = std::nan("");
   f.write(file);
@@ -396,9 +396,9 @@ TEST(RoadmapFile, NonFiniteAndOutOfBoundsMilestones) {
   expectRejected(*b, file, "non-finite");
   f.vertices[3][0] = 20.0;  // outside [0, 10]
   f.write(file);
-  b->loadRoadmap(file);
+  b->readRoadmap(file);
   std::remove(file.c_str());
-  EXPECT_EQ(b->lastLoadDropped().first, 1u);
+  EXPECT_EQ(b->lastReadDropped().first, 1u);
   for (int q = 0; q < 3; ++q) {
     auto pdef = makeQuery(w, 1, 1 + q, 9, 9 - q);
     b->setProblemDefinition(pdef);
@@ -413,7 +413,7 @@ TEST(RoadmapFile, Version3ChecksumVersion2StillReadAndCountsChecked) {
   auto a = planner(w);
   a->growRoadmap(60);
   const std::string file = tempFile("standard_fnv.roadmap");
-  a->saveRoadmap(file);
+  a->writeRoadmap(file);
   const std::string text = slurp(file);
   ASSERT_EQ(text.rfind("ompl_deform_roadmap 3\n", 0), 0u);
   const std::string body = text.substr(0, text.rfind("checksum "));
@@ -422,7 +422,7 @@ TEST(RoadmapFile, Version3ChecksumVersion2StillReadAndCountsChecked) {
   const std::string old = tempFile("legacy_fnv.roadmap");
   spit(old, withChecksum("ompl_deform_roadmap 2" + body.substr(body.find('\n')), kLegacyBasis));
   auto b = planner(w);
-  b->loadRoadmap(old);
+  b->readRoadmap(old);
   EXPECT_EQ(b->milestoneCount(), a->milestoneCount());
   EXPECT_EQ(b->edgeCount(), a->edgeCount());
   // A version 3 body with the legacy checksum is corrupt.

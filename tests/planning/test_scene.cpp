@@ -76,7 +76,7 @@ TEST(Scene, Parses2dSceneAndRoundTripsValues) {
   const fs::path dir = sceneDir("parse2d");
   const fs::path file = dir / "scene.yaml";
   std::ofstream(file) << text(kScene2d);
-  const Scene s = Scene::load(file.string());
+  const Scene s = Scene::read(file.string());
   EXPECT_EQ(s.source, file.string());
   EXPECT_EQ(s.dimension, 2);
   EXPECT_DOUBLE_EQ(s.boundsMin.x(), 0);
@@ -258,7 +258,7 @@ TEST(Scene, EveryErrorNamesFileLineAndKey) {
   // YAML syntax errors and missing files.
   EXPECT_NE(errorOf("dimension: [2\n", src).find(src + ":"), std::string::npos);
   try {
-    Scene::load((dir / "nope.yaml").string());
+    Scene::read((dir / "nope.yaml").string());
     ADD_FAILURE() << "no error for a missing scene file";
   } catch (const PlanningError& e) {
     EXPECT_NE(std::string(e.what()).find("nope.yaml"), std::string::npos);
@@ -401,7 +401,7 @@ TEST(SceneSpace, RejectsWrongLengthsOutOfBoundsAndBadRobots) {
 
 TEST(Scene, DemoScenesLoadAndTheirStartAndGoalAreFree) {
   for (const std::string name : {"curtain_doorway_2d.yaml", "foam_cube_table_3d.yaml"}) {
-    const Scene s = Scene::load(std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/scenes/" + name);
+    const Scene s = Scene::read(std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/scenes/" + name);
     ASSERT_EQ(s.deformables.size(), 1u) << name;
     EXPECT_TRUE(fs::is_regular_file(s.deformables[0].modelFile)) << name;
     const SceneSpace space(s);
@@ -450,7 +450,7 @@ TEST(Scene, HugeSceneFilesFailFromTheirSize) {
   std::ofstream(path) << "dimension: 2\n";
   ASSERT_EQ(::truncate(path.c_str(), 1ll << 31), 0);  // sparse: no disk used
   try {
-    Scene::load(path);
+    Scene::read(path);
     ADD_FAILURE() << "a 2 GiB scene file was accepted";
   } catch (const PlanningError& e) {
     EXPECT_NE(std::string(e.what()).find(path + ": scene file is 2147483648 bytes, larger than "

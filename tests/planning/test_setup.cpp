@@ -58,7 +58,7 @@ Planned corridorPrm(unsigned milestones, const std::string& backend = "bullet",
   o.collision = backend;
   o.alpha = alpha;
   Planned p;
-  p.setup = std::make_unique<SceneSetup>(Scene::load(kCorridor), o);
+  p.setup = std::make_unique<SceneSetup>(Scene::read(kCorridor), o);
   const ob::PlannerPtr planner = p.setup->setPlanner("deformation_prmstar");
   p.prm = dynamic_cast<DeformationPRMstar*>(planner.get());
   p.prm->setThreads(2);
@@ -174,7 +174,7 @@ TEST(SceneSetup, StockPrmStarPathsNeverTouchRigidObstacles) {
   seedOnce();
   SetupOptions o;
   o.collision = "fcl";
-  SceneSetup setup(Scene::load(kCorridor), o);
+  SceneSetup setup(Scene::read(kCorridor), o);
   setup.setPlanner("prmstar");
   const auto& ss = setup.simpleSetup();
   ss->setup();
@@ -245,7 +245,7 @@ TEST(SceneSetup, ReloadedRoadmapGivesIdenticalSolutions) {
       (std::filesystem::temp_directory_path() / ("h7_roadmap_" + std::to_string(::getpid())))
           .string();
   Planned a = corridorPrm(400);
-  a.prm->saveRoadmap(file);
+  a.prm->writeRoadmap(file);
   ASSERT_EQ(a.setup->simpleSetup()->solve(
                 planning_test::firstSolution(a.setup->simpleSetup()->getProblemDefinition(), 2.0)),
             ob::PlannerStatus::EXACT_SOLUTION);
@@ -257,7 +257,7 @@ TEST(SceneSetup, ReloadedRoadmapGivesIdenticalSolutions) {
   // a second setup in the same process needs the saved name.
   b.setup->simpleSetup()->getStateSpace()->setName(
       a.setup->simpleSetup()->getStateSpace()->getName());
-  b.prm->loadRoadmap(file);
+  b.prm->readRoadmap(file);
   std::filesystem::remove(file);
   EXPECT_EQ(b.prm->milestoneCount(), a.prm->milestoneCount() - 2);
   ASSERT_EQ(b.setup->simpleSetup()->solve(
@@ -304,16 +304,16 @@ TEST(SceneSetup, PathEvaluatorMatchesObjectiveSegmentCosts) {
   }
 }
 
-// loadRoadmap compares StateSpace::getName, which OMPL numbers per process; SceneSpace gives its
+// readRoadmap compares StateSpace::getName, which OMPL numbers per process; SceneSpace gives its
 // spaces fixed names so that a roadmap saved from one setup loads into another of the scene.
 TEST(SceneSetup, RoadmapLoadsIntoAnotherSetupOfTheSameScene) {
   const std::string file =
       (std::filesystem::temp_directory_path() / ("h7_roadmap2_" + std::to_string(::getpid())))
           .string();
   Planned a = corridorPrm(100);
-  a.prm->saveRoadmap(file);
+  a.prm->writeRoadmap(file);
   Planned b = corridorPrm(0);
-  EXPECT_NO_THROW(b.prm->loadRoadmap(file));
+  EXPECT_NO_THROW(b.prm->readRoadmap(file));
   std::filesystem::remove(file);
   EXPECT_EQ(b.prm->milestoneCount(), a.prm->milestoneCount());
 }

@@ -117,5 +117,5 @@ TEST(DeformableStateValidityChecker, PlaneHeightConstructorAndNullArguments) {
   EXPECT_TRUE(above.isValid(wall.get()));
   EXPECT_DOUBLE_EQ(inPlane.geometry()->planeHeight(), 0.3);
   EXPECT_THROW(DeformableStateValidityChecker(si, nullptr, space.geometry()), PlanningError);
-  EXPECT_THROW(DeformableStateValidityChecker(si, world, StateGeometryPtr()), PlanningError);
+  EXPECT_THROW(DeformableStateValidityChecker(si, world, StateGeometryConstPtr()), PlanningError);
 }

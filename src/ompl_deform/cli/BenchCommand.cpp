@@ -83,12 +83,12 @@ void printSummary(const ot::Benchmark::CompleteExperiment& e, bool simulated) {
 void runBench(const BenchArgs& a) {
   if (!a.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   ompl::RNG::setSeed(a.seed);
-  planning::BenchmarkConfig c = planning::BenchmarkConfig::load(a.config);
+  planning::BenchmarkConfig c = planning::BenchmarkConfig::read(a.config);
   if (a.runs > 0) c.runCount = static_cast<unsigned>(a.runs);
   if (a.time > 0) c.timeLimit = a.time;
   if (!a.output.empty()) c.output = a.output;
   if (a.noSimulate) c.simulate = false;
-  const planning::Scene scene = planning::Scene::load(c.scene);
+  const planning::Scene scene = planning::Scene::read(c.scene);
   std::vector<util::OutputFile::Named> logs;
   for (const std::string& viewName : c.views)
     logs.emplace_back("log of view " + viewName, c.output + "." + viewName + ".log");

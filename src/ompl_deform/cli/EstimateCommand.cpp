@@ -44,7 +44,7 @@ struct EstimateArgs {
 
 constexpr double kPaPerNdm2 = 100.0;  // 1 N/dm^2 = 100 Pa
 
-fem::TetMeshPtr loadMesh(const EstimateArgs& a) {
+fem::TetMeshConstPtr loadMesh(const EstimateArgs& a) {
   if (!a.mesh.empty()) {
     const bool gmsh = a.mesh.size() > 4 && a.mesh.compare(a.mesh.size() - 4, 4, ".msh") == 0;
     return std::make_shared<fem::TetMesh>(gmsh ? fem::GmshReader::read(a.mesh)

@@ -253,7 +253,7 @@ void runEvaluate(const EvalArgs& args) {
   if (!args.noCv && args.cv.folds < 2)
     throw std::runtime_error("--folds: " + std::to_string(args.cv.folds) +
                              " folds: cross-validation needs at least 2 (--no-cv skips it)");
-  const dataset::DataSet d = dataset::DataSet::load(args.data);
+  const dataset::DataSet d = dataset::DataSet::read(args.data);
   EvalArgs a = args;
   a.cv.neighbors = a.neighbors > 0 ? a.neighbors : (d.info.dim == 2 ? 25 : 50);
   a.cv.byRow = a.split == "row";
@@ -289,7 +289,7 @@ void addEvaluateCommand(CLI::App& app) {
   c->add_option(
        "--split", a->split,
        "Fold rows by trajectory (all rows of a trajectory in one fold, thesis 5.5.5) or by "
-       "row (random non-zero rows; neighbouring rows of a test trajectory stay in "
+       "row (random non-zero rows; neighboring rows of a test trajectory stay in "
        "training)")
       ->check(CLI::IsMember({"trajectory", "row"}))
       ->capture_default_str();

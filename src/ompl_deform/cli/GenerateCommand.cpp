@@ -53,7 +53,7 @@ extern "C" void onSignal(int sig) {
   throw std::runtime_error(option + ": " + what);
 }
 
-cost::DeformableObjectPtr loadObject(const GenerateOptions& o) {
+cost::DeformableObjectConstPtr readObject(const GenerateOptions& o) {
   if (cost::ObjectLibrary::has(o.object))
     return std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make(o.object));
   if (!std::filesystem::is_regular_file(o.object)) {
@@ -156,9 +156,9 @@ void runMerge(const GenerateOptions& o) {
   if (o.shardFiles.empty()) optionError("--merge", "needs the shard files after OUT");
   util::OutputFile::checkAll({{"--merge", o.merge}}, inputsOf(o));
   std::vector<std::pair<std::string, DataSet>> shards;
-  for (const auto& f : o.shardFiles) shards.emplace_back(f, DataSet::load(f));
+  for (const auto& f : o.shardFiles) shards.emplace_back(f, DataSet::read(f));
   const DataSet merged = DataSetGenerator::merge(shards);
-  merged.save(o.merge);
+  merged.write(o.merge);
   std::cout << "merged " << shards.size() << " shards into " << o.merge << ": " << merged.size()
             << " rows of " << merged.info.trajectoriesDrawn - merged.info.trajectoriesDiscarded
             << " trajectories, checksum " << merged.checksum() << "\n";
@@ -258,7 +258,7 @@ void runMpi(const GenerateOptions& o, const MpiSession& mpi) {
             {{"--out", o.out},
              {"--out (checkpoint)", ShardedGeneration::checkpointPath(o.out, rank, size)}},
             inputsOf(o));
-        const auto obj = loadObject(o);
+        const auto obj = readObject(o);
         s.shardIndex = rank;
         s.shardCount = size;
         if (!o.threadsGiven) s.threads = 1;
@@ -326,7 +326,7 @@ void runGenerate(const GenerateOptions& o) {
   util::OutputFile::checkAll(
       {{"--out", o.out}, {"--out (checkpoint)", DataSetGenerator::checkpointPath(o.out)}},
       inputsOf(o));
-  const auto obj = loadObject(o);
+  const auto obj = readObject(o);
   const auto t0 = std::chrono::steady_clock::now();
   DataSetGenerator gen(obj, settings);
   const std::size_t total = gen.shardIds().size();

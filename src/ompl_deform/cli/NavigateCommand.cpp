@@ -39,7 +39,7 @@ void runNavigatePlan(const NavigatePlanArgs& a) {
   std::vector<navigation::NavigationSetupPtr> setups;
   std::vector<util::OutputFile::Named> inputs;
   for (const auto& file : a.scenes) {
-    setups.push_back(navigation::NavigationSetup::load(file, a.alphas.front(), a.connectivity));
+    setups.push_back(navigation::NavigationSetup::read(file, a.alphas.front(), a.connectivity));
     inputs = sceneInputs(setups.back()->scene(), inputs);
     inputs.emplace_back("scene", file);
     inputs.emplace_back("map", setups.back()->scene().map);

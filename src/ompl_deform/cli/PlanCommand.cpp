@@ -37,7 +37,7 @@ const char* colourOf(std::size_t i) {
 void runPlan(const PlanArgs& a) {
   if (!a.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   ompl::RNG::setSeed(a.seed);
-  const planning::Scene scene = planning::Scene::load(a.scene);
+  const planning::Scene scene = planning::Scene::read(a.scene);
   util::OutputFile::checkAll(
       {{"--svg", a.svg}, {"--csv", a.csv}, {"--roadmap-out", a.roadmapOut}},
       sceneInputs(scene, {{"scene", a.scene}, {"--roadmap-in", a.roadmapIn}}));
@@ -85,8 +85,8 @@ void runPlan(const PlanArgs& a) {
       setup->simpleSetup()->setup();
       auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
       if (prm && share && !a.roadmapIn.empty()) {
-        prm->loadRoadmap(a.roadmapIn);
-        const auto [droppedMilestones, droppedEdges] = prm->lastLoadDropped();
+        prm->readRoadmap(a.roadmapIn);
+        const auto [droppedMilestones, droppedEdges] = prm->lastReadDropped();
         std::cerr << "plan: loaded " << a.roadmapIn << ": " << prm->milestoneCount()
                   << " milestones, " << prm->edgeCount() << " edges";
         if (droppedMilestones + droppedEdges > 0)
@@ -128,7 +128,7 @@ void runPlan(const PlanArgs& a) {
     if (share && !shared && !a.roadmapOut.empty()) {
       auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
       prm->clearQuery();
-      prm->saveRoadmap(a.roadmapOut);
+      prm->writeRoadmap(a.roadmapOut);
       std::cerr << "plan: saved the roadmap to " << a.roadmapOut << "\n";
     }
     if (share && !shared) {

@@ -130,7 +130,7 @@ void writePathsCsv(const std::string& path, const std::vector<PlanRow>& rows) {
 void writePlanOutputs(const ScenePicture& picture, const std::string& svg, const std::string& csv,
                       const std::vector<PlanRow>& rows) {
   if (!svg.empty()) {
-    picture.save(svg);
+    picture.write(svg);
     std::cout << "wrote " << svg << "\n";
   }
   if (!csv.empty()) {

@@ -17,7 +17,7 @@ struct PredictArgs {
 
 void runPredict(const PredictArgs& a) {
   util::OutputFile::checkAll({{"--out", a.out}}, {{"--model", a.model}, {"--in", a.in}});
-  const gp::CostModelPtr model = gp::CostModel::load(a.model);
+  const gp::CostModelPtr model = gp::CostModel::read(a.model);
   const Eigen::MatrixXd rows = gp::PredictionFile::readRows(a.in, model->dim(), model->radius());
   const auto t0 = std::chrono::steady_clock::now();
   Eigen::VectorXd mean, var;

@@ -162,7 +162,7 @@ std::string ScenePicture::svg() const {
   return s.str();
 }
 
-void ScenePicture::save(const std::string& path) const {
+void ScenePicture::write(const std::string& path) const {
   const std::string doc = svg();
   util::AtomicFileWriter::write(path, [&](std::ostream& out) { out << doc; });
 }

@@ -34,7 +34,7 @@ class ScenePicture {
   /** \brief The SVG document. */
   std::string svg() const;
   /** \brief Write the SVG to \p path atomically (errors name the file). */
-  void save(const std::string& path) const;
+  void write(const std::string& path) const;
 
  private:
   struct Path {

@@ -30,12 +30,12 @@ void runTrain(const TrainArgs& a) {
   using Clock = std::chrono::steady_clock;
   util::OutputFile::checkAll({{"--out", a.out}}, {{"--data", a.data}});
   const auto t0 = Clock::now();
-  const dataset::DataSet data = dataset::DataSet::load(a.data);
+  const dataset::DataSet data = dataset::DataSet::read(a.data);
   const double loadS = std::chrono::duration<double>(Clock::now() - t0).count();
   gp::CostModelOptions o;
   o.kernel = a.kernel;
   o.strategy = gp::strategyFromString(a.strategy);
-  // Thesis 5.5.5: M = 25 neighbours in 2D, 50 in 3D; IDW uses 10.
+  // Thesis 5.5.5: M = 25 neighbors in 2D, 50 in 3D; IDW uses 10.
   o.neighbors =
       a.neighbors > 0
           ? a.neighbors
@@ -58,9 +58,9 @@ void runTrain(const TrainArgs& a) {
   const auto t1 = Clock::now();
   const gp::CostModelPtr m = gp::CostModel::fit(data, o);
   const double fitS = std::chrono::duration<double>(Clock::now() - t1).count();
-  m->save(a.out);
+  m->write(a.out);
   const auto t2 = Clock::now();
-  const gp::CostModelPtr check = gp::CostModel::load(a.out, data.info.object);
+  const gp::CostModelPtr check = gp::CostModel::read(a.out, data.info.object);
   const double reloadMs = std::chrono::duration<double, std::milli>(Clock::now() - t2).count();
 
   std::cout << "model      " << a.out << " (" << std::filesystem::file_size(a.out) / 1024
@@ -108,7 +108,7 @@ void addTrainCommand(CLI::App& app) {
       ->check(CLI::IsMember({"gpd", "gpo", "gpf", "idw"}))
       ->capture_default_str();
   c->add_option("--neighbors", a->neighbors,
-                "M nearest neighbours (default 0: 25 in 2D, 50 in 3D, 10 for idw)")
+                "M nearest neighbors (default 0: 25 in 2D, 50 in 3D, 10 for idw)")
       ->check(CLI::Range(0, gp::CostModel::kMaxNeighbors));
   c->add_option("--target", a->target,
                 "Output warp of the GP strategies: none (GPs on the costs), log (GPs on "

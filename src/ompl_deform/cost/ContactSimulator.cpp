@@ -40,7 +40,7 @@ double TrajectoryResult::costAt(double l) const {
   return c;
 }
 
-ContactSimulator::ContactSimulator(DeformableObjectPtr object, const RobotShape& robot,
+ContactSimulator::ContactSimulator(DeformableObjectConstPtr object, const RobotShape& robot,
                                    const ContactSettings& settings)
     : object_(std::move(object)), robot_(robot), settings_(settings) {
   if (!object_) throw CostError("ContactSimulator: object is null");

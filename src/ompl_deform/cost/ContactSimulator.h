@@ -93,7 +93,7 @@ struct TrajectoryResult {
 class ContactSimulator {
  public:
   /** \brief Simulator for \p object pushed by \p robot. */
-  ContactSimulator(DeformableObjectPtr object, const RobotShape& robot,
+  ContactSimulator(DeformableObjectConstPtr object, const RobotShape& robot,
                    const ContactSettings& settings = {});
   /** \brief Conservative geometric test: false only if the robot moving from \p a to \p b
       (object frame) cannot touch the object, whose cost is then exactly 0. */
@@ -125,7 +125,7 @@ class ContactSimulator {
   /** \brief The settings. */
   const ContactSettings& settings() const { return settings_; }
   /** \brief The FEM model of the object. */
-  const fem::FemModelPtr& model() const { return model_; }
+  const fem::FemModelConstPtr& model() const { return model_; }
 
  private:
   bool robotNearObject(const Eigen::Vector3d& p, double margin) const;
@@ -133,15 +133,15 @@ class ContactSimulator {
                     const Eigen::Vector3d& from) const;
   TrajectoryResult run(const std::vector<Eigen::Vector3d>& points,
                        std::vector<Eigen::VectorXd>* frames) const;
-  DeformableObjectPtr object_;
+  DeformableObjectConstPtr object_;
   RobotShape robot_;
   ContactSettings settings_;
-  fem::FemModelPtr model_;
+  fem::FemModelConstPtr model_;
   Eigen::Vector3d lo_, hi_;  // rest bounding box of the object
   double maxEdge_ = 0;       // longest surface edge
 };
 
 /** \brief Shared pointer to a contact simulator. */
-using ContactSimulatorPtr = std::shared_ptr<const ContactSimulator>;
+using ContactSimulatorConstPtr = std::shared_ptr<const ContactSimulator>;
 
 }  // namespace ompl_deform::cost

@@ -68,7 +68,7 @@ void GeneratorSettings::validate() const {
   contact.validate();
 }
 
-DataSetGenerator::DataSetGenerator(DeformableObjectPtr object, const GeneratorSettings& settings)
+DataSetGenerator::DataSetGenerator(DeformableObjectConstPtr object, const GeneratorSettings& settings)
     : object_(std::move(object)), settings_(settings) {
   if (!object_) throw CostError("DataSetGenerator: object is null");
   settings_.validate();
@@ -253,7 +253,7 @@ bool DataSetGenerator::generate(const std::string& out, const ProgressCallback& 
   const std::string cp = checkpointPath(out);
   Result r = run(cp, progress);
   if (!r.complete) return false;
-  r.data.save(out);
+  r.data.write(out);
   std::remove(cp.c_str());
   return true;
 }

@@ -72,7 +72,7 @@ struct GenerationProgress {
     checks and joins the n shards into the data set a serial run writes.
 
     Resuming: run() appends every finished trajectory to a GenerationCheckpoint and skips the
-    ones already in it; generate() writes the final file atomically (DataSet::save) and
+    ones already in it; generate() writes the final file atomically (DataSet::write) and
     removes the checkpoint. */
 class DataSetGenerator {
  public:
@@ -94,7 +94,7 @@ class DataSetGenerator {
 
   /** \brief Generator for \p object; computes the kept id list (cheap). Throws
       CostError for invalid settings or if hardly any candidate can touch the object. */
-  DataSetGenerator(DeformableObjectPtr object, const GeneratorSettings& settings);
+  DataSetGenerator(DeformableObjectConstPtr object, const GeneratorSettings& settings);
 
   /** \brief dim 2: vertical cylinder of radius 0.15 m covering the object's z range (plus the
       radius above and below, so nodes always leave through the mantle); dim 3: sphere of
@@ -149,7 +149,7 @@ class DataSetGenerator {
   const TrajectorySampler& sampler() const { return *sampler_; }
 
  private:
-  DeformableObjectPtr object_;
+  DeformableObjectConstPtr object_;
   GeneratorSettings settings_;
   std::shared_ptr<const ContactSimulator> simulator_;
   std::unique_ptr<TrajectorySampler> sampler_;

@@ -36,7 +36,7 @@ struct DeformableObject {
 };
 
 /** \brief Shared pointer to an immutable object. */
-using DeformableObjectPtr = std::shared_ptr<const DeformableObject>;
+using DeformableObjectConstPtr = std::shared_ptr<const DeformableObject>;
 
 /** \brief Which nodes of a mesh loaded from a file are fixed. */
 enum class AnchorRule {

@@ -9,7 +9,7 @@ std::string ShardedGeneration::checkpointPath(const std::string& out, int rank, 
   return out + ".rank" + std::to_string(rank) + "of" + std::to_string(size) + ".partial";
 }
 
-ShardRows ShardedGeneration::pack(const DataSet& shard) {
+ShardRows ShardedGeneration::pack(const dataset::DataSet& shard) {
   ShardRows r;
   r.dim = shard.inputDim();
   const int n = shard.size();
@@ -22,9 +22,9 @@ ShardRows ShardedGeneration::pack(const DataSet& shard) {
   return r;
 }
 
-DataSet ShardedGeneration::unpack(const DataSetInfo& info, const ShardRows& rows, int rank,
+dataset::DataSet ShardedGeneration::unpack(const dataset::DataSetInfo& info, const ShardRows& rows, int rank,
                                   int size) {
-  DataSet ds;
+  dataset::DataSet ds;
   ds.info = info;
   ds.info.simulation["shard"] = std::to_string(rank) + "/" + std::to_string(size);
   const int n = rows.size(), d = ds.inputDim();
@@ -38,9 +38,9 @@ DataSet ShardedGeneration::unpack(const DataSetInfo& info, const ShardRows& rows
   return ds;
 }
 
-DataSet ShardedGeneration::mergeRows(const DataSetInfo& info, const std::vector<ShardRows>& rows) {
+dataset::DataSet ShardedGeneration::mergeRows(const dataset::DataSetInfo& info, const std::vector<ShardRows>& rows) {
   const int size = static_cast<int>(rows.size());
-  std::vector<std::pair<std::string, DataSet>> shards;
+  std::vector<std::pair<std::string, dataset::DataSet>> shards;
   for (int r = 0; r < size; ++r)
     shards.emplace_back("rank " + std::to_string(r), unpack(info, rows[r], r, size));
   return DataSetGenerator::merge(shards);
@@ -52,7 +52,7 @@ ShardedGeneration::Outcome ShardedGeneration::run(
   Outcome o;
   const int rank = comm.rank(), size = comm.size();
   o.checkpoint = checkpointPath(out, rank, size);
-  DataSet shard;
+  dataset::DataSet shard;
   try {
     const std::unique_ptr<DataSetGenerator> gen = makeGenerator(rank, size);
     o.total = gen->shardIds().size();
@@ -73,7 +73,7 @@ ShardedGeneration::Outcome ShardedGeneration::run(
   if (rank == 0) {
     try {
       o.merged = mergeRows(shard.info, all);
-      o.merged.save(out);
+      o.merged.write(out);
     } catch (const std::exception& e) {
       o.writeError = e.what();
       written = 0;

@@ -76,7 +76,7 @@ class ShardedGeneration {
     /** \brief Rank 0's error writing the data set. */
     std::string writeError;
     /** \brief The merged data set (rank 0, when written). */
-    DataSet merged;
+    dataset::DataSet merged;
     /** \brief Kept trajectories of the whole data set. */
     std::size_t trajectories = 0;
   };
@@ -84,12 +84,12 @@ class ShardedGeneration {
   /** \brief Checkpoint of rank \p rank of \p size: OUT.rank<r>of<size>.partial. */
   static std::string checkpointPath(const std::string& out, int rank, int size);
   /** \brief \p shard's rows in flat form. */
-  static ShardRows pack(const DataSet& shard);
+  static ShardRows pack(const dataset::DataSet& shard);
   /** \brief Shard \p rank of \p size rebuilt from \p rows with header \p info. */
-  static DataSet unpack(const DataSetInfo& info, const ShardRows& rows, int rank, int size);
+  static dataset::DataSet unpack(const dataset::DataSetInfo& info, const ShardRows& rows, int rank, int size);
   /** \brief Every rank's rows (\p rows[r] from rank r) merged into one data set with header
       \p info (the shard header of any rank). Throws like DataSetGenerator::merge. */
-  static DataSet mergeRows(const DataSetInfo& info, const std::vector<ShardRows>& rows);
+  static dataset::DataSet mergeRows(const dataset::DataSetInfo& info, const std::vector<ShardRows>& rows);
 
   /** \brief Run this rank's shard, agree, gather, merge and (rank 0) write \p out; the
       checkpoint of a written run is removed on every rank. Errors of one rank are returned in

@@ -125,9 +125,9 @@ class TrajectoryParametrisation {
       azimuth_1 = azimuth_n = 0. Point k - 1 of the result is point k of the spiral, from the
       south pole (0, 0, -1) to the north pole (0, 0, 1).
 
-      Spacing: away from the poles the nearest-neighbour distance is within 0.83 - 1 of its
+      Spacing: away from the poles the nearest-neighbor distance is within 0.83 - 1 of its
       mean (about sqrt(8 pi / (sqrt(3) n)), hexagonal order). The plain spiral crowds only at
-      the poles: each pole is 2 / sqrt(n - 1) from its neighbour, about 0.57 of the mean
+      the poles: each pole is 2 / sqrt(n - 1) from its neighbor, about 0.57 of the mean
       spacing. Throws CostError for n < 2. */
   static std::vector<Eigen::Vector3d> spiralPoints(int n = 5473);
 

@@ -170,7 +170,7 @@ nlohmann::json DataSetInfo::toJson() const {
   return j;
 }
 
-void DataSet::save(const std::string& path) const {
+void DataSet::write(const std::string& path) const {
   validate(path);
   const std::string rows = rowsText(*this);
   nlohmann::json h = info.toJson();
@@ -186,7 +186,7 @@ void DataSet::save(const std::string& path) const {
   });
 }
 
-DataSet DataSet::load(const std::string& path) {
+DataSet DataSet::read(const std::string& path) {
   const std::uint64_t fileSize = util::rethrowAs<DataSetError>([&] {
     return util::InputFile::checkedSize(path, util::InputFile::kMaxDataBytes, "data set");
   });

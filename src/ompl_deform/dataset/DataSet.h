@@ -44,7 +44,7 @@ struct DataSetInfo {
     cross-validation can keep all rows of one trajectory in the same fold. */
 class DataSet {
  public:
-  /** \brief Current file format version written by save() (2: standard FNV-1a over the row
+  /** \brief Current file format version written by write() (2: standard FNV-1a over the row
       bytes as written; version 1 files are still read). */
   static constexpr int kFormatVersion = 2;
 
@@ -65,17 +65,17 @@ class DataSet {
   void validate(const std::string& source = "data set") const;
   /** \brief Write atomically (util::AtomicFileWriter): never leaves half a file; throws
       DataSetError naming the path. */
-  void save(const std::string& path) const;
+  void write(const std::string& path) const;
   /** \brief Load and check magic, version, row count, end marker and values (radius > 0,
       theta in [0, 2 pi], phi in [-pi/2, pi/2], 0 <= l <= 2 radius, cost >= 0); the row count
       is checked against the file size before anything is allocated, lines are bounded
       (util::InputFile). Errors name the file and line. */
-  static DataSet load(const std::string& path);
+  static DataSet read(const std::string& path);
   /** \brief Why the inputDim() inputs \p x of a row of a dim-\p dim data set with radius
       \p radius lie outside the parametrisation (theta in [0, 2 pi], phi in [-pi/2, pi/2],
       0 <= l <= 2 radius), naming the column; "" if they do not. */
   static std::string inputRangeError(int dim, const double* x, double radius);
-  /** \brief Standard FNV-1a 64-bit checksum of the canonical row text (the bytes save()
+  /** \brief Standard FNV-1a 64-bit checksum of the canonical row text (the bytes write()
       writes), as hex; stored in the file and recorded by GP models that were trained on it. */
   std::string checksum() const;
   /** \brief The rows \p rows (indices into this set, in that order) with this set's info;

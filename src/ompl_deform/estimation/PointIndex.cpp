@@ -35,7 +35,7 @@ PointIndex::PointIndex(std::vector<Eigen::Vector3d> points) : points_(std::move(
 PointIndex::~PointIndex() = default;
 
 int PointIndex::nearest(const Eigen::Vector3d& query, double& sqDist) const {
-  if (points_.empty()) throw EstimationError("nearest-neighbour search in an empty point set");
+  if (points_.empty()) throw EstimationError("nearest-neighbor search in an empty point set");
   uint32_t index = 0;
   double d = 0;
   tree_->tree.knnSearch(query.data(), 1, &index, &d);

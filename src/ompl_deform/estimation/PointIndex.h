@@ -5,7 +5,7 @@
 
 namespace ompl_deform::estimation {
 
-/** \brief Nearest-neighbour search over a fixed set of 3D points: a k-d tree (nanoflann).
+/** \brief Nearest-neighbor search over a fixed set of 3D points: a k-d tree (nanoflann).
     The points are copied; searches are const and thread safe. */
 class PointIndex {
  public:

@@ -11,7 +11,7 @@
 
 namespace ompl_deform::estimation {
 
-ProbeModel::ProbeModel(fem::TetMeshPtr mesh, const Options& options)
+ProbeModel::ProbeModel(fem::TetMeshConstPtr mesh, const Options& options)
     : mesh_(std::move(mesh)), options_(options) {
   if (!mesh_) throw EstimationError("probe model: mesh is null");
   if (!(options.tableTolerance >= 0))
@@ -171,7 +171,7 @@ void ProbeModel::checkSample(const Sample& sample) const {
                           "inward surface normal at the contact is zero or negative)");
 }
 
-fem::FemModelPtr ProbeModel::femModel(double E, double nu) const {
+fem::FemModelConstPtr ProbeModel::femModel(double E, double nu) const {
   fem::Material m;
   m.youngsModulus = E;
   m.poissonRatio = nu;
@@ -186,7 +186,7 @@ std::shared_ptr<const ProbeModel::Factor> ProbeModel::unitFactor(double nu) cons
     for (const auto& [v, f] : factors_)
       if (v == nu) return f;
   }
-  const fem::FemModelPtr model = femModel(1.0, nu);
+  const fem::FemModelConstPtr model = femModel(1.0, nu);
   fem::FemModel::SparseMatrix K = model->stiffnessPattern();
   model->assembleStiffness(model->identityRotations(), K);
   std::vector<Eigen::Triplet<double>> trip;
@@ -242,7 +242,7 @@ Eigen::VectorXd ProbeModel::pushDown(double E, double nu, int node, double depth
   if (node < 0 || node >= mesh_->numNodes() || isFixed_[node])
     throw EstimationError("probe model: probed node " + std::to_string(node) +
                           " is out of range or fixed");
-  const fem::FemModelPtr model = femModel(E, nu);
+  const fem::FemModelConstPtr model = femModel(E, nu);
   return asEstimationError([&] {
     fem::StaticSolver solver(model);
     solver.fixNodes(fixed_);
@@ -266,7 +266,7 @@ Eigen::VectorXd ProbeModel::stiffnessNuDerivativeTimes(double E, double nu,
   dC.topLeftCorner<3, 3>().setConstant(dLambda);
   dC.diagonal().head<3>().array() += 2 * dMu;
   dC.diagonal().tail<3>().setConstant(dMu);
-  const fem::FemModelPtr model = femModel(E, nu);
+  const fem::FemModelConstPtr model = femModel(E, nu);
   Eigen::VectorXd out = Eigen::VectorXd::Zero(Q.size());
   for (int e = 0; e < mesh_->numTets(); ++e) {
     const fem::Tet& t = mesh_->tets()[e];

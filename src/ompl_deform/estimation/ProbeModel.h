@@ -52,14 +52,14 @@ class ProbeModel {
   };
 
   /** \brief Model of \p mesh; throws EstimationError for bad options or if no node is free. */
-  ProbeModel(fem::TetMeshPtr mesh, const Options& options);
+  ProbeModel(fem::TetMeshConstPtr mesh, const Options& options);
   /** \brief Model with default options. */
-  explicit ProbeModel(fem::TetMeshPtr mesh) : ProbeModel(std::move(mesh), Options()) {}
+  explicit ProbeModel(fem::TetMeshConstPtr mesh) : ProbeModel(std::move(mesh), Options()) {}
 
   /** \brief The mesh. */
   const fem::TetMesh& mesh() const { return *mesh_; }
   /** \brief Shared pointer to the mesh. */
-  const fem::TetMeshPtr& meshPtr() const { return mesh_; }
+  const fem::TetMeshConstPtr& meshPtr() const { return mesh_; }
   /** \brief The options. */
   const Options& options() const { return options_; }
   /** \brief Nodes fixed on the table. */
@@ -90,7 +90,7 @@ class ProbeModel {
 
   /** \brief Linear FEM model of the mesh with Young's modulus \p E (Pa) and Poisson ratio
       \p nu; throws EstimationError for an invalid material. */
-  fem::FemModelPtr femModel(double E, double nu) const;
+  fem::FemModelConstPtr femModel(double E, double nu) const;
   /** \brief Static displacements Q (3n) for the nodal \p loads (3n; loads on fixed nodes are
       ignored) at (E, nu), by a factorisation of the free block of K(1, nu) that is cached
       for the last few nu (K(E, nu) = E K(1, nu)). Thread safe. */
@@ -112,7 +112,7 @@ class ProbeModel {
   std::shared_ptr<const Factor> unitFactor(double nu) const;
   int closestTriangle(const Eigen::Vector3d& p, Eigen::Vector3d& closest) const;
 
-  fem::TetMeshPtr mesh_;
+  fem::TetMeshConstPtr mesh_;
   Options options_;
   std::vector<int> fixed_;
   std::vector<char> isFixed_;

@@ -7,7 +7,7 @@ namespace ompl_deform::fem {
 
 /** \brief Regular grid of cubes over an axis-aligned box, 5 tets per cube (thesis 4.1.2).
 
-    Neighbouring cubes use mirrored decompositions so that shared faces are split along the
+    Neighboring cubes use mirrored decompositions so that shared faces are split along the
     same diagonal and the mesh is conforming. */
 class BoxMesher {
  public:

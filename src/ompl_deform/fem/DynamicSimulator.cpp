@@ -22,7 +22,7 @@ void DynamicSettings::validate() const {
   if (rotationIterations < 1) throw FemError("dynamic settings: rotation_iterations must be >= 1");
 }
 
-DynamicSimulator::DynamicSimulator(FemModelPtr model, const DynamicSettings& settings)
+DynamicSimulator::DynamicSimulator(FemModelConstPtr model, const DynamicSettings& settings)
     : model_(std::move(model)), settings_(settings) {
   if (!model_) throw FemError("DynamicSimulator: model is null");
   settings_.validate();

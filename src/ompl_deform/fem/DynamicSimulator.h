@@ -54,7 +54,7 @@ class DynamicSimulator {
  public:
   /** \brief Simulator at rest for \p model. Throws FemError if a setting is invalid or, for
       Verlet, if the time step exceeds stableTimeStep() (such a run would blow up). */
-  DynamicSimulator(FemModelPtr model, const DynamicSettings& settings = {});
+  DynamicSimulator(FemModelConstPtr model, const DynamicSettings& settings = {});
   /** \brief Fix nodes at their rest positions for the rest of the simulation. */
   void fixNodes(const std::vector<int>& nodes);
   /** \brief Prescribe where \p node is after the next step(). */
@@ -110,7 +110,7 @@ class DynamicSimulator {
   void refreshRotations();  // rot_ for x_, extracted at most once per state
   Eigen::VectorXd externalForces() const;
 
-  FemModelPtr model_;
+  FemModelConstPtr model_;
   DynamicSettings settings_;
   Eigen::VectorXd x_, v_, xPrev_;
   std::vector<char> fixed_;

@@ -46,7 +46,7 @@ void extractRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q, int maxIte
   }
 }
 
-FemModel::FemModel(TetMeshPtr mesh, const Material& material, Formulation formulation)
+FemModel::FemModel(TetMeshConstPtr mesh, const Material& material, Formulation formulation)
     : mesh_(std::move(mesh)), material_(material), formulation_(formulation) {
   if (!mesh_) throw FemError("FemModel: mesh is null");
   material_.validate();
@@ -197,7 +197,7 @@ void FemModel::addStiffnessProduct(const Eigen::VectorXd& v, const RotationState
 
 double FemModel::highestFrequency(int iterations) const {
   // Power iteration on the symmetric M^-1/2 K M^-1/2 from a fixed alternating start vector
-  // (the highest modes alternate between neighbouring nodes).
+  // (the highest modes alternate between neighboring nodes).
   const RotationState rot = identityRotations();
   const Eigen::VectorXd sqrtMass = mass_.cwiseSqrt();
   Eigen::VectorXd v(numDofs()), Kv;

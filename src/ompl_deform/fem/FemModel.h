@@ -36,7 +36,7 @@ class FemModel {
   using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
   /** \brief Build the model; validates the material. */
-  FemModel(TetMeshPtr mesh, const Material& material,
+  FemModel(TetMeshConstPtr mesh, const Material& material,
            Formulation formulation = Formulation::Corotational);
 
   /** \brief The mesh. */
@@ -112,7 +112,7 @@ class FemModel {
   Eigen::Matrix3d corotatedStrain(const Eigen::VectorXd& x, const Element& el,
                                   const Eigen::Matrix3d& R) const;
 
-  TetMeshPtr mesh_;
+  TetMeshConstPtr mesh_;
   Material material_;
   Formulation formulation_;
   Eigen::VectorXd rest_;
@@ -124,7 +124,7 @@ class FemModel {
 };
 
 /** \brief Shared pointer to an FEM model. */
-using FemModelPtr = std::shared_ptr<const FemModel>;
+using FemModelConstPtr = std::shared_ptr<const FemModel>;
 
 /** \brief Rotation of the polar decomposition of \p A, refined in place in \p q.
 

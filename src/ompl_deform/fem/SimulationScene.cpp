@@ -60,7 +60,8 @@ const SceneObjectSource& needSource(const std::string& file, const YAML::Node& n
 }
 
 std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m,
-                                  const SceneObjectSource* objects, SimulationScene& scene) {
+                                  const SceneObjectSource* objects, double maxCells,
+                                  SimulationScene& scene) {
   checkKeys(file, m, "mesh", {"box", "file", "object", "voxel_cells", "anchor"});
   if ((m["box"] ? 1 : 0) + (m["file"] ? 1 : 0) + (m["object"] ? 1 : 0) > 1)
     throw std::runtime_error(where(file, m) + "mesh takes only one of 'box', 'file' or 'object'");
@@ -75,8 +76,16 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m,
       throw std::runtime_error(where(file, c) + "'mesh.box.cells' must be a list of 3 integers");
     Eigen::Vector3i cells;
     for (int k = 0; k < 3; ++k) cells[k] = getCount(file, c[k], "mesh.box.cells", 1, 10000);
-    if (cells.cast<double>().prod() > SimulationScene::kMaxCells)
-      throw std::runtime_error(where(file, c) + "'mesh.box.cells' gives more than 1e7 cells");
+    if (cells.cast<double>().prod() > maxCells) {
+      std::ostringstream limit;  // 1e7 reads "1e7", 4096 reads "4096"
+      const int exponent = static_cast<int>(std::lround(std::log10(maxCells)));
+      if (maxCells >= 1e5 && std::pow(10.0, exponent) == maxCells)
+        limit << "1e" << exponent;
+      else
+        limit << maxCells;
+      throw std::runtime_error(where(file, c) + "'mesh.box.cells' gives more than " +
+                               limit.str() + " cells");
+    }
     const Eigen::Vector3d center =
         b["center"] ? getVector3(file, b["center"], "mesh.box.center") : Eigen::Vector3d::Zero();
     return std::make_shared<TetMesh>(
@@ -215,7 +224,8 @@ void readSolve(const std::string& file, const YAML::Node& sv, SimulationScene& s
   }
 }
 
-SimulationScene readScene(const std::string& file, const SceneObjectSource* objects) {
+SimulationScene readScene(const std::string& file, const SceneObjectSource* objects,
+                          double maxCells) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw std::runtime_error(
@@ -235,7 +245,7 @@ SimulationScene readScene(const std::string& file, const SceneObjectSource* obje
   if (!root["mesh"]) throw std::runtime_error(where(file, root) + "scene needs a 'mesh'");
   if (root["material"]) s.material = readMaterial(file, root["material"], s.material);
   try {
-    s.mesh = readMesh(file, root["mesh"], objects, s);
+    s.mesh = readMesh(file, root["mesh"], objects, maxCells, s);
   } catch (const FemError& e) {  // mesh and object errors: name the scene entry too
     throw std::runtime_error(where(file, root["mesh"]) + "mesh: " + e.what());
   } catch (const std::invalid_argument& e) {
@@ -274,9 +284,10 @@ SimulationScene readScene(const std::string& file, const SceneObjectSource* obje
 
 }  // namespace
 
-SimulationScene SimulationScene::read(const std::string& path, const SceneObjectSource* objects) {
+SimulationScene SimulationScene::read(const std::string& path, const SceneObjectSource* objects,
+                                      double maxCells) {
   try {
-    return readScene(path, objects);
+    return readScene(path, objects, maxCells);
   } catch (const FemError&) {
     throw;
   } catch (const std::runtime_error& e) {  // YAML, io and reader errors: fem throws FemError

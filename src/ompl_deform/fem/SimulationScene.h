@@ -80,8 +80,10 @@ class SimulationScene {
   std::string objectSummary;
 
   /** \brief Read and validate \p path; \p objects builds mesh.object and surface mesh.file
-      entries (without it they are errors). Throws FemError naming the file and line. */
-  static SimulationScene read(const std::string& path, const SceneObjectSource* objects = nullptr);
+      entries (without it they are errors); a box mesh of more than \p maxCells cells is an
+      error. Throws FemError naming the file and line. */
+  static SimulationScene read(const std::string& path, const SceneObjectSource* objects = nullptr,
+                              double maxCells = kMaxCells);
 
   /** \brief Result of a static or dynamic solve. */
   struct Result {

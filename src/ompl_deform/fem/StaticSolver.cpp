@@ -10,7 +10,7 @@
 
 namespace ompl_deform::fem {
 
-StaticSolver::StaticSolver(FemModelPtr model) : model_(std::move(model)) {
+StaticSolver::StaticSolver(FemModelConstPtr model) : model_(std::move(model)) {
   if (!model_) throw FemError("StaticSolver: model is null");
   loads_ = Eigen::VectorXd::Zero(model_->numDofs());
 }

@@ -36,7 +36,7 @@ class StaticSolver {
   };
 
   /** \brief Solver for \p model. */
-  explicit StaticSolver(FemModelPtr model);
+  explicit StaticSolver(FemModelConstPtr model);
   /** \brief Fix \p nodes at their rest positions. */
   void fixNodes(const std::vector<int>& nodes);
   /** \brief Prescribe the displacement of one node (non-homogeneous Dirichlet). */
@@ -56,7 +56,7 @@ class StaticSolver {
 
  private:
   void checkNode(int node, const char* what) const;
-  FemModelPtr model_;
+  FemModelConstPtr model_;
   std::map<int, double> prescribed_;  // DOF index -> displacement
   Eigen::VectorXd loads_;
   Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();

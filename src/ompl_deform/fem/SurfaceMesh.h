@@ -104,6 +104,6 @@ class SurfaceMesh {
 };
 
 /** \brief Shared pointer to an immutable surface mesh. */
-using SurfaceMeshPtr = std::shared_ptr<const SurfaceMesh>;
+using SurfaceMeshConstPtr = std::shared_ptr<const SurfaceMesh>;
 
 }  // namespace ompl_deform::fem

@@ -113,7 +113,7 @@ TetMesh TetGenReader::read(const std::string& nodeOrBasePath) {
   return TetMesh(std::move(nodes), std::move(tets), true, base + ".ele");
 }
 
-void TetGenReader::write(const TetMesh& mesh, const std::string& basePath) {
+void TetGenReader::write(const std::string& basePath, const TetMesh& mesh) {
   const std::string base = TetGenReader::basePath(basePath);
   asFemError([&] {
     util::AtomicFileWriter node(base + ".node");

@@ -28,7 +28,7 @@ class TetGenReader {
       markers, 17 significant digits so that read(write(m)) reproduces m exactly). A trailing
       ".node" or ".ele" on \p basePath is stripped. Each file is written atomically; both
       temporary files are completed before either is renamed into place. */
-  static void write(const TetMesh& mesh, const std::string& basePath);
+  static void write(const std::string& basePath, const TetMesh& mesh);
 
   /** \brief The base path ("x") of "x", "x.node" or "x.ele". */
   static std::string basePath(const std::string& nodeOrBasePath);

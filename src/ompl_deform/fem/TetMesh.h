@@ -64,7 +64,7 @@ class TetMesh {
 };
 
 /** \brief Shared pointer to an immutable mesh. */
-using TetMeshPtr = std::shared_ptr<const TetMesh>;
+using TetMeshConstPtr = std::shared_ptr<const TetMesh>;
 
 /** \brief Signed volume of the tet (a, b, c, d): det[b-a, c-a, d-a] / 6. */
 double signedTetVolume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,

@@ -70,7 +70,7 @@ class TriangleBvh {
           const auto& tri = t_[order_[i]];
           const Vec3 &a = v_[tri[0]], &b = v_[tri[1]], &c = v_[tri[2]];
           // Moeller-Trumbore with tolerance bands: hits within eps of an edge are ambiguous
-          // (the ray might be counted by both neighbours or by neither).
+          // (the ray might be counted by both neighbors or by neither).
           const Vec3 e1 = b - a, e2 = c - a;
           const Vec3 pv = d.cross(e2);
           const double det = e1.dot(pv);
@@ -383,13 +383,13 @@ TetMesh VoxelMesher::mesh(const SurfaceMesh& surface, VoxelMeshReport* reportOut
   std::vector<std::vector<int>> incident(nodes.size());
   for (int t = 0; t < static_cast<int>(tets.size()); ++t)
     for (int v : tets[t]) incident[v].push_back(t);
-  std::vector<std::vector<int>> neighbours(nodes.size());
+  std::vector<std::vector<int>> neighbors(nodes.size());
   for (const auto& tri : voxels.surface())
     for (int a = 0; a < 3; ++a) {
-      neighbours[tri[a]].push_back(tri[(a + 1) % 3]);
-      neighbours[tri[a]].push_back(tri[(a + 2) % 3]);
+      neighbors[tri[a]].push_back(tri[(a + 1) % 3]);
+      neighbors[tri[a]].push_back(tri[(a + 2) % 3]);
     }
-  for (auto& nb : neighbours) {
+  for (auto& nb : neighbors) {
     std::sort(nb.begin(), nb.end());
     nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
   }
@@ -410,10 +410,10 @@ TetMesh VoxelMesher::mesh(const SurfaceMesh& surface, VoxelMeshReport* reportOut
     for (int v : boundary) {
       const Vec3 old = nodes[v];
       Vec3 p = old;
-      if (options_.laplacianWeight > 0 && !neighbours[v].empty()) {
+      if (options_.laplacianWeight > 0 && !neighbors[v].empty()) {
         Vec3 mean = Vec3::Zero();
-        for (int u : neighbours[v]) mean += nodes[u];
-        mean /= static_cast<double>(neighbours[v].size());
+        for (int u : neighbors[v]) mean += nodes[u];
+        mean /= static_cast<double>(neighbors[v].size());
         p = (1 - options_.laplacianWeight) * p + options_.laplacianWeight * mean;
       }
       const Vec3 c = bvh.closest(p);

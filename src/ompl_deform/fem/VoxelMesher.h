@@ -37,7 +37,7 @@ struct VoxelMesherOptions {
   /** \brief Fraction in (0, 1] of the way to the closest surface point a node moves per pass. */
   double smoothingFraction = 0.5;
   /** \brief Weight in [0, 1) pulling a boundary node towards the mean of its boundary
-      neighbours before it is projected (Laplacian relaxation); 0 projects only. */
+      neighbors before it is projected (Laplacian relaxation); 0 projects only. */
   double laplacianWeight = 0.0;
   /** \brief A move is accepted only if every incident tet keeps at least this fraction of its
       original (voxel) volume; it is halved up to twice, then undone. Must lie in (0, 1). */
@@ -91,7 +91,7 @@ struct VoxelMeshReport {
     cell centre is the majority vote of several rays in fixed directions, each deciding by its
     crossing count (InsideRule), which tolerates holes and cracks: a hole only misleads the few
     rays that pass through it. Cubes whose centre is inside are split into 5 tets with
-    BoxMesher::cubeSplit, mirrored by the parity of the global cell index so that neighbouring
+    BoxMesher::cubeSplit, mirrored by the parity of the global cell index so that neighboring
     cubes split shared faces alike and the mesh is conforming. Optionally boundary nodes are
     then pulled towards their closest surface point; a move that would shrink an incident tet
     below minVolumeRatio of its volume (in particular invert it) is undone. */
@@ -120,6 +120,6 @@ class VoxelMesher {
 };
 
 /** \brief Shared pointer to a mesher. */
-using VoxelMesherPtr = std::shared_ptr<const VoxelMesher>;
+using VoxelMesherConstPtr = std::shared_ptr<const VoxelMesher>;
 
 }  // namespace ompl_deform::fem

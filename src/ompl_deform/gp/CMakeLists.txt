@@ -1,6 +1,6 @@
 # Gaussian-process deformation cost functions (thesis 5.3-5.5). Depends only on Eigen,
 # LBFGS++ (optimiser), nlohmann json and the data-set library; the k-d tree is our own
-# (NeighbourIndex.cpp says why).
+# (NeighborIndex.cpp says why).
 find_package(nlohmann_json REQUIRED)
 ompl_deform_add_module(gp DEPS ompl_deform_dataset Eigen3::Eigen nlohmann_json::nlohmann_json
   Threads::Threads INTERNAL FastMath.h PCH <Eigen/Dense> <vector> <string>)

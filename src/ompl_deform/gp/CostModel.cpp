@@ -163,12 +163,12 @@ void CostModel::build() {
     // radius r rank the same within each end point.
     RowMatrix pts = features_;
     pts.leftCols(pts.cols() - 1) *= radius_;
-    index_ = std::make_unique<NeighbourIndex>(std::move(pts));
+    index_ = std::make_unique<NeighborIndex>(std::move(pts));
     return;
   }
   prepared_ = kernel_->prepare(features_);
   if (strategy_ != Strategy::Full)
-    index_ = std::make_unique<NeighbourIndex>(kernel_->neighbourPoints(features_));
+    index_ = std::make_unique<NeighborIndex>(kernel_->neighborPoints(features_));
 }
 
 Prediction CostModel::predict(const Eigen::VectorXd& input) const {
@@ -231,7 +231,7 @@ Prediction CostModel::predictLocal(const double* f, bool optimise) const {
   const int m = std::min(neighbors_, size()), fd = static_cast<int>(features_.cols());
   const Eigen::Map<const Eigen::RowVectorXd> frow(f, fd);
   const Eigen::MatrixXd fm = frow;
-  const Eigen::MatrixXd np = kernel_->neighbourPoints(fm);
+  const Eigen::MatrixXd np = kernel_->neighborPoints(fm);
   s.idx.resize(m);
   s.d2.resize(m);
   const int found = index_->knn(np.data(), m, s.idx.data(), s.d2.data());

@@ -7,7 +7,7 @@
 #include "ompl_deform/gp/ExactGp.h"
 #include "ompl_deform/gp/HyperparameterTrainer.h"
 #include "ompl_deform/gp/Kernel.h"
-#include "ompl_deform/gp/NeighbourIndex.h"
+#include "ompl_deform/gp/NeighborIndex.h"
 #include "ompl_deform/gp/Prediction.h"
 #include "ompl_deform/gp/Strategy.h"
 #include "ompl_deform/gp/TargetTransform.h"
@@ -22,7 +22,7 @@ struct CostModelOptions {
   std::string kernel = "nn";
   /** \brief Prediction strategy. */
   Strategy strategy = Strategy::Decomposition;
-  /** \brief M, the neighbours of a local GP (GPD, GPO) or of IDW. */
+  /** \brief M, the neighbors of a local GP (GPD, GPO) or of IDW. */
   int neighbors = 50;
   /** \brief Hyperparameters are trained on a random subset of at most this many rows. */
   int maxTrainSamples = 1000;
@@ -102,12 +102,12 @@ class CostModel {
                     int threads = 0) const;
 
   /** \brief Save atomically to \p path. */
-  void save(const std::string& path) const;
+  void write(const std::string& path) const;
   /** \brief Load from \p path; rejects other formats, versions, truncated or corrupt files
       (header and payload checksums), out-of-range header fields (naming the field), payload
       counts larger than the file and, if \p expectedObject is not empty, models of another
       object. Errors name the file. */
-  static CostModelPtr load(const std::string& path, const std::string& expectedObject = "");
+  static CostModelPtr read(const std::string& path, const std::string& expectedObject = "");
 
   /** \brief Strategy. */
   Strategy strategy() const { return strategy_; }
@@ -167,7 +167,7 @@ class CostModel {
   Eigen::VectorXd y_;       // GP targets: target_.forward(costs_)
   Eigen::MatrixXd features_;
   RowMatrix prepared_;
-  std::unique_ptr<NeighbourIndex> index_;
+  std::unique_ptr<NeighborIndex> index_;
   std::unique_ptr<ExactGp> full_;
   TrainResult train_;
 };

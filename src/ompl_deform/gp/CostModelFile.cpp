@@ -52,7 +52,7 @@ std::uint64_t payloadHashStart(int version) {
 
 }  // namespace
 
-void CostModel::save(const std::string& path) const {
+void CostModel::write(const std::string& path) const {
   std::vector<double> payload;
   const int n = size(), d = inputDim();
   payload.reserve(static_cast<size_t>(n) * (d + 1 + (full_ ? n + 1 : 0)));
@@ -107,7 +107,7 @@ void CostModel::save(const std::string& path) const {
   }
 }
 
-CostModelPtr CostModel::load(const std::string& path, const std::string& expectedObject) {
+CostModelPtr CostModel::read(const std::string& path, const std::string& expectedObject) {
   std::uint64_t fileSize = 0;
   try {
     fileSize = util::InputFile::checkedSize(path, util::InputFile::kMaxDataBytes, "model file");

@@ -106,7 +106,7 @@ double ExactGp::logMarginalLikelihood(const Kernel& kernel, double logNoise,
     const int nt = n >= 256 ? std::clamp(cores, 1, 4) : 1;
     auto block = [&](int t, bool second) {
       for (int b = t; b < blocks; b += nt) {
-        const int c0 = b * kBlock;  // neighbouring blocks cost about the same
+        const int c0 = b * kBlock;  // neighboring blocks cost about the same
         const int bs = std::min(kBlock, n - c0), m = n - c0;
         if (!second) {
           linv.block(c0, c0, bs, bs).setIdentity();

@@ -70,8 +70,8 @@ class Kernel {
   virtual Eigen::VectorXd gradientTrace(const Eigen::MatrixXd& x,
                                         const Eigen::MatrixXd& w) const = 0;
 
-  /** \brief Points whose Euclidean distance ranks neighbours for local GPs and IDW. */
-  virtual Eigen::MatrixXd neighbourPoints(const Eigen::MatrixXd& x) const = 0;
+  /** \brief Points whose Euclidean distance ranks neighbors for local GPs and IDW. */
+  virtual Eigen::MatrixXd neighborPoints(const Eigen::MatrixXd& x) const = 0;
 
   /** \brief Data-driven starting log-hyperparameters for feature rows \p x and targets
       \p y (centred). */

@@ -110,7 +110,7 @@ Eigen::VectorXd NeuralNetworkKernel::gradientTrace(const Eigen::MatrixXd& x,
   return g;
 }
 
-Eigen::MatrixXd NeuralNetworkKernel::neighbourPoints(const Eigen::MatrixXd& x) const {
+Eigen::MatrixXd NeuralNetworkKernel::neighborPoints(const Eigen::MatrixXd& x) const {
   return x * invL2_.cwiseSqrt().asDiagonal();
 }
 

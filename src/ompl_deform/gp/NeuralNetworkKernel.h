@@ -8,7 +8,7 @@ namespace ompl_deform::gp {
     S = diag(l_1 .. l_d)^-2. Hyperparameters [log l_1 .. log l_d, log beta, log sigma_f].
 
     Prepared rows are w = (sqrt(beta), sqrt(2) x / l) / sqrt(1 + beta + 2 x'S x), so that
-    k = sigma_f^2 asin(w_a . w_b). Neighbours are ranked by Euclidean distance of x / l (the
+    k = sigma_f^2 asin(w_a . w_b). Neighbors are ranked by Euclidean distance of x / l (the
     kernel is not stationary, so no distance ranks exactly as it does). */
 class NeuralNetworkKernel : public Kernel {
  public:
@@ -23,7 +23,7 @@ class NeuralNetworkKernel : public Kernel {
   void gramLowerInto(const RowMatrix& p, double* k, int ldk) const override;
   void crossPrepared(const RowMatrix& p, const double* q, Eigen::VectorXd& k) const override;
   Eigen::VectorXd gradientTrace(const Eigen::MatrixXd& x, const Eigen::MatrixXd& w) const override;
-  Eigen::MatrixXd neighbourPoints(const Eigen::MatrixXd& x) const override;
+  Eigen::MatrixXd neighborPoints(const Eigen::MatrixXd& x) const override;
   Eigen::VectorXd initialLogParams(const Eigen::MatrixXd& x,
                                    const Eigen::VectorXd& y) const override;
   KernelPtr clone() const override { return std::make_shared<NeuralNetworkKernel>(*this); }

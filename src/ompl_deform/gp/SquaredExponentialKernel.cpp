@@ -159,7 +159,7 @@ Eigen::VectorXd SquaredExponentialKernel::gradientTrace(const Eigen::MatrixXd& x
   return g;
 }
 
-Eigen::MatrixXd SquaredExponentialKernel::neighbourPoints(const Eigen::MatrixXd& x) const {
+Eigen::MatrixXd SquaredExponentialKernel::neighborPoints(const Eigen::MatrixXd& x) const {
   // Chordal-scaled points; exact kernel ranking for the chordal form, close for geodesic.
   return x * invScale_.asDiagonal();
 }

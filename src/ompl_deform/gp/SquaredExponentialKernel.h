@@ -31,7 +31,7 @@ class SquaredExponentialKernel : public Kernel {
   void gramLowerPrepared(const RowMatrix& p, Eigen::MatrixXd& k) const override;
   void gramLowerInto(const RowMatrix& p, double* k, int ldk) const override;
   Eigen::VectorXd gradientTrace(const Eigen::MatrixXd& x, const Eigen::MatrixXd& w) const override;
-  Eigen::MatrixXd neighbourPoints(const Eigen::MatrixXd& x) const override;
+  Eigen::MatrixXd neighborPoints(const Eigen::MatrixXd& x) const override;
   Eigen::VectorXd initialLogParams(const Eigen::MatrixXd& x,
                                    const Eigen::VectorXd& y) const override;
   KernelPtr clone() const override;

@@ -7,11 +7,11 @@ namespace ompl_deform::gp {
 enum class Strategy {
   /** \brief GPF: one GP over all training rows. */
   Full,
-  /** \brief GPD: local GP over the M nearest neighbours, global hyperparameters. */
+  /** \brief GPD: local GP over the M nearest neighbors, global hyperparameters. */
   Decomposition,
   /** \brief GPO: as GPD, hyperparameters re-optimised for each local GP. */
   LocalOptimisation,
-  /** \brief IDW: inverse-distance weighted mean of the M nearest neighbours (baseline). */
+  /** \brief IDW: inverse-distance weighted mean of the M nearest neighbors (baseline). */
   InverseDistance
 };
 

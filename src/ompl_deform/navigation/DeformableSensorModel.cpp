@@ -89,7 +89,7 @@ double DeformableSensorModel::likelihood(long cell, unsigned beam, double z) con
   return std::exp(-0.5 * (z - mean) * (z - mean) / var) / std::sqrt(2 * M_PI * var);
 }
 
-void DeformableSensorModel::save(const std::string& path) const {
+void DeformableSensorModel::write(const std::string& path) const {
   try {
     util::AtomicFileWriter w(path);
     auto& o = w.stream();
@@ -106,7 +106,7 @@ void DeformableSensorModel::save(const std::string& path) const {
   }
 }
 
-DeformableSensorModel DeformableSensorModel::load(const std::string& path) {
+DeformableSensorModel DeformableSensorModel::read(const std::string& path) {
   std::string text;
   try {
     text = util::InputFile::readAll(path, util::InputFile::kMaxDataBytes, "sensor model");

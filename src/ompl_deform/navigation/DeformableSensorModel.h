@@ -33,7 +33,7 @@ class DeformableSensorModel {
   };
   /** \brief Smallest variance of p(z | x, c) in m^2 (a cell seen once has variance 0). */
   static constexpr double kMinVariance = 1e-4;
-  /** \brief Format version of save(). */
+  /** \brief Format version of write(). */
   static constexpr int kVersion = 1;
 
   /** \brief Empty model with cells of \p resolution m covering [-halfSize, halfSize]^2 around
@@ -61,10 +61,10 @@ class DeformableSensorModel {
   bool gaussian(long cell, unsigned beam, double& mean, double& variance) const;
 
   /** \brief Write the model to \p path atomically (text, versioned; errors name the file). */
-  void save(const std::string& path) const;
-  /** \brief Read a model written by save(); NavigationError naming the file and line for a
+  void write(const std::string& path) const;
+  /** \brief Read a model written by write(); NavigationError naming the file and line for a
       missing or malformed file, another version, or counts out of range. */
-  static DeformableSensorModel load(const std::string& path);
+  static DeformableSensorModel read(const std::string& path);
 
   /** \brief Cell side in m. */
   double resolution() const { return resolution_; }

@@ -20,7 +20,7 @@ class DeformedSection {
       reference point follows the world polyline \p path (>= 2 points, z = the plane of the
       object's model); the section is cut at world height \p scanHeight. Throws
       std::invalid_argument as ContactSimulator::simulatePath. */
-  DeformedSection(cost::ContactSimulatorPtr simulator, const Eigen::Isometry3d& pose,
+  DeformedSection(cost::ContactSimulatorConstPtr simulator, const Eigen::Isometry3d& pose,
                   const std::vector<Eigen::Vector3d>& path, double scanHeight);
   /** \brief World segments of the section when the robot has travelled \p arcLength m along
       the path (the object at rest before the first step, the last simulated state after the
@@ -38,7 +38,7 @@ class DeformedSection {
                                   double height);
 
  private:
-  cost::ContactSimulatorPtr simulator_;
+  cost::ContactSimulatorConstPtr simulator_;
   Eigen::Isometry3d pose_;
   double scanHeight_ = 0;
   Eigen::VectorXd rest_;

@@ -14,8 +14,8 @@ namespace ompl_deform::navigation {
 
 /** \brief The occupancy grid as a deterministic roadmap (thesis 6.3): a node at the centre of
     every free cell of the map inflated by the robot radius (OccupancyGrid::inflated) that is
-    valid in the space information, an undirected edge between 4-neighbours (8-neighbours
-    optionally, diagonals only where both 4-neighbours are free) whose motion si->checkMotion
+    valid in the space information, an undirected edge between 4-neighbors (8-neighbors
+    optionally, diagonals only where both 4-neighbors are free) whose motion si->checkMotion
     accepts, and A* with the objective's admissible motionCostHeuristic to the goal. An OMPL
     planner over R^2 or SE(2) (node states: the cell centre, yaw 0).
 
@@ -154,7 +154,7 @@ class GridPlanner : public ompl::base::Planner {
   OccupancyGrid inflated_;
   double robotRadius_ = 0;
   unsigned connectivity_ = 4;
-  planning::StateGeometryPtr geometry_;
+  planning::StateGeometryConstPtr geometry_;
   std::vector<Node> nodes_;
   std::vector<long> nodeOfCell_;
   std::vector<Edge> edges_;

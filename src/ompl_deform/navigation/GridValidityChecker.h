@@ -27,7 +27,7 @@ class GridValidityChecker : public ompl::base::StateValidityChecker {
 
  private:
   OccupancyGridConstPtr grid_;
-  planning::StateGeometryPtr geometry_;
+  planning::StateGeometryConstPtr geometry_;
   std::vector<double> distance_;
 };
 

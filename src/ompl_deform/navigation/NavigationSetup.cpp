@@ -32,7 +32,7 @@ NavigationSetup::NavigationSetup(const planning::Scene& scene, double alpha, uns
   if (!scene_.obstacles.empty())
     throw NavigationError(file + ": 'obstacles' must be empty with a map (the map is the " +
                           "static world)");
-  map_ = std::make_shared<OccupancyGrid>(OccupancyGrid::load(scene_.map));
+  map_ = std::make_shared<OccupancyGrid>(OccupancyGrid::read(scene_.map));
   inflated_ = std::make_shared<OccupancyGrid>(map_->inflated(scene_.robot.radius));
   for (std::size_t i = 0; i < scene_.deformables.size(); ++i) {
     const auto& d = scene_.deformables[i];
@@ -63,12 +63,12 @@ NavigationSetup::NavigationSetup(const planning::Scene& scene, double alpha, uns
   setup_ = std::make_shared<ompl::geometric::SimpleSetup>(space_->space());
   const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
   setup_->setStateValidityChecker(std::make_shared<GridValidityChecker>(si, inflated_));
-  // Motions between neighbouring cells are checked at a quarter cell.
+  // Motions between neighboring cells are checked at a quarter cell.
   si->setStateValidityCheckingResolution(map_->resolution() / 4 /
                                          space_->space()->getMaximumExtent());
   for (const auto& d : scene_.deformables) {
     try {
-      costs_.push_back(planning::GpDeformationCost::load(d.modelFile, d.name, d.pose));
+      costs_.push_back(planning::GpDeformationCost::read(d.modelFile, d.name, d.pose));
     } catch (const std::exception& e) {
       throw NavigationError(file + ": deformable '" + d.name + "': " + e.what());
     }
@@ -91,11 +91,11 @@ NavigationSetup::NavigationSetup(const planning::Scene& scene, double alpha, uns
   setup_->setPlanner(planner_);
 }
 
-std::shared_ptr<NavigationSetup> NavigationSetup::load(const std::string& path, double alpha,
+std::shared_ptr<NavigationSetup> NavigationSetup::read(const std::string& path, double alpha,
                                                        unsigned connectivity) {
   planning::Scene scene;
   try {
-    scene = planning::Scene::load(path);
+    scene = planning::Scene::read(path);
   } catch (const planning::PlanningError& e) {
     throw NavigationError(e.what());
   }

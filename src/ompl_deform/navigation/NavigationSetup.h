@@ -29,7 +29,7 @@ class NavigationSetup {
       map; map errors name the map file and field. */
   NavigationSetup(const planning::Scene& scene, double alpha = 0.5, unsigned connectivity = 4);
   /** \brief Setup of the scene file \p path. */
-  static std::shared_ptr<NavigationSetup> load(const std::string& path, double alpha = 0.5,
+  static std::shared_ptr<NavigationSetup> read(const std::string& path, double alpha = 0.5,
                                                unsigned connectivity = 4);
 
   /** \brief The scene. */

@@ -200,7 +200,7 @@ OccupancyGrid OccupancyGrid::fromPgm(const std::string& path, double resolution,
   return g;
 }
 
-OccupancyGrid OccupancyGrid::load(const std::string& yamlPath) {
+OccupancyGrid OccupancyGrid::read(const std::string& yamlPath) {
   std::string text;
   try {
     text = util::InputFile::readAll(yamlPath, util::InputFile::kMaxConfigBytes, "map file");
@@ -284,7 +284,7 @@ OccupancyGrid OccupancyGrid::load(const std::string& yamlPath) {
   return fromPgm(imagePath.string(), resolution, origin, occ, free, negate);
 }
 
-void OccupancyGrid::save(const std::string& yamlPath, const std::string& imagePath) const {
+void OccupancyGrid::write(const std::string& yamlPath, const std::string& imagePath) const {
   if (cells_.empty()) throw NavigationError(yamlPath + ": cannot save an empty map");
   const std::string image =
       imagePath.empty() ? fs::path(yamlPath).replace_extension(".pgm").string() : imagePath;

@@ -34,16 +34,16 @@ class OccupancyGrid {
       image, wrong PGM magic, image size that does not match its header, thresholds outside
       [0, 1] or free_thresh >= occupied_thresh, resolution <= 0, a mode other than trinary,
       unknown or repeated keys. */
-  static OccupancyGrid load(const std::string& yamlPath);
+  static OccupancyGrid read(const std::string& yamlPath);
   /** \brief Write the map to \p yamlPath and a binary PGM \p imagePath (default: the YAML
       path with extension .pgm; the YAML names it relative to its folder when they share
       it), each atomically (a failure leaves no half file; the image is written first).
       Occupied cells are written as 0, free as 254, unknown as 205 (map_saver's values), or
       other values if this map's thresholds and negate flag need them; throws NavigationError
       if the thresholds leave no value for a class present in the map. */
-  void save(const std::string& yamlPath, const std::string& imagePath = "") const;
+  void write(const std::string& yamlPath, const std::string& imagePath = "") const;
   /** \brief Read a PGM image (P5 or P2) \p path as a map with these settings (checked as
-      load() checks them); errors name \p path. */
+      read() checks them); errors name \p path. */
   static OccupancyGrid fromPgm(const std::string& path, double resolution,
                                const Eigen::Vector3d& origin, double occupiedThresh,
                                double freeThresh, bool negate);
@@ -108,8 +108,8 @@ class OccupancyGrid {
   /** \brief The map with every cell Occupied whose centre lies closer than \p radius +
       sqrt(2) resolution to the centre of an Occupied or Unknown cell (by
       distanceToObstacles()), Unknown cells Occupied: a disc robot of \p radius whose centre
-      stays on straight segments between the centres of free cells that are 4-neighbours
-      (or 8-neighbours with both 4-neighbours free) touches no Occupied or Unknown cell of
+      stays on straight segments between the centres of free cells that are 4-neighbors
+      (or 8-neighbors with both 4-neighbors free) touches no Occupied or Unknown cell of
       this map. Throws NavigationError for a negative radius. */
   OccupancyGrid inflated(double radius) const;
 

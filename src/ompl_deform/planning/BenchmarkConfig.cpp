@@ -37,7 +37,7 @@ double number(const std::string& file, const std::string& key, const std::string
 
 }  // namespace
 
-BenchmarkConfig BenchmarkConfig::load(const std::string& path) {
+BenchmarkConfig BenchmarkConfig::read(const std::string& path) {
   pt::ptree tree;
   try {
     std::istringstream text(

@@ -66,7 +66,7 @@ struct BenchmarkConfig {
 
   /** \brief Read and validate \p path (at most util::InputFile::kMaxConfigBytes); throws
       PlanningError naming file (and line) and key. */
-  static BenchmarkConfig load(const std::string& path);
+  static BenchmarkConfig read(const std::string& path);
 };
 
 }  // namespace ompl_deform::planning

@@ -25,8 +25,8 @@ constexpr double kSo3CopyAngle = 1e-4;
 }  // namespace
 
 ClearanceMotionValidator::ClearanceMotionValidator(const ob::SpaceInformationPtr& si,
-                                                   CollisionWorldPtr world,
-                                                   StateGeometryPtr geometry)
+                                                   CollisionWorldConstPtr world,
+                                                   StateGeometryConstPtr geometry)
     : ob::MotionValidator(si), world_(std::move(world)), geometry_(std::move(geometry)) {
   if (!si) throw PlanningError("ClearanceMotionValidator: null space information");
   if (!world_) throw PlanningError("ClearanceMotionValidator: null collision world");

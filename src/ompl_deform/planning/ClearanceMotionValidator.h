@@ -40,8 +40,8 @@ class ClearanceMotionValidator : public ompl::base::MotionValidator {
   /** \brief Validator over \p si with the rigid obstacles \p world (whose robot shape gives
       the bounding radius) and the state-to-pose map \p geometry; throws PlanningError for
       null arguments. */
-  ClearanceMotionValidator(const ompl::base::SpaceInformationPtr& si, CollisionWorldPtr world,
-                           StateGeometryPtr geometry);
+  ClearanceMotionValidator(const ompl::base::SpaceInformationPtr& si, CollisionWorldConstPtr world,
+                           StateGeometryConstPtr geometry);
   /** \brief True if the motion from \p s1 to \p s2 is certified free of rigid obstacles and
       \p s2 is valid (s1 is assumed valid, as OMPL does, but its clearance is checked too). */
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
@@ -80,8 +80,8 @@ class ClearanceMotionValidator : public ompl::base::MotionValidator {
             double& walkedT) const;
   void count(bool valid) const;
 
-  CollisionWorldPtr world_;
-  StateGeometryPtr geometry_;
+  CollisionWorldConstPtr world_;
+  StateGeometryConstPtr geometry_;
   double lever_ = 0;
   double minClearance_ = kDefaultMinClearance;
   unsigned maxSteps_ = kDefaultMaxSteps;

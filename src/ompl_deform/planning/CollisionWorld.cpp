@@ -106,7 +106,7 @@ bool CollisionWorld::meshContains(const RigidObstacle& o, const Eigen::Vector3d&
 
 std::vector<std::string> CollisionWorld::backends() { return {"bullet", "fcl"}; }
 
-CollisionWorldPtr makeCollisionWorld(const Scene& scene, const std::string& backend) {
+CollisionWorldConstPtr makeCollisionWorld(const Scene& scene, const std::string& backend) {
   if (backend == "bullet") return std::make_shared<BulletCollisionWorld>(scene);
   if (backend == "fcl") return std::make_shared<FclCollisionWorld>(scene);
   std::string names;

@@ -85,12 +85,12 @@ class CollisionWorld {
 };
 
 /** \brief Shared pointer to an immutable collision world. */
-using CollisionWorldPtr = std::shared_ptr<const CollisionWorld>;
+using CollisionWorldConstPtr = std::shared_ptr<const CollisionWorld>;
 
 /** \brief The collision world of \p scene's rigid obstacles (its deformables are ignored; use
     Scene::rigidView() to include them as rigid meshes) with backend \p backend: "bullet"
     (default) or "fcl". Throws PlanningError for an unknown backend name, listing the valid
     ones, or for invalid obstacles. */
-CollisionWorldPtr makeCollisionWorld(const Scene& scene, const std::string& backend = "bullet");
+CollisionWorldConstPtr makeCollisionWorld(const Scene& scene, const std::string& backend = "bullet");
 
 }  // namespace ompl_deform::planning

@@ -7,8 +7,8 @@ namespace ob = ompl::base;
 namespace ompl_deform::planning {
 
 DeformableStateValidityChecker::DeformableStateValidityChecker(const ob::SpaceInformationPtr& si,
-                                                               CollisionWorldPtr world,
-                                                               StateGeometryPtr geometry)
+                                                               CollisionWorldConstPtr world,
+                                                               StateGeometryConstPtr geometry)
     : ob::StateValidityChecker(si), world_(std::move(world)), geometry_(std::move(geometry)) {
   if (!world_) throw PlanningError("DeformableStateValidityChecker: null collision world");
   if (!geometry_) throw PlanningError("DeformableStateValidityChecker: null state geometry");
@@ -18,7 +18,7 @@ DeformableStateValidityChecker::DeformableStateValidityChecker(const ob::SpaceIn
 }
 
 DeformableStateValidityChecker::DeformableStateValidityChecker(const ob::SpaceInformationPtr& si,
-                                                               CollisionWorldPtr world,
+                                                               CollisionWorldConstPtr world,
                                                                double planeHeight)
     : DeformableStateValidityChecker(si, std::move(world),
                                      std::make_shared<const StateGeometry>(

@@ -17,10 +17,10 @@ class DeformableStateValidityChecker : public ompl::base::StateValidityChecker {
  public:
   /** \brief Checker over \p si's space with rigid obstacles \p world and the state-to-pose map
       \p geometry; throws PlanningError for null arguments. */
-  DeformableStateValidityChecker(const ompl::base::SpaceInformationPtr& si, CollisionWorldPtr world,
-                                 StateGeometryPtr geometry);
+  DeformableStateValidityChecker(const ompl::base::SpaceInformationPtr& si, CollisionWorldConstPtr world,
+                                 StateGeometryConstPtr geometry);
   /** \brief As above with a StateGeometry of \p si's space at plane height \p planeHeight. */
-  DeformableStateValidityChecker(const ompl::base::SpaceInformationPtr& si, CollisionWorldPtr world,
+  DeformableStateValidityChecker(const ompl::base::SpaceInformationPtr& si, CollisionWorldConstPtr world,
                                  double planeHeight = 0.0);
   /** \brief Within bounds and free of rigid obstacles. */
   bool isValid(const ompl::base::State* state) const override;
@@ -30,13 +30,13 @@ class DeformableStateValidityChecker : public ompl::base::StateValidityChecker {
       obstacles); bounds are not considered. */
   double clearance(const ompl::base::State* state) const override;
   /** \brief The collision world. */
-  const CollisionWorldPtr& world() const { return world_; }
+  const CollisionWorldConstPtr& world() const { return world_; }
   /** \brief The state-to-pose map. */
-  const StateGeometryPtr& geometry() const { return geometry_; }
+  const StateGeometryConstPtr& geometry() const { return geometry_; }
 
  private:
-  CollisionWorldPtr world_;
-  StateGeometryPtr geometry_;
+  CollisionWorldConstPtr world_;
+  StateGeometryConstPtr geometry_;
 };
 
 /** \brief Shared pointer to a validity checker. */

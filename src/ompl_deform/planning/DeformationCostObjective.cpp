@@ -19,7 +19,7 @@ void checkAlpha(double alpha) {
 
 DeformationCostObjective::DeformationCostObjective(const ob::SpaceInformationPtr& si,
                                                    std::vector<DeformationCostFunctionPtr> objects,
-                                                   double alpha, StateGeometryPtr geometry)
+                                                   double alpha, StateGeometryConstPtr geometry)
     : ob::OptimizationObjective(si),
       objects_(std::move(objects)),
       alpha_(alpha),

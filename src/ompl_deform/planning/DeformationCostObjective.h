@@ -27,7 +27,7 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
       (nullptr: built from si's state space, plane height 0). */
   DeformationCostObjective(const ompl::base::SpaceInformationPtr& si,
                            std::vector<DeformationCostFunctionPtr> objects, double alpha = 0.5,
-                           StateGeometryPtr geometry = nullptr);
+                           StateGeometryConstPtr geometry = nullptr);
 
   /** \brief Eq. 6.1 for the straight motion s1 -> s2. */
   ompl::base::Cost motionCost(const ompl::base::State* s1,
@@ -99,7 +99,7 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   std::vector<DeformationCostFunctionPtr> objects_;
   std::vector<double> weights_;
   double alpha_ = 0.5, riskFactor_ = 0;
-  StateGeometryPtr geometry_;
+  StateGeometryConstPtr geometry_;
 };
 
 /** \brief Shared pointer to a deformation cost objective. */

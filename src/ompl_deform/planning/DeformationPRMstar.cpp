@@ -192,7 +192,7 @@ void DeformationPRMstar::compact() {
   for (std::size_t k : pending_)
     if (newEdge[k] != none) pending.push_back(newEdge[k]);
   pending_.swap(pending);
-  // The nearest-neighbour structure stores indices: renumber by rebuilding it only if some
+  // The nearest-neighbor structure stores indices: renumber by rebuilding it only if some
   // survivor moved.
   bool moved = false;
   for (std::size_t i = 0; i < newIndex.size() && !moved; ++i)
@@ -721,7 +721,7 @@ std::size_t DeformationPRMstar::recostAllEdges() {
   return edges_.size();
 }
 
-void DeformationPRMstar::saveRoadmap(const std::string& path) {
+void DeformationPRMstar::writeRoadmap(const std::string& path) {
   if (!setup_) setup();
   syncObjective();
   costPending(never());
@@ -757,7 +757,7 @@ void DeformationPRMstar::saveRoadmap(const std::string& path) {
   f.write(path);
 }
 
-void DeformationPRMstar::loadRoadmap(const std::string& path) {
+void DeformationPRMstar::readRoadmap(const std::string& path) {
   if (!setup_) setup();
   RoadmapFile f = RoadmapFile::read(path);
   const ob::StateSpacePtr& space = si_->getStateSpace();

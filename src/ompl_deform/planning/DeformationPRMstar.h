@@ -30,7 +30,7 @@ namespace ompl_deform::planning {
     added to the problem definition; repeated solve() calls on the same query keep growing the
     same roadmap and never return a worse cost.
 
-    Multi-query use: build the roadmap first (growRoadmap, constructRoadmap or loadRoadmap),
+    Multi-query use: build the roadmap first (growRoadmap, constructRoadmap or readRoadmap),
     then answer each query at once with solve(ob::exactSolnPlannerTerminationCondition(pdef))
     (or a cost threshold of infinity): the first search of a connected roadmap is its optimum.
     clearQuery() removes the query milestones and their edges; the roadmap stays.
@@ -88,7 +88,7 @@ class DeformationPRMstar : public ompl::base::Planner {
   /** \brief Frees the milestone states. */
   ~DeformationPRMstar() override;
 
-  /** \brief Set up the sampler and the nearest-neighbour structure. */
+  /** \brief Set up the sampler and the nearest-neighbor structure. */
   void setup() override;
   using ompl::base::Planner::solve;
   /** \brief Answer the query of the problem definition, improving it until \p ptc or the
@@ -122,9 +122,9 @@ class DeformationPRMstar : public ompl::base::Planner {
   void setRiskFactor(double k);
   /** \brief Effective risk factor. */
   double getRiskFactor() const;
-  /** \brief Fixed number of neighbours; 0 = PRM* rule. */
+  /** \brief Fixed number of neighbors; 0 = PRM* rule. */
   void setMaxNearestNeighbors(unsigned k) { maxNearestNeighbors_ = k; }
-  /** \brief Fixed number of neighbours; 0 = PRM* rule. */
+  /** \brief Fixed number of neighbors; 0 = PRM* rule. */
   unsigned getMaxNearestNeighbors() const { return maxNearestNeighbors_; }
   /** \brief Worker threads for edge costing and roadmap validation; 0 = hardware
       concurrency; throws std::invalid_argument above kMaxThreads. */
@@ -145,17 +145,17 @@ class DeformationPRMstar : public ompl::base::Planner {
 
   /** \brief Save the roadmap (without query milestones) and the costs of both directions
       of every edge to \p path atomically in the RoadmapFile format. */
-  void saveRoadmap(const std::string& path);
+  void writeRoadmap(const std::string& path);
   /** \brief Replace the roadmap by the one in \p path (costs taken from the file, adopted by
       the current objective if it has the same kind and objects). Every milestone and edge is
       re-validated against the current validity checker (rigid scene): milestones that are
       invalid or outside the space's bounds and edges whose motion is invalid are dropped,
-      with a warning giving their numbers (see lastLoadDropped()). PlanningError naming the
+      with a warning giving their numbers (see lastReadDropped()). PlanningError naming the
       file if it is unreadable, corrupt, truncated, of an older format version, of another
       state space, or holds non-finite coordinates. */
-  void loadRoadmap(const std::string& path);
-  /** \brief Milestones and edges dropped by the last loadRoadmap as invalid in this scene. */
-  std::pair<std::size_t, std::size_t> lastLoadDropped() const { return lastLoadDropped_; }
+  void readRoadmap(const std::string& path);
+  /** \brief Milestones and edges dropped by the last readRoadmap as invalid in this scene. */
+  std::pair<std::size_t, std::size_t> lastReadDropped() const { return lastLoadDropped_; }
 
   /** \brief Undirected edges in the graph (roadmap plus current query); each is two
       directed arcs in getPlannerData. */

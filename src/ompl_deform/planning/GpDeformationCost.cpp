@@ -26,12 +26,12 @@ GpDeformationCostPtr GpDeformationCost::create(gp::CostModelPtr model, std::stri
   return std::make_shared<GpDeformationCost>(std::move(model), std::move(name), pose);
 }
 
-GpDeformationCostPtr GpDeformationCost::load(const std::string& modelFile, std::string name,
+GpDeformationCostPtr GpDeformationCost::read(const std::string& modelFile, std::string name,
                                              const Eigen::Isometry3d& pose,
                                              const std::string& expectedObject) {
   gp::CostModelPtr model;
   try {
-    model = gp::CostModel::load(modelFile, expectedObject);
+    model = gp::CostModel::read(modelFile, expectedObject);
   } catch (const std::exception& e) {
     throw PlanningError("deformable '" + name + "': cannot load GP model file '" + modelFile +
                         "': " + e.what());

@@ -53,7 +53,7 @@ class GpDeformationCost : public DeformationCostFunction {
   /** \brief Load the model file \p modelFile (gp::CostModel::load; if \p expectedObject is not
       empty the model must describe that object) and place it. Throws PlanningError naming
       the instance and the file when loading fails. */
-  static GpDeformationCostPtr load(const std::string& modelFile, std::string name,
+  static GpDeformationCostPtr read(const std::string& modelFile, std::string name,
                                    const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
                                    const std::string& expectedObject = "");
 

@@ -28,7 +28,7 @@ double fractionInside(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
 
 }  // namespace
 
-PathEvaluator::PathEvaluator(StateGeometryPtr geometry,
+PathEvaluator::PathEvaluator(StateGeometryConstPtr geometry,
                              std::vector<DeformationCostFunctionPtr> objects,
                              std::vector<SimulatedDeformationCostPtr> simulators,
                              PathPricing pricing)

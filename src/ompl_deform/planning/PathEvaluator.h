@@ -91,7 +91,7 @@ class PathEvaluator {
       \p objects, either no simulators or one per object (nullptr: that object is not
       simulated), and \p pricing. Throws std::invalid_argument for a null geometry or object,
       a simulator or weight list of another length, or a negative weight or risk factor. */
-  PathEvaluator(StateGeometryPtr geometry, std::vector<DeformationCostFunctionPtr> objects,
+  PathEvaluator(StateGeometryConstPtr geometry, std::vector<DeformationCostFunctionPtr> objects,
                 std::vector<SimulatedDeformationCostPtr> simulators = {}, PathPricing pricing = {});
 
   /** \brief Costs of \p path (travel from its space information's distance). */
@@ -115,13 +115,13 @@ class PathEvaluator {
   const std::vector<SimulatedDeformationCostPtr>& simulators() const { return simulators_; }
 
  private:
-  StateGeometryPtr geometry_;
+  StateGeometryConstPtr geometry_;
   std::vector<DeformationCostFunctionPtr> objects_;
   std::vector<SimulatedDeformationCostPtr> simulators_;
   PathPricing pricing_;
 };
 
 /** \brief Shared pointer to a path evaluator. */
-using PathEvaluatorPtr = std::shared_ptr<const PathEvaluator>;
+using PathEvaluatorConstPtr = std::shared_ptr<const PathEvaluator>;
 
 }  // namespace ompl_deform::planning

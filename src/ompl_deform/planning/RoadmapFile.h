@@ -7,7 +7,7 @@
 namespace ompl_deform::planning {
 
 /** \brief Contents of a roadmap file (format "ompl_deform_roadmap", version 3), a plain value
-    type written and read by DeformationPRMstar::saveRoadmap / loadRoadmap.
+    type written and read by DeformationPRMstar::writeRoadmap / readRoadmap.
 
     Text format, one record a line, reals as C99 hex floats (exact round trip):
     \code

@@ -328,7 +328,7 @@ void restSurface(const DeformableInstance& d, const Scene& s, RigidObstacle& o) 
 /** Scene::parse() without the translation of reader errors into PlanningError. */
 Scene parseYaml(const std::string& text, const std::string& sourceName) {
   const Reader r(sourceName);
-  const YAML::Node root = r.load(text);
+  const YAML::Node root = r.parse(text);
   if (!root || root.IsNull()) throw PlanningError(sourceName + ": empty scene file");
   r.checkKeys(root, "",
               {"dimension", "bounds", "plane_height", "extrusion_height", "robot", "obstacles",
@@ -378,7 +378,7 @@ Scene parseYaml(const std::string& text, const std::string& sourceName) {
 
 }  // namespace
 
-Scene Scene::load(const std::string& path) {
+Scene Scene::read(const std::string& path) {
   std::string text;
   try {
     text = util::InputFile::readAll(path, util::InputFile::kMaxConfigBytes, "scene file");

@@ -111,7 +111,7 @@ struct Scene {
 
   /** \brief Read \p path; errors (PlanningError) name the file, line and key. Unknown keys and
       bad values are errors. */
-  static Scene load(const std::string& path);
+  static Scene read(const std::string& path);
   /** \brief Parse YAML \p text; \p sourceName names it in errors and its folder resolves
       relative paths. */
   static Scene parse(const std::string& text, const std::string& sourceName);

@@ -47,7 +47,7 @@ cost::RobotShape SceneSetup::simulationRobot(const Scene& scene,
   return cost::RobotShape::sphere(r);
 }
 
-cost::DeformableObjectPtr SceneSetup::loadObject(const Scene& scene, const DeformableInstance& d) {
+cost::DeformableObjectConstPtr SceneSetup::readObject(const Scene& scene, const DeformableInstance& d) {
   if (cost::ObjectLibrary::has(d.object))
     return std::make_shared<const cost::DeformableObject>(cost::ObjectLibrary::make(d.object));
   throw PlanningError(scene.source + ": deformable '" + d.name + "': object '" + d.object +
@@ -55,12 +55,12 @@ cost::DeformableObjectPtr SceneSetup::loadObject(const Scene& scene, const Defor
                       "with `ompl-deform generate` and use a built-in object for simulation");
 }
 
-std::vector<DeformationCostFunctionPtr> SceneSetup::loadPredictors(const Scene& scene) {
+std::vector<DeformationCostFunctionPtr> SceneSetup::readPredictors(const Scene& scene) {
   std::vector<DeformationCostFunctionPtr> predictors;
   for (const auto& d : scene.deformables) {
     if (d.modelFile.empty()) continue;
     try {
-      predictors.push_back(GpDeformationCost::load(scene.resolve(d.modelFile), d.name, d.pose));
+      predictors.push_back(GpDeformationCost::read(scene.resolve(d.modelFile), d.name, d.pose));
       if (predictors.back()->dimension() != scene.dimension)
         throw PlanningError("model file '" + d.modelFile + "' is a dim " +
                             std::to_string(predictors.back()->dimension()) +
@@ -75,7 +75,7 @@ std::vector<DeformationCostFunctionPtr> SceneSetup::loadPredictors(const Scene& 
 DeformationCostObjectivePtr SceneSetup::makeObjective(
     const ob::SpaceInformationPtr& si, const Scene& scene,
     const std::vector<DeformationCostFunctionPtr>& costs, double alpha, double riskFactor,
-    const StateGeometryPtr& geometry) {
+    const StateGeometryConstPtr& geometry) {
   if (costs.size() != scene.deformables.size())
     throw PlanningError(scene.source + ": " + std::to_string(costs.size()) +
                         " cost functions for " + std::to_string(scene.deformables.size()) +
@@ -104,7 +104,7 @@ SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
   si->setMotionValidator(
       std::make_shared<ClearanceMotionValidator>(si, world_, space_->geometry()));
 
-  predictors_ = loadPredictors(scene_);
+  predictors_ = readPredictors(scene_);
 
   ob::OptimizationObjectivePtr objective;
   if (options_.view == PlanningView::Aware || options_.view == PlanningView::Online) {
@@ -141,7 +141,7 @@ const std::vector<SimulatedDeformationCostPtr>& SceneSetup::simulators() const {
     std::vector<SimulatedDeformationCostPtr> sims;
     for (std::size_t i = 0; i < scene_.deformables.size(); ++i) {
       const auto& d = scene_.deformables[i];
-      const auto object = loadObject(scene_, d);
+      const auto object = readObject(scene_, d);
       const cost::RobotShape robot = simulationRobot(scene_, *object);
       const auto* gpCost = i < predictors_.size()
                                ? dynamic_cast<const GpDeformationCost*>(predictors_[i].get())

@@ -94,23 +94,23 @@ class SceneSetup {
   static cost::RobotShape simulationRobot(const Scene& scene, const cost::DeformableObject& object);
   /** \brief GP predictors of the deformables of \p scene that have a model file, in scene
       order (errors name the scene, instance and file). */
-  static std::vector<DeformationCostFunctionPtr> loadPredictors(const Scene& scene);
+  static std::vector<DeformationCostFunctionPtr> readPredictors(const Scene& scene);
   /** \brief Deformation objective over \p si with \p costs (one per deformable of \p scene,
       else PlanningError), \p alpha, \p riskFactor and the scene's cost weights; \p geometry
       as in DeformationCostObjective. */
   static DeformationCostObjectivePtr makeObjective(
       const ompl::base::SpaceInformationPtr& si, const Scene& scene,
       const std::vector<DeformationCostFunctionPtr>& costs, double alpha, double riskFactor,
-      const StateGeometryPtr& geometry = nullptr);
+      const StateGeometryConstPtr& geometry = nullptr);
   /** \brief Deformable object of instance \p d (ObjectLibrary name or mesh file). */
-  static cost::DeformableObjectPtr loadObject(const Scene& scene, const DeformableInstance& d);
+  static cost::DeformableObjectConstPtr readObject(const Scene& scene, const DeformableInstance& d);
 
  private:
   Scene scene_;
   SetupOptions options_;
   std::shared_ptr<SceneSpace> space_;
   ompl::geometric::SimpleSetupPtr setup_;
-  CollisionWorldPtr world_;
+  CollisionWorldConstPtr world_;
   std::vector<DeformationCostFunctionPtr> predictors_;
   mutable std::mutex simulatorsMutex_;
   mutable std::vector<SimulatedDeformationCostPtr> simulators_;

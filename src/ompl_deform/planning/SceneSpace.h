@@ -28,7 +28,7 @@ class SceneSpace {
   /** \brief Its kind. */
   SpaceKind kind() const { return kind_; }
   /** \brief State-to-pose geometry of the space (plane height of the scene). */
-  const StateGeometryPtr& geometry() const { return geometry_; }
+  const StateGeometryConstPtr& geometry() const { return geometry_; }
   /** \brief Start state from Scene::start. */
   ompl::base::ScopedState<> start() const;
   /** \brief Goal state from Scene::goal. */
@@ -42,7 +42,7 @@ class SceneSpace {
   std::string source_;
   SpaceKind kind_ = SpaceKind::R2;
   ompl::base::StateSpacePtr space_;
-  StateGeometryPtr geometry_;
+  StateGeometryConstPtr geometry_;
   std::vector<double> start_, goal_;
 };
 

@@ -9,7 +9,7 @@
 namespace ompl_deform::planning {
 
 namespace {
-const cost::ContactSimulator& checked(const cost::ContactSimulatorPtr& sim,
+const cost::ContactSimulator& checked(const cost::ContactSimulatorConstPtr& sim,
                                       const std::string& name) {
   if (!sim)
     throw std::invalid_argument("SimulatedDeformationCost '" + name + "': simulator is null");
@@ -17,7 +17,7 @@ const cost::ContactSimulator& checked(const cost::ContactSimulatorPtr& sim,
 }
 }  // namespace
 
-SimulatedDeformationCost::SimulatedDeformationCost(cost::ContactSimulatorPtr simulator, int dim,
+SimulatedDeformationCost::SimulatedDeformationCost(cost::ContactSimulatorConstPtr simulator, int dim,
                                                    double radius, std::string name,
                                                    const Eigen::Isometry3d& pose,
                                                    std::size_t cacheCapacity)
@@ -27,7 +27,7 @@ SimulatedDeformationCost::SimulatedDeformationCost(cost::ContactSimulatorPtr sim
       capacity_(cacheCapacity) {}
 
 SimulatedDeformationCostPtr SimulatedDeformationCost::create(
-    cost::DeformableObjectPtr object, const cost::RobotShape& robot,
+    cost::DeformableObjectConstPtr object, const cost::RobotShape& robot,
     const cost::ContactSettings& settings, int dim, double radius, std::string name,
     const Eigen::Isometry3d& pose, std::size_t cacheCapacity) {
   auto sim = std::make_shared<const cost::ContactSimulator>(std::move(object), robot, settings);
@@ -36,7 +36,7 @@ SimulatedDeformationCostPtr SimulatedDeformationCost::create(
 }
 
 SimulatedDeformationCostPtr SimulatedDeformationCost::forModel(
-    const gp::CostModel& model, cost::DeformableObjectPtr object, const cost::RobotShape& robot,
+    const gp::CostModel& model, cost::DeformableObjectConstPtr object, const cost::RobotShape& robot,
     const cost::ContactSettings& settings, std::string name, const Eigen::Isometry3d& pose,
     std::size_t cacheCapacity) {
   if (object && !model.object().empty() && model.object() != object->name)
@@ -73,7 +73,7 @@ std::size_t SimulatedDeformationCost::cacheHits() const {
   return hits_;
 }
 
-SimulatedDeformationCost::ResultPtr SimulatedDeformationCost::chordResult(
+SimulatedDeformationCost::ResultConstPtr SimulatedDeformationCost::chordResult(
     const Eigen::Vector3d& s, const Eigen::Vector3d& e) const {
   if (capacity_ == 0) {
     auto r = std::make_shared<const cost::TrajectoryResult>(simulator_->simulate(s, e));
@@ -120,7 +120,7 @@ gp::Prediction SimulatedDeformationCost::segmentCost(const Eigen::Vector3d& a,
   const Eigen::Isometry3d inv = pose().inverse();
   cost::TrajectoryParametrisation::Segment seg;
   if (!param_.intersect(inv * a, inv * b, seg)) return {};
-  const ResultPtr r = chordResult(seg.start, seg.end);
+  const ResultConstPtr r = chordResult(seg.start, seg.end);
   // Lengths along the simulated chord (the rounded one differs from the exact by ~quantum).
   const double simLength = r->arcLength.empty() ? 0.0 : r->arcLength.back();
   const double toSim = seg.chordLength > 0 ? simLength / seg.chordLength : 1.0;

@@ -41,14 +41,14 @@ class SimulatedDeformationCost : public DeformationCostFunction {
       the bounding circle (\p dim 2, the object frame's xy plane) or sphere (\p dim 3) of
       \p radius. \p cacheCapacity chords are cached (0: none). Throws std::invalid_argument
       for a null simulator, a bad dim or radius. */
-  SimulatedDeformationCost(cost::ContactSimulatorPtr simulator, int dim, double radius,
+  SimulatedDeformationCost(cost::ContactSimulatorConstPtr simulator, int dim, double radius,
                            std::string name,
                            const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
                            std::size_t cacheCapacity = 4096);
   /** \brief Simulator of \p object pushed by \p robot with \p settings, otherwise as the
       constructor. */
   static SimulatedDeformationCostPtr create(
-      cost::DeformableObjectPtr object, const cost::RobotShape& robot,
+      cost::DeformableObjectConstPtr object, const cost::RobotShape& robot,
       const cost::ContactSettings& settings, int dim, double radius, std::string name,
       const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
       std::size_t cacheCapacity = 4096);
@@ -56,7 +56,7 @@ class SimulatedDeformationCost : public DeformationCostFunction {
       the predicted cost clip segments identically. Throws std::invalid_argument if the model
       describes another object than \p object (by name). */
   static SimulatedDeformationCostPtr forModel(
-      const gp::CostModel& model, cost::DeformableObjectPtr object, const cost::RobotShape& robot,
+      const gp::CostModel& model, cost::DeformableObjectConstPtr object, const cost::RobotShape& robot,
       const cost::ContactSettings& settings, std::string name,
       const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
       std::size_t cacheCapacity = 4096);
@@ -81,16 +81,16 @@ class SimulatedDeformationCost : public DeformationCostFunction {
   struct KeyHash {
     std::size_t operator()(const Key& k) const;
   };
-  using ResultPtr = std::shared_ptr<const cost::TrajectoryResult>;
-  ResultPtr chordResult(const Eigen::Vector3d& s, const Eigen::Vector3d& e) const;
+  using ResultConstPtr = std::shared_ptr<const cost::TrajectoryResult>;
+  ResultConstPtr chordResult(const Eigen::Vector3d& s, const Eigen::Vector3d& e) const;
 
-  cost::ContactSimulatorPtr simulator_;
+  cost::ContactSimulatorConstPtr simulator_;
   cost::TrajectoryParametrisation param_;
   std::size_t capacity_ = 4096;
   double quantum_ = 1e-6;
   mutable std::mutex mutex_;
-  mutable std::list<std::pair<Key, ResultPtr>> lru_;  // most recent first
-  mutable std::unordered_map<Key, std::list<std::pair<Key, ResultPtr>>::iterator, KeyHash> map_;
+  mutable std::list<std::pair<Key, ResultConstPtr>> lru_;  // most recent first
+  mutable std::unordered_map<Key, std::list<std::pair<Key, ResultConstPtr>>::iterator, KeyHash> map_;
   mutable std::size_t simulations_ = 0, hits_ = 0;
 };
 

@@ -37,6 +37,6 @@ class StateGeometry {
 };
 
 /** \brief Shared pointer to a state geometry. */
-using StateGeometryPtr = std::shared_ptr<const StateGeometry>;
+using StateGeometryConstPtr = std::shared_ptr<const StateGeometry>;
 
 }  // namespace ompl_deform::planning

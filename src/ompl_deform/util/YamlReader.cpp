@@ -11,7 +11,7 @@ namespace ompl_deform::util {
 
 YamlReader::YamlReader(std::string file) : file_(std::move(file)) {}
 
-YAML::Node YamlReader::load(const std::string& text) const {
+YAML::Node YamlReader::parse(const std::string& text) const {
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {

@@ -17,7 +17,7 @@ class YamlReader {
   explicit YamlReader(std::string file);
 
   /** \brief Parse \p text; a syntax error throws "<file>:<line>: YAML syntax error: ...". */
-  YAML::Node load(const std::string& text) const;
+  YAML::Node parse(const std::string& text) const;
 
   /** \brief "<file>:<line>: " of \p node ("<file>:?: " if the node has no position). */
   std::string where(const YAML::Node& node) const;

@@ -1,4 +1,4 @@
-#include "ompl_deform/gp/NeighbourIndex.h"
+#include "ompl_deform/gp/NeighborIndex.h"
 
 #include <algorithm>
 #include <limits>
@@ -106,7 +106,7 @@ class Heap {
    evaluates one distance at a time; here each leaf's points lie contiguously per coordinate
    (SoA), so a leaf's distances are one vector loop. The sum over coordinates runs in the same
    order as bruteForce(), so distances agree to the bit. */
-struct NeighbourIndex::Tree {
+struct NeighborIndex::Tree {
   struct Node {
     int begin, end;                // positions of the node's points
     int child1 = -1, child2 = -1;  // children (-1: a leaf)
@@ -250,15 +250,15 @@ struct NeighbourIndex::Tree {
   }
 };
 
-NeighbourIndex::NeighbourIndex(RowMatrix points) : points_(std::move(points)) {
-  if (points_.rows() == 0) throw GpError("NeighbourIndex: no points");
-  if (!points_.allFinite()) throw GpError("NeighbourIndex: non-finite point");
+NeighborIndex::NeighborIndex(RowMatrix points) : points_(std::move(points)) {
+  if (points_.rows() == 0) throw GpError("NeighborIndex: no points");
+  if (!points_.allFinite()) throw GpError("NeighborIndex: non-finite point");
   tree_ = std::make_unique<Tree>(points_);
 }
 
-NeighbourIndex::~NeighbourIndex() = default;
+NeighborIndex::~NeighborIndex() = default;
 
-int NeighbourIndex::knn(const double* query, int k, int* indices, double* d2) const {
+int NeighborIndex::knn(const double* query, int k, int* indices, double* d2) const {
   k = std::min(k, size());
   if (k <= 0) return 0;
   Heap heap(k, indices, d2);
@@ -266,7 +266,7 @@ int NeighbourIndex::knn(const double* query, int k, int* indices, double* d2) co
   return heap.finish();
 }
 
-int NeighbourIndex::bruteForce(const double* query, int k, int* indices, double* d2) const {
+int NeighborIndex::bruteForce(const double* query, int k, int* indices, double* d2) const {
   k = std::min(k, size());
   const int n = size(), d = dim();
   std::vector<double> dist(n);

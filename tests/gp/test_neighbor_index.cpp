@@ -7,22 +7,22 @@
 #include <vector>
 
 #include "Synthetic.h"
-#include "ompl_deform/gp/NeighbourIndex.h"
+#include "ompl_deform/gp/NeighborIndex.h"
 #include "ompl_deform/gp/TrajectoryFeatures.h"
 #include "ompl_deform/gp/TrajectorySeKernel.h"
 
 using namespace ompl_deform::gp;
 
-TEST(NeighbourIndex, KdTreeEqualsBruteForce) {
+TEST(NeighborIndex, KdTreeEqualsBruteForce) {
   for (int dim : {2, 3}) {
     const auto ds = test::syntheticDataSet(2000, dim, 21);
     TrajectorySeKernel k(dim);
     Eigen::VectorXd p(4);
     p << -0.4, 0.2, -0.1, 0.0;
     k.setLogParams(p);
-    NeighbourIndex index(k.neighbourPoints(TrajectoryFeatures::embed(ds.inputs, dim)));
+    NeighborIndex index(k.neighborPoints(TrajectoryFeatures::embed(ds.inputs, dim)));
     const auto q = test::syntheticDataSet(200, dim, 22);
-    const RowMatrix qp = k.neighbourPoints(TrajectoryFeatures::embed(q.inputs, dim));
+    const RowMatrix qp = k.neighborPoints(TrajectoryFeatures::embed(q.inputs, dim));
     for (int t = 0; t < qp.rows(); ++t) {
       int a[50], b[50];
       double da[50], db[50];
@@ -36,14 +36,14 @@ TEST(NeighbourIndex, KdTreeEqualsBruteForce) {
   }
 }
 
-TEST(NeighbourIndex, ChordalNeighboursAreTheKernelsHighestRanked) {
+TEST(NeighborIndex, ChordalNeighborsAreTheKernelsHighestRanked) {
   const auto ds = test::syntheticDataSet(500, 3, 5);
   TrajectorySeKernel k(3);
   Eigen::VectorXd p(4);
   p << 0.3, -0.5, 0.2, 0.0;
   k.setLogParams(p);
   const Eigen::MatrixXd f = TrajectoryFeatures::embed(ds.inputs, 3);
-  NeighbourIndex index(k.neighbourPoints(f));
+  NeighborIndex index(k.neighborPoints(f));
   const auto q = test::syntheticDataSet(20, 3, 6);
   const Eigen::MatrixXd fq = TrajectoryFeatures::embed(q.inputs, 3);
   for (int t = 0; t < fq.rows(); ++t) {
@@ -52,7 +52,7 @@ TEST(NeighbourIndex, ChordalNeighboursAreTheKernelsHighestRanked) {
     std::vector<int> order(f.rows());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return kv[a] > kv[b]; });
-    const RowMatrix qp = k.neighbourPoints(fq.row(t));
+    const RowMatrix qp = k.neighborPoints(fq.row(t));
     int idx[25];
     double d2[25];
     index.knn(qp.data(), 25, idx, d2);
@@ -62,7 +62,7 @@ TEST(NeighbourIndex, ChordalNeighboursAreTheKernelsHighestRanked) {
 
 namespace {
 /* Reference k nearest by a full sort on (squared distance, index), computed here. */
-std::vector<std::pair<double, int>> sortedNeighbours(const RowMatrix& pts, const double* q, int k) {
+std::vector<std::pair<double, int>> sortedNeighbors(const RowMatrix& pts, const double* q, int k) {
   std::vector<std::pair<double, int>> all;
   for (int i = 0; i < pts.rows(); ++i) {
     double s = 0;
@@ -75,7 +75,7 @@ std::vector<std::pair<double, int>> sortedNeighbours(const RowMatrix& pts, const
 }
 }  // namespace
 
-TEST(NeighbourIndex, AnyDimensionSizeAndTiesEqualAFullSort) {
+TEST(NeighborIndex, AnyDimensionSizeAndTiesEqualAFullSort) {
   // Dimensions with and without a specialised search, fewer points than a leaf holds, k
   // above n, and exact ties (points repeated on a coarse grid, queries on the grid).
   std::mt19937 rng(7);
@@ -86,12 +86,12 @@ TEST(NeighbourIndex, AnyDimensionSizeAndTiesEqualAFullSort) {
       for (bool ties : {false, true}) {
         RowMatrix pts(n, d);
         for (int i = 0; i < pts.size(); ++i) pts.data()[i] = ties ? grid(rng) : nd(rng);
-        NeighbourIndex index(pts);
+        NeighborIndex index(pts);
         for (int t = 0; t < 30; ++t) {
           std::vector<double> q(d);
           for (double& v : q) v = ties ? grid(rng) : nd(rng);
           for (int k : {1, 7, 50, n + 3}) {
-            const auto truth = sortedNeighbours(pts, q.data(), k);
+            const auto truth = sortedNeighbors(pts, q.data(), k);
             std::vector<int> idx(k);
             std::vector<double> d2(k);
             ASSERT_EQ(index.knn(q.data(), k, idx.data(), d2.data()),

@@ -7,18 +7,18 @@
 
 namespace ompl_deform::gp {
 
-/** \brief Exact Euclidean k-nearest-neighbour search over fixed points (Eq. 5.16): a k-d tree
+/** \brief Exact Euclidean k-nearest-neighbor search over fixed points (Eq. 5.16): a k-d tree
     with buckets of up to 64 points stored coordinate by coordinate and pruned by their
     bounding boxes, searched without heap allocation. Results equal bruteForce(): nearest
-    first, ties by lower index. Points are given in the kernel's neighbour geometry
-    (Kernel::neighbourPoints). Searches are const and thread safe. */
-class NeighbourIndex {
+    first, ties by lower index. Points are given in the kernel's neighbor geometry
+    (Kernel::neighborPoints). Searches are const and thread safe. */
+class NeighborIndex {
  public:
   /** \brief Build the tree over the rows of \p points. */
-  explicit NeighbourIndex(RowMatrix points);
-  ~NeighbourIndex();
-  NeighbourIndex(const NeighbourIndex&) = delete;
-  NeighbourIndex& operator=(const NeighbourIndex&) = delete;
+  explicit NeighborIndex(RowMatrix points);
+  ~NeighborIndex();
+  NeighborIndex(const NeighborIndex&) = delete;
+  NeighborIndex& operator=(const NeighborIndex&) = delete;
   /** \brief Indices (nearest first) and squared distances of the \p k nearest rows to
       \p query; returns how many were found (min(k, size())). */
   int knn(const double* query, int k, int* indices, double* squaredDistances) const;
@@ -37,7 +37,7 @@ class NeighbourIndex {
   std::unique_ptr<Tree> tree_;
 };
 
-/** \brief Shared pointer to a neighbour index. */
-using NeighbourIndexPtr = std::shared_ptr<NeighbourIndex>;
+/** \brief Shared pointer to a neighbor index. */
+using NeighborIndexPtr = std::shared_ptr<NeighborIndex>;
 
 }  // namespace ompl_deform::gp
