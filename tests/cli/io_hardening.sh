@@ -186,9 +186,9 @@ bench_run_count)
     "$EXE" bench runs.cfg
   ;;
 unknown_subcommand)
-  expect_error "unknown subcommand 'estimate' \(expected one of: simulate, generate, train, evaluate, plan, bench" \
-    "$EXE" estimate --help
-  expect_error "unknown subcommand 'estimate'" "$EXE" estimate
+  expect_error "unknown subcommand 'frobnicate' \(expected one of: simulate, generate, train, evaluate, plan, bench" \
+    "$EXE" frobnicate --help
+  expect_error "unknown subcommand 'frobnicate'" "$EXE" frobnicate
   "$EXE" --help >/dev/null 2>&1 || fail "ompl-deform --help failed"
   "$EXE" train --help >/dev/null 2>&1 || fail "ompl-deform train --help failed"
   ;;

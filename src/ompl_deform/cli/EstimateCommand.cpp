@@ -21,10 +21,10 @@
 #include "ompl_deform/estimation/RpropEstimator.h"
 #include "ompl_deform/estimation/SampleObjective.h"
 #include "ompl_deform/estimation/SamplesFile.h"
-#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/fem/BoxMesher.h"
 #include "ompl_deform/fem/GmshReader.h"
 #include "ompl_deform/fem/TetGenReader.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/util/OutputFile.h"
 
 namespace ompl_deform::cli {
@@ -176,8 +176,8 @@ void runEstimate(const EstimateArgs& a) {
   if (a.method != "rprop" && a.method != "joint" && a.method != "both")
     throw est::EstimationError("--method must be rprop, joint or both");
   std::vector<util::OutputFile::Named> outputs = {{"--material-out", a.materialOut},
-                                                {"--surface-plot", a.surfacePlot},
-                                                {"--synthesize", a.synthesize}};
+                                                  {"--surface-plot", a.surfacePlot},
+                                                  {"--synthesize", a.synthesize}};
   util::OutputFile::checkAll(outputs, {{"--samples", a.samples}, {"--mesh", a.mesh}});
   est::ProbeModel::Options po;
   po.latticeDivisions = a.lattice;

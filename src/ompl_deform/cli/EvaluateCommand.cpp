@@ -11,11 +11,11 @@
 #include <sstream>
 
 #include "ompl_deform/cli/Commands.h"
-#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/gp/CostModel.h"
 #include "ompl_deform/gp/CrossValidation.h"
 #include "ompl_deform/gp/TrajectoryFeatures.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/util/OutputFile.h"
 
 namespace ompl_deform::cli {
@@ -246,10 +246,10 @@ void heatMap(const dataset::DataSet& d, const EvalArgs& a, int m) {
 
 void runEvaluate(const EvalArgs& args) {
   util::OutputFile::checkAll({{"--predictions", args.predictions},
-                            {"--curve-size", args.curveSize},
-                            {"--curve-neighbors", args.curveNeighbors},
-                            {"--svg", args.svg}},
-                           {{"--data", args.data}});
+                              {"--curve-size", args.curveSize},
+                              {"--curve-neighbors", args.curveNeighbors},
+                              {"--svg", args.svg}},
+                             {{"--data", args.data}});
   if (!args.noCv && args.cv.folds < 2)
     throw std::runtime_error("--folds: " + std::to_string(args.cv.folds) +
                              " folds: cross-validation needs at least 2 (--no-cv skips it)");

@@ -28,8 +28,8 @@
 namespace ompl_deform::cli {
 namespace {
 
-using dataset::DataSet;
 using cost::DataSetGenerator;
+using dataset::DataSet;
 
 struct GenerateOptions {
   std::string object, out, shard, robot, anchor = "bottom", merge, contact = "sliding";

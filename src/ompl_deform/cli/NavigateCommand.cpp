@@ -13,10 +13,10 @@
 #include "ompl_deform/cli/Commands.h"
 #include "ompl_deform/cli/PlanReport.h"
 #include "ompl_deform/cli/ScenePicture.h"
-#include "ompl_deform/util/OutputFile.h"
 #include "ompl_deform/navigation/NavigationError.h"
 #include "ompl_deform/navigation/NavigationSetup.h"
 #include "ompl_deform/planning/PathEvaluator.h"
+#include "ompl_deform/util/OutputFile.h"
 
 namespace ompl_deform::cli {
 namespace {

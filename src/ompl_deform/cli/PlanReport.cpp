@@ -10,7 +10,6 @@
 #include <stdexcept>
 
 #include "ompl_deform/cli/ScenePicture.h"
-#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/util/NumberParser.h"
@@ -140,7 +139,7 @@ void writePlanOutputs(const ScenePicture& picture, const std::string& svg, const
 }
 
 std::vector<util::OutputFile::Named> sceneInputs(const planning::Scene& scene,
-                                               std::vector<util::OutputFile::Named> extra) {
+                                                 std::vector<util::OutputFile::Named> extra) {
   for (const auto& d : scene.deformables) {
     const std::string what = "deformable '" + d.name + "'";
     if (!d.modelFile.empty()) extra.emplace_back(what + " model", scene.resolve(d.modelFile));

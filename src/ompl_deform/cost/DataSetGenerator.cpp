@@ -68,7 +68,8 @@ void GeneratorSettings::validate() const {
   contact.validate();
 }
 
-DataSetGenerator::DataSetGenerator(DeformableObjectConstPtr object, const GeneratorSettings& settings)
+DataSetGenerator::DataSetGenerator(DeformableObjectConstPtr object,
+                                   const GeneratorSettings& settings)
     : object_(std::move(object)), settings_(settings) {
   if (!object_) throw CostError("DataSetGenerator: object is null");
   settings_.validate();

@@ -22,8 +22,8 @@ ShardRows ShardedGeneration::pack(const dataset::DataSet& shard) {
   return r;
 }
 
-dataset::DataSet ShardedGeneration::unpack(const dataset::DataSetInfo& info, const ShardRows& rows, int rank,
-                                  int size) {
+dataset::DataSet ShardedGeneration::unpack(const dataset::DataSetInfo& info, const ShardRows& rows,
+                                           int rank, int size) {
   dataset::DataSet ds;
   ds.info = info;
   ds.info.simulation["shard"] = std::to_string(rank) + "/" + std::to_string(size);
@@ -38,7 +38,8 @@ dataset::DataSet ShardedGeneration::unpack(const dataset::DataSetInfo& info, con
   return ds;
 }
 
-dataset::DataSet ShardedGeneration::mergeRows(const dataset::DataSetInfo& info, const std::vector<ShardRows>& rows) {
+dataset::DataSet ShardedGeneration::mergeRows(const dataset::DataSetInfo& info,
+                                              const std::vector<ShardRows>& rows) {
   const int size = static_cast<int>(rows.size());
   std::vector<std::pair<std::string, dataset::DataSet>> shards;
   for (int r = 0; r < size; ++r)

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
+#include "ompl_deform/dataset/DataSet.h"
 
 namespace ompl_deform::cost {
 
@@ -86,10 +86,12 @@ class ShardedGeneration {
   /** \brief \p shard's rows in flat form. */
   static ShardRows pack(const dataset::DataSet& shard);
   /** \brief Shard \p rank of \p size rebuilt from \p rows with header \p info. */
-  static dataset::DataSet unpack(const dataset::DataSetInfo& info, const ShardRows& rows, int rank, int size);
+  static dataset::DataSet unpack(const dataset::DataSetInfo& info, const ShardRows& rows, int rank,
+                                 int size);
   /** \brief Every rank's rows (\p rows[r] from rank r) merged into one data set with header
       \p info (the shard header of any rank). Throws like DataSetGenerator::merge. */
-  static dataset::DataSet mergeRows(const dataset::DataSetInfo& info, const std::vector<ShardRows>& rows);
+  static dataset::DataSet mergeRows(const dataset::DataSetInfo& info,
+                                    const std::vector<ShardRows>& rows);
 
   /** \brief Run this rank's shard, agree, gather, merge and (rank 0) write \p out; the
       checkpoint of a written run is removed on every rank. Errors of one rank are returned in

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "ompl_deform/estimation/EstimationError.h"
-#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/fem/LineReader.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 
 namespace ompl_deform::estimation {
 

@@ -3,8 +3,8 @@
 #include <limits>
 
 #include "ompl_deform/estimation/EstimationError.h"
-#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/fem/LineReader.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 
 namespace ompl_deform::estimation {
 

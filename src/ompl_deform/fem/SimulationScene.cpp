@@ -83,8 +83,8 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m,
         limit << "1e" << exponent;
       else
         limit << maxCells;
-      throw std::runtime_error(where(file, c) + "'mesh.box.cells' gives more than " +
-                               limit.str() + " cells");
+      throw std::runtime_error(where(file, c) + "'mesh.box.cells' gives more than " + limit.str() +
+                               " cells");
     }
     const Eigen::Vector3d center =
         b["center"] ? getVector3(file, b["center"], "mesh.box.center") : Eigen::Vector3d::Zero();
@@ -106,8 +106,7 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m,
     const std::string ext = std::filesystem::path(path).extension().string();
     if (ext == ".msh") return std::make_shared<TetMesh>(GmshReader::read(path));
     if (ext == ".node" || ext == ".ele") return std::make_shared<TetMesh>(TetGenReader::read(path));
-    const std::string anchor =
-        m["anchor"] ? getString(file, m["anchor"], "mesh.anchor") : "none";
+    const std::string anchor = m["anchor"] ? getString(file, m["anchor"], "mesh.anchor") : "none";
     if (anchor != "none" && anchor != "bottom" && anchor != "top")
       throw std::runtime_error(where(file, m["anchor"]) +
                                "mesh.anchor must be 'none', 'bottom' or 'top'");
@@ -233,7 +232,8 @@ SimulationScene readScene(const std::string& file, const SceneObjectSource* obje
         (std::filesystem::exists(file, ec) ? "not a regular file" : "no such file") + ")");
   YAML::Node root;
   try {
-    root = YAML::Load(util::InputFile::readAll(file, util::InputFile::kMaxConfigBytes, "scene file"));
+    root =
+        YAML::Load(util::InputFile::readAll(file, util::InputFile::kMaxConfigBytes, "scene file"));
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(file + ": cannot open scene file");
   } catch (const YAML::ParserException& e) {

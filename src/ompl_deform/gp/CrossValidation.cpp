@@ -154,7 +154,8 @@ std::vector<ErrorBudgetTier> CrossValidation::errorBudget(const dataset::DataSet
   return out;
 }
 
-CrossValidationResult CrossValidation::run(const dataset::DataSet& d, const CrossValidationOptions& a,
+CrossValidationResult CrossValidation::run(const dataset::DataSet& d,
+                                           const CrossValidationOptions& a,
                                            const Progress& progress) {
   const int units = foldUnits(d, a.byRow);
   if (a.folds < 2 || a.folds > units)

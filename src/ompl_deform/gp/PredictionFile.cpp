@@ -8,9 +8,9 @@
 #include <sstream>
 #include <vector>
 
-#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/gp/GpError.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/util/InputFile.h"
 
 namespace ompl_deform::gp {

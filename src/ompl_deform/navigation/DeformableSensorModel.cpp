@@ -4,11 +4,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/fem/FemError.h"
+#include "ompl_deform/navigation/NavigationError.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/util/InputFile.h"
 #include "ompl_deform/util/IoError.h"
-#include "ompl_deform/navigation/NavigationError.h"
 
 namespace ompl_deform::navigation {
 namespace {

@@ -4,7 +4,8 @@
 
 namespace ompl_deform::navigation {
 
-DeformedSection::DeformedSection(cost::ContactSimulatorConstPtr simulator, const Eigen::Isometry3d& pose,
+DeformedSection::DeformedSection(cost::ContactSimulatorConstPtr simulator,
+                                 const Eigen::Isometry3d& pose,
                                  const std::vector<Eigen::Vector3d>& path, double scanHeight)
     : simulator_(std::move(simulator)), pose_(pose), scanHeight_(scanHeight) {
   const auto& nodes = simulator_->object().mesh.nodes();

@@ -9,12 +9,12 @@
 #include <set>
 #include <sstream>
 
-#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/fem/FemError.h"
+#include "ompl_deform/navigation/NavigationError.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/util/InputFile.h"
 #include "ompl_deform/util/IoError.h"
 #include "ompl_deform/util/OutputFile.h"
-#include "ompl_deform/navigation/NavigationError.h"
 
 namespace fs = std::filesystem;
 

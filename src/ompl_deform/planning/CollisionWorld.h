@@ -91,6 +91,7 @@ using CollisionWorldConstPtr = std::shared_ptr<const CollisionWorld>;
     Scene::rigidView() to include them as rigid meshes) with backend \p backend: "bullet"
     (default) or "fcl". Throws PlanningError for an unknown backend name, listing the valid
     ones, or for invalid obstacles. */
-CollisionWorldConstPtr makeCollisionWorld(const Scene& scene, const std::string& backend = "bullet");
+CollisionWorldConstPtr makeCollisionWorld(const Scene& scene,
+                                          const std::string& backend = "bullet");
 
 }  // namespace ompl_deform::planning

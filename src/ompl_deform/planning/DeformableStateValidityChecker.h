@@ -17,11 +17,11 @@ class DeformableStateValidityChecker : public ompl::base::StateValidityChecker {
  public:
   /** \brief Checker over \p si's space with rigid obstacles \p world and the state-to-pose map
       \p geometry; throws PlanningError for null arguments. */
-  DeformableStateValidityChecker(const ompl::base::SpaceInformationPtr& si, CollisionWorldConstPtr world,
-                                 StateGeometryConstPtr geometry);
+  DeformableStateValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                                 CollisionWorldConstPtr world, StateGeometryConstPtr geometry);
   /** \brief As above with a StateGeometry of \p si's space at plane height \p planeHeight. */
-  DeformableStateValidityChecker(const ompl::base::SpaceInformationPtr& si, CollisionWorldConstPtr world,
-                                 double planeHeight = 0.0);
+  DeformableStateValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                                 CollisionWorldConstPtr world, double planeHeight = 0.0);
   /** \brief Within bounds and free of rigid obstacles. */
   bool isValid(const ompl::base::State* state) const override;
   /** \brief isValid(state), with \p dist set to clearance(state). */

@@ -47,7 +47,8 @@ cost::RobotShape SceneSetup::simulationRobot(const Scene& scene,
   return cost::RobotShape::sphere(r);
 }
 
-cost::DeformableObjectConstPtr SceneSetup::readObject(const Scene& scene, const DeformableInstance& d) {
+cost::DeformableObjectConstPtr SceneSetup::readObject(const Scene& scene,
+                                                      const DeformableInstance& d) {
   if (cost::ObjectLibrary::has(d.object))
     return std::make_shared<const cost::DeformableObject>(cost::ObjectLibrary::make(d.object));
   throw PlanningError(scene.source + ": deformable '" + d.name + "': object '" + d.object +

@@ -17,8 +17,8 @@ const cost::ContactSimulator& checked(const cost::ContactSimulatorConstPtr& sim,
 }
 }  // namespace
 
-SimulatedDeformationCost::SimulatedDeformationCost(cost::ContactSimulatorConstPtr simulator, int dim,
-                                                   double radius, std::string name,
+SimulatedDeformationCost::SimulatedDeformationCost(cost::ContactSimulatorConstPtr simulator,
+                                                   int dim, double radius, std::string name,
                                                    const Eigen::Isometry3d& pose,
                                                    std::size_t cacheCapacity)
     : DeformationCostFunction((checked(simulator, name), name), radius, dim, pose),
@@ -36,9 +36,9 @@ SimulatedDeformationCostPtr SimulatedDeformationCost::create(
 }
 
 SimulatedDeformationCostPtr SimulatedDeformationCost::forModel(
-    const gp::CostModel& model, cost::DeformableObjectConstPtr object, const cost::RobotShape& robot,
-    const cost::ContactSettings& settings, std::string name, const Eigen::Isometry3d& pose,
-    std::size_t cacheCapacity) {
+    const gp::CostModel& model, cost::DeformableObjectConstPtr object,
+    const cost::RobotShape& robot, const cost::ContactSettings& settings, std::string name,
+    const Eigen::Isometry3d& pose, std::size_t cacheCapacity) {
   if (object && !model.object().empty() && model.object() != object->name)
     throw std::invalid_argument("SimulatedDeformationCost '" + name + "': the GP model is of '" +
                                 model.object() + "', the simulated object is '" + object->name +

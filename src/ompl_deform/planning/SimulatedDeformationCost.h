@@ -56,8 +56,8 @@ class SimulatedDeformationCost : public DeformationCostFunction {
       the predicted cost clip segments identically. Throws std::invalid_argument if the model
       describes another object than \p object (by name). */
   static SimulatedDeformationCostPtr forModel(
-      const gp::CostModel& model, cost::DeformableObjectConstPtr object, const cost::RobotShape& robot,
-      const cost::ContactSettings& settings, std::string name,
+      const gp::CostModel& model, cost::DeformableObjectConstPtr object,
+      const cost::RobotShape& robot, const cost::ContactSettings& settings, std::string name,
       const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
       std::size_t cacheCapacity = 4096);
 
@@ -90,7 +90,8 @@ class SimulatedDeformationCost : public DeformationCostFunction {
   double quantum_ = 1e-6;
   mutable std::mutex mutex_;
   mutable std::list<std::pair<Key, ResultConstPtr>> lru_;  // most recent first
-  mutable std::unordered_map<Key, std::list<std::pair<Key, ResultConstPtr>>::iterator, KeyHash> map_;
+  mutable std::unordered_map<Key, std::list<std::pair<Key, ResultConstPtr>>::iterator, KeyHash>
+      map_;
   mutable std::size_t simulations_ = 0, hits_ = 0;
 };
 
