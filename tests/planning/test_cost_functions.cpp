@@ -208,7 +208,7 @@ TEST(GpDeformationCost, LoadNamesTheInstanceAndFile) {
   const auto g = GpDeformationCost::create(curtainModel(), "c");
   EXPECT_EQ(f->segmentCost({0, -1, 0}, {0, 1, 0}).mean, g->segmentCost({0, -1, 0}, {0, 1, 0}).mean);
   std::filesystem::remove(path);
-  EXPECT_THROW(GpDeformationCost::create(nullptr, "x"), std::invalid_argument);
+  EXPECT_THROW(GpDeformationCost::create(nullptr, "x"), PlanningError);
 }
 
 SimulatedDeformationCostPtr simulated(
@@ -271,11 +271,11 @@ TEST(SimulatedDeformationCost, MovingObjectAndSegmentTogetherKeepsTheCost) {
   const double c0 = f0->segmentCost(a, b).mean;
   ASSERT_GT(c0, 0);
   EXPECT_NEAR(fT->segmentCost(T * a, T * b).mean, c0, 1e-6 * c0);
-  EXPECT_THROW(SimulatedDeformationCost(nullptr, 2, 1.0, "x"), std::invalid_argument);
+  EXPECT_THROW(SimulatedDeformationCost(nullptr, 2, 1.0, "x"), PlanningError);
   auto teddy = std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make("foam_cube"));
   EXPECT_THROW(SimulatedDeformationCost::forModel(*curtainModel(), teddy,
                                                   cost::RobotShape::sphere(0.05), {}, "x"),
-               std::invalid_argument);
+               PlanningError);
 }
 
 struct Agreement {

@@ -19,6 +19,7 @@
 #include "ompl_deform/planning/DeformationCostObjective.h"
 #include "ompl_deform/planning/GpDeformationCost.h"
 #include "ompl_deform/planning/PathEvaluator.h"
+#include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/SimulatedDeformationCost.h"
 
 namespace ob = ompl::base;
@@ -116,7 +117,7 @@ TEST(DeformationObjective, RiskFactorAddsKSigma) {
     EXPECT_NEAR(obj.motionCost(a.get(), b.get()).value(), base + 0.4 * k * std::sqrt(pred.variance),
                 1e-9 * base);
   }
-  EXPECT_THROW(obj.setRiskFactor(-1), std::invalid_argument);
+  EXPECT_THROW(obj.setRiskFactor(-1), PlanningError);
 }
 
 TEST(DeformationObjective, ParallelEvaluationIsBitwiseSerial) {

@@ -13,6 +13,7 @@
 #include "CurtainTestModel.h"
 #include "ompl_deform/planning/GpDeformationCost.h"
 #include "ompl_deform/planning/PathEvaluator.h"
+#include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/SimulatedDeformationCost.h"
 
 namespace ob = ompl::base;
@@ -166,16 +167,16 @@ TEST(PathEvaluator, BreaksCostsDownPerObjectAndCarriesTheStateAcrossCorners) {
   EXPECT_GE(c.objects[0].simulatedCost, inside - 1e-9 * whole);
   EXPECT_LE(c.objects[0].simulatedCost, inside + crossing + 1e-9 * whole);
   EXPECT_LT(c.objects[0].simulatedCost, whole);
-  EXPECT_THROW(eval.simulateObject(1, pts), std::invalid_argument);
+  EXPECT_THROW(eval.simulateObject(1, pts), PlanningError);
 }
 
 TEST(PathEvaluator, RejectsMismatchedSimulatorLists) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   auto geometry = std::make_shared<StateGeometry>(space.get());
   auto gp = GpDeformationCost::create(curtainModel(), "a");
-  EXPECT_THROW(PathEvaluator(geometry, {gp, gp}, {nullptr}), std::invalid_argument);
-  EXPECT_THROW(PathEvaluator(nullptr, {gp}), std::invalid_argument);
-  EXPECT_THROW(PathEvaluator(geometry, {nullptr}), std::invalid_argument);
+  EXPECT_THROW(PathEvaluator(geometry, {gp, gp}, {nullptr}), PlanningError);
+  EXPECT_THROW(PathEvaluator(nullptr, {gp}), PlanningError);
+  EXPECT_THROW(PathEvaluator(geometry, {nullptr}), PlanningError);
   const PathEvaluator eval(geometry, {gp});
   const PathCost c = eval.evaluatePoints({Vec(0, -1, 0)}, 0);
   EXPECT_EQ(c.predicted.mean, 0.0);

@@ -19,7 +19,7 @@ class DeformedSection {
   /** \brief Simulate \p simulator's object placed at world \p pose while the robot's
       reference point follows the world polyline \p path (>= 2 points, z = the plane of the
       object's model); the section is cut at world height \p scanHeight. Throws
-      std::invalid_argument as ContactSimulator::simulatePath. */
+      cost::CostError as ContactSimulator::simulatePath. */
   DeformedSection(cost::ContactSimulatorConstPtr simulator, const Eigen::Isometry3d& pose,
                   const std::vector<Eigen::Vector3d>& path, double scanHeight);
   /** \brief World segments of the section when the robot has travelled \p arcLength m along

@@ -1,4 +1,5 @@
 #include "ompl_deform/planning/DeformationCostObjective.h"
+#include "ompl_deform/planning/PlanningError.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <algorithm>
@@ -12,8 +13,8 @@ namespace ompl_deform::planning {
 namespace {
 void checkAlpha(double alpha) {
   if (!(alpha >= 0 && alpha <= 1))
-    throw std::invalid_argument("DeformationCostObjective: alpha must be in [0, 1], got " +
-                                std::to_string(alpha));
+    throw PlanningError("DeformationCostObjective: alpha must be in [0, 1], got " +
+                        std::to_string(alpha));
 }
 }  // namespace
 
@@ -26,7 +27,7 @@ DeformationCostObjective::DeformationCostObjective(const ob::SpaceInformationPtr
       geometry_(std::move(geometry)) {
   checkAlpha(alpha);
   for (const auto& o : objects_)
-    if (!o) throw std::invalid_argument("DeformationCostObjective: null cost function");
+    if (!o) throw PlanningError("DeformationCostObjective: null cost function");
   weights_.assign(objects_.size(), 1.0);
   if (!geometry_) geometry_ = std::make_shared<StateGeometry>(si->getStateSpace().get());
   description_ = "Deformation cost (alpha * C_def + (1 - alpha) * C_travel)";
@@ -91,15 +92,15 @@ void DeformationCostObjective::setAlpha(double alpha) {
 
 void DeformationCostObjective::setObjectWeight(std::size_t index, double weight) {
   if (!(weight >= 0) || !std::isfinite(weight))
-    throw std::invalid_argument("DeformationCostObjective: weight of object " +
-                                std::to_string(index) + " must be finite and >= 0");
+    throw PlanningError("DeformationCostObjective: weight of object " + std::to_string(index) +
+                        " must be finite and >= 0");
   weights_.at(index) = weight;
 }
 
 void DeformationCostObjective::setRiskFactor(double k) {
   if (!(k >= 0))
-    throw std::invalid_argument("DeformationCostObjective: risk factor must be >= 0, got " +
-                                std::to_string(k));
+    throw PlanningError("DeformationCostObjective: risk factor must be >= 0, got " +
+                        std::to_string(k));
   riskFactor_ = k;
 }
 

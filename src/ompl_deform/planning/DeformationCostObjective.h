@@ -23,7 +23,7 @@ namespace ompl_deform::planning {
 class DeformationCostObjective : public ompl::base::OptimizationObjective {
  public:
   /** \brief Objective over \p si with the deformable objects \p objects, weight \p alpha in
-      [0, 1] (throws std::invalid_argument outside) and robot reference point from \p geometry
+      [0, 1] (throws PlanningError outside) and robot reference point from \p geometry
       (nullptr: built from si's state space, plane height 0). */
   DeformationCostObjective(const ompl::base::SpaceInformationPtr& si,
                            std::vector<DeformationCostFunctionPtr> objects, double alpha = 0.5,

@@ -93,6 +93,8 @@ void DeformationPRMstar::setup() {
   if (!sampler_) sampler_ = si_->allocValidStateSampler();
 }
 
+// The setters behind declareParam throw std::invalid_argument: OMPL's setParam reports that as
+// a refused value instead of letting it escape.
 void DeformationPRMstar::setThreads(unsigned n) {
   if (n > kMaxThreads)
     throw std::invalid_argument("DeformationPRMstar: threads must be in [0, " +

@@ -127,7 +127,8 @@ class DeformationPRMstar : public ompl::base::Planner {
   /** \brief Fixed number of neighbors; 0 = PRM* rule. */
   unsigned getMaxNearestNeighbors() const { return maxNearestNeighbors_; }
   /** \brief Worker threads for edge costing and roadmap validation; 0 = hardware
-      concurrency; throws std::invalid_argument above kMaxThreads. */
+      concurrency; throws std::invalid_argument (which OMPL's setParam reports as a refused value)
+     above kMaxThreads. */
   void setThreads(unsigned n);
   /** \brief Worker threads for edge costing; 0 = hardware concurrency. */
   unsigned getThreads() const { return threads_; }

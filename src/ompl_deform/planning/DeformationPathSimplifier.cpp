@@ -1,4 +1,5 @@
 #include "ompl_deform/planning/DeformationPathSimplifier.h"
+#include "ompl_deform/planning/PlanningError.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +20,7 @@ DeformationPathSimplifier::DeformationPathSimplifier(ob::SpaceInformationPtr si,
                                                      ob::OptimizationObjectivePtr objective)
     : si_(std::move(si)), objective_(std::move(objective)) {
   if (!si_ || !objective_)
-    throw std::invalid_argument("DeformationPathSimplifier: null space information or objective");
+    throw PlanningError("DeformationPathSimplifier: null space information or objective");
 }
 
 bool DeformationPathSimplifier::better(ob::Cost a, ob::Cost b) const {

@@ -9,7 +9,7 @@ namespace ompl_deform::planning {
 
 namespace {
 const gp::CostModel& checked(const gp::CostModelPtr& model, const std::string& name) {
-  if (!model) throw std::invalid_argument("GpDeformationCost '" + name + "': cost model is null");
+  if (!model) throw PlanningError("GpDeformationCost '" + name + "': cost model is null");
   return *model;
 }
 }  // namespace

@@ -43,7 +43,7 @@ class GpDeformationCost : public DeformationCostFunction {
   };
 
   /** \brief Cost of \p model placed as instance \p name at world \p pose (dim 2: the model's
-      circle lies in the object frame's xy plane). Throws std::invalid_argument for a null
+      circle lies in the object frame's xy plane). Throws PlanningError for a null
       model. */
   GpDeformationCost(gp::CostModelPtr model, std::string name,
                     const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity());

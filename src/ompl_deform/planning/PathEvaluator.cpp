@@ -1,4 +1,5 @@
 #include "ompl_deform/planning/PathEvaluator.h"
+#include "ompl_deform/planning/PlanningError.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <algorithm>
@@ -36,23 +37,23 @@ PathEvaluator::PathEvaluator(StateGeometryConstPtr geometry,
       objects_(std::move(objects)),
       simulators_(std::move(simulators)),
       pricing_(std::move(pricing)) {
-  if (!geometry_) throw std::invalid_argument("PathEvaluator: state geometry is null");
+  if (!geometry_) throw PlanningError("PathEvaluator: state geometry is null");
   for (size_t i = 0; i < objects_.size(); ++i)
     if (!objects_[i])
-      throw std::invalid_argument("PathEvaluator: cost function " + std::to_string(i) + " is null");
+      throw PlanningError("PathEvaluator: cost function " + std::to_string(i) + " is null");
   if (!simulators_.empty() && simulators_.size() != objects_.size())
-    throw std::invalid_argument("PathEvaluator: " + std::to_string(simulators_.size()) +
-                                " simulators for " + std::to_string(objects_.size()) +
-                                " objects (need none or one per object)");
+    throw PlanningError("PathEvaluator: " + std::to_string(simulators_.size()) +
+                        " simulators for " + std::to_string(objects_.size()) +
+                        " objects (need none or one per object)");
   if (pricing_.weights.empty()) pricing_.weights.assign(objects_.size(), 1.0);
   if (pricing_.weights.size() != objects_.size())
-    throw std::invalid_argument("PathEvaluator: " + std::to_string(pricing_.weights.size()) +
-                                " weights for " + std::to_string(objects_.size()) + " objects");
+    throw PlanningError("PathEvaluator: " + std::to_string(pricing_.weights.size()) +
+                        " weights for " + std::to_string(objects_.size()) + " objects");
   for (double w : pricing_.weights)
     if (!(w >= 0) || !std::isfinite(w))
-      throw std::invalid_argument("PathEvaluator: object weights must be finite and >= 0");
+      throw PlanningError("PathEvaluator: object weights must be finite and >= 0");
   if (!(pricing_.riskFactor >= 0) || !std::isfinite(pricing_.riskFactor))
-    throw std::invalid_argument("PathEvaluator: the risk factor must be finite and >= 0");
+    throw PlanningError("PathEvaluator: the risk factor must be finite and >= 0");
 }
 
 PathCost PathEvaluator::evaluate(const ompl::geometric::PathGeometric& path) const {
@@ -78,8 +79,8 @@ double PathEvaluator::simulateObject(std::size_t index, const std::vector<Eigen:
   if (wholePath) *wholePath = 0;
   const SimulatedDeformationCostPtr& sim = simulators_.empty() ? nullptr : simulators_.at(index);
   if (!sim)
-    throw std::invalid_argument("PathEvaluator: object '" + objects_.at(index)->name() +
-                                "' has no simulator");
+    throw PlanningError("PathEvaluator: object '" + objects_.at(index)->name() +
+                        "' has no simulator");
   if (points.size() < 2) return 0;
   const Eigen::Isometry3d inv = sim->pose().inverse();
   std::vector<Eigen::Vector3d> local;

@@ -89,7 +89,7 @@ class PathEvaluator {
  public:
   /** \brief Evaluator of paths whose states \p geometry maps to the world, with predictors
       \p objects, either no simulators or one per object (nullptr: that object is not
-      simulated), and \p pricing. Throws std::invalid_argument for a null geometry or object,
+      simulated), and \p pricing. Throws PlanningError for a null geometry or object,
       a simulator or weight list of another length, or a negative weight or risk factor. */
   PathEvaluator(StateGeometryConstPtr geometry, std::vector<DeformationCostFunctionPtr> objects,
                 std::vector<SimulatedDeformationCostPtr> simulators = {}, PathPricing pricing = {});
@@ -104,7 +104,7 @@ class PathEvaluator {
   PathCost evaluatePoints(const std::vector<Eigen::Vector3d>& points, double travelLength) const;
   /** \brief Simulated cost of object \p index along the world polyline \p points, counted
       inside its bounding circle or sphere (ObjectPathCost::simulatedCost); \p wholePath, if
-      given, receives the sum over all steps (throws std::invalid_argument if the object has
+      given, receives the sum over all steps (throws PlanningError if the object has
       no simulator). */
   double simulateObject(std::size_t index, const std::vector<Eigen::Vector3d>& points,
                         double* wholePath = nullptr) const;

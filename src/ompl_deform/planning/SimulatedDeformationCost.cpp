@@ -1,4 +1,5 @@
 #include "ompl_deform/planning/SimulatedDeformationCost.h"
+#include "ompl_deform/planning/PlanningError.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,7 @@ namespace ompl_deform::planning {
 namespace {
 const cost::ContactSimulator& checked(const cost::ContactSimulatorConstPtr& sim,
                                       const std::string& name) {
-  if (!sim)
-    throw std::invalid_argument("SimulatedDeformationCost '" + name + "': simulator is null");
+  if (!sim) throw PlanningError("SimulatedDeformationCost '" + name + "': simulator is null");
   return *sim;
 }
 }  // namespace
@@ -40,9 +40,8 @@ SimulatedDeformationCostPtr SimulatedDeformationCost::forModel(
     const cost::RobotShape& robot, const cost::ContactSettings& settings, std::string name,
     const Eigen::Isometry3d& pose, std::size_t cacheCapacity) {
   if (object && !model.object().empty() && model.object() != object->name)
-    throw std::invalid_argument("SimulatedDeformationCost '" + name + "': the GP model is of '" +
-                                model.object() + "', the simulated object is '" + object->name +
-                                "'");
+    throw PlanningError("SimulatedDeformationCost '" + name + "': the GP model is of '" +
+                        model.object() + "', the simulated object is '" + object->name + "'");
   return create(std::move(object), robot, settings, model.dim(), model.radius(), std::move(name),
                 pose, cacheCapacity);
 }
@@ -55,8 +54,8 @@ std::size_t SimulatedDeformationCost::KeyHash::operator()(const Key& k) const {
 
 void SimulatedDeformationCost::setCacheQuantum(double metres) {
   if (!(metres > 0) || !std::isfinite(metres))
-    throw std::invalid_argument("SimulatedDeformationCost '" + name() +
-                                "': cache quantum must be finite and > 0");
+    throw PlanningError("SimulatedDeformationCost '" + name() +
+                        "': cache quantum must be finite and > 0");
   std::lock_guard<std::mutex> lock(mutex_);
   quantum_ = metres;
   lru_.clear();

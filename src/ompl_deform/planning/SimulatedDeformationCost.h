@@ -39,7 +39,7 @@ class SimulatedDeformationCost : public DeformationCostFunction {
  public:
   /** \brief Cost of \p simulator's object placed as \p name at world \p pose, clipped with
       the bounding circle (\p dim 2, the object frame's xy plane) or sphere (\p dim 3) of
-      \p radius. \p cacheCapacity chords are cached (0: none). Throws std::invalid_argument
+      \p radius. \p cacheCapacity chords are cached (0: none). Throws PlanningError
       for a null simulator, a bad dim or radius. */
   SimulatedDeformationCost(cost::ContactSimulatorConstPtr simulator, int dim, double radius,
                            std::string name,
@@ -53,7 +53,7 @@ class SimulatedDeformationCost : public DeformationCostFunction {
       const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
       std::size_t cacheCapacity = 4096);
   /** \brief As create(), with the dimension and radius of \p model so that the simulated and
-      the predicted cost clip segments identically. Throws std::invalid_argument if the model
+      the predicted cost clip segments identically. Throws PlanningError if the model
       describes another object than \p object (by name). */
   static SimulatedDeformationCostPtr forModel(
       const gp::CostModel& model, cost::DeformableObjectConstPtr object,
