@@ -16,7 +16,7 @@ namespace {
 
 /* Defaults are gp::CostModelOptions' (shared with `evaluate`). */
 struct TrainArgs {
-  const gp::CostModelOptions defaults;
+  const gp::CostModelOptions defaults{};
   std::string data, out, kernel = defaults.kernel, strategy = "gpd", target = defaults.target,
                          backTransform = defaults.backTransform, features = defaults.features;
   double targetScale = defaults.targetScale, minNoise = defaults.train.minNoiseRatio;
