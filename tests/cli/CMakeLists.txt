@@ -7,8 +7,11 @@ ompl_deform_add_test(test_cli_progress cli test_progress_bar.cpp
   ${PROJECT_SOURCE_DIR}/src/ompl_deform/cli/ProgressBar.cpp)
 # ompl-deform predict against gp::CostModel::predict (the binary is run as a user runs it).
 ompl_deform_add_test(test_cli_predict gp test_cli_predict.cpp)
-target_compile_definitions(test_cli_predict PRIVATE OMPL_DEFORM_EXE="$<TARGET_FILE:ompl-deform>")
-add_dependencies(test_cli_predict ompl-deform)
+if(TARGET test_cli_predict)  # not in ThreadSanitizer builds
+  target_compile_definitions(test_cli_predict PRIVATE
+    OMPL_DEFORM_EXE="$<TARGET_FILE:ompl-deform>")
+  add_dependencies(test_cli_predict ompl-deform)
+endif()
 set(gen_script ${CMAKE_CURRENT_SOURCE_DIR}/GenerateIdentity.cmake)
 # Serial, --threads 2, --shard 0/2 + 1/2 + --merge, and a killed-then-resumed run: identical files.
 add_test(NAME cli_generate_identity
