@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds everything and runs the whole test suite under the
+# sanitizers (not yet the test command: a clean run on 2 cores exceeds its 30-minute budget):
+#  1. every test (GoogleTest suites, CLI and ROS tests, a short run of every fuzz target) in
+#     one optimised Clang build of the shared libraries under AddressSanitizer +
+#     UndefinedBehaviorSanitizer,
+#  2. the tests whose code starts threads once more under ThreadSanitizer (GCC),
+#  3. downstream projects built against the installed package: all modules, and the FEM
+#     component alone.
+# One build per sanitizer keeps a clean run on 2 cores within the CI budget; the plain GCC
+# Release build is what scripts/demo.sh builds.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+./scripts/install-deps.sh
+start=$(date +%s)
+phase() { echo "== $1 ($(($(date +%s) - start)) s)"; }
+common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3)
+
+phase "build and test everything under ASan + UBSan (Clang, with the fuzz targets)"
+cmake -S . -B build-asan "${common[@]}" -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DCMAKE_CXX_FLAGS=-gline-tables-only -DOMPL_DEFORM_BUILD_FUZZERS=ON \
+  -DOMPL_DEFORM_FUZZ_COVERAGE=OFF -DOMPL_DEFORM_PCH=ON >/dev/null
+cmake --build build-asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800
+
+phase "threaded tests under ThreadSanitizer (GCC)"
+cmake -S . -B build-tsan "${common[@]}" -DCMAKE_CXX_FLAGS=-g1 -DOMPL_DEFORM_TSAN=ON \
+  -DOMPL_DEFORM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-tsan -j"$jobs" --target threaded_tests
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+  ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L threads \
+  -R "$(sed -n 's/^OMPL_DEFORM_THREAD_TEST_REGEX:STRING=//p' build-tsan/CMakeCache.txt)" \
+  --timeout 1800
+
+phase "install and build downstream projects with find_package(ompl_deform)"
+rm -rf build-asan/install build-asan/downstream build-asan/downstream-fem
+cmake --install build-asan --prefix build-asan/install >/dev/null
+for d in downstream:tests/downstream downstream-fem:tests/downstream/fem_only; do
+  cmake -S "${d#*:}" -B "build-asan/${d%%:*}" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DCMAKE_PREFIX_PATH="$PWD/build-asan/install" >/dev/null
+  cmake --build "build-asan/${d%%:*}" -j"$jobs"
+done
+./build-asan/downstream/downstream_fem
+./build-asan/downstream-fem/downstream_fem_only
+./build-asan/downstream/downstream_plan "$PWD/build-asan/install/share/ompl_deform/demos/models/curtain_2d.gpm"
+./build-asan/install/bin/ompl-deform --version
+
+phase "all tests passed"
