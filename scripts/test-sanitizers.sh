@@ -7,8 +7,8 @@
 #  2. the tests whose code starts threads once more under ThreadSanitizer (GCC),
 #  3. downstream projects built against the installed package: all modules, and the FEM
 #     component alone.
-# One build per sanitizer keeps a clean run on 2 cores within the CI budget; the plain GCC
-# Release build is what scripts/demo.sh builds.
+# One build per sanitizer; the plain GCC Release build is what scripts/demo.sh and
+# scripts/test-all.sh build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
