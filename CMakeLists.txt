@@ -41,8 +41,17 @@ endif()
 if(OMPL_DEFORM_SANITIZE AND OMPL_DEFORM_TSAN)
   message(FATAL_ERROR "OMPL_DEFORM_TSAN cannot be combined with ASan (OMPL_DEFORM_SANITIZE)")
 endif()
+# UBSan checks left out of OMPL_DEFORM_SANITIZE builds: instrumenting every access through a
+# pointer keeps Eigen's small fixed-size kernels from being inlined (the FEM tests run 2x slower
+# with these four than without them, 5x slower than ASan alone), and ASan already reports null
+# and out-of-bounds accesses. Empty: every check of -fsanitize=undefined.
+set(OMPL_DEFORM_UBSAN_SKIP "alignment,null,object-size,vptr" CACHE STRING
+  "UndefinedBehaviorSanitizer checks not instrumented (-fno-sanitize=...)")
 if(OMPL_DEFORM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  if(OMPL_DEFORM_UBSAN_SKIP)
+    add_compile_options(-fno-sanitize=${OMPL_DEFORM_UBSAN_SKIP})
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(OMPL_DEFORM_TSAN)

@@ -76,3 +76,16 @@ endforeach()
 
 file(GLOB cfg_seeds ${src}/tests/data/cli/*.cfg ${src}/benchmarks/configs/*.cfg)
 ompl_deform_add_fuzzer(bench_config LIBS ompl_deform_planning SEEDS ${cfg_seeds})
+
+# Readers of the estimation module (point clouds, materials, probing samples).
+ompl_deform_add_fuzzer(point_cloud LIBS ompl_deform_estimation)
+ompl_deform_add_fuzzer(material LIBS ompl_deform_estimation)
+ompl_deform_add_fuzzer(samples LIBS ompl_deform_estimation)
+
+# Readers of the navigation module (maps: the small hand-made seeds; the shipped corridor map is
+# larger than the inputs the short runs mutate).
+ompl_deform_add_fuzzer(occupancy_grid LIBS ompl_deform_navigation)
+ompl_deform_add_fuzzer(sensor_model LIBS ompl_deform_navigation)
+
+# The rows files of `ompl-deform predict`.
+ompl_deform_add_fuzzer(prediction_rows LIBS ompl_deform_gp)

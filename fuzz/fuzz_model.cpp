@@ -1,6 +1,7 @@
-// Fuzz target: GP model files (gp::CostModel::load). The payload checksum in the JSON header is
-// re-stamped over the mutated payload, so that mutations reach the checks and the model
-// construction behind it (inputs whose line 2 is not a JSON object are read as they are).
+// Fuzz target: GP model files (gp::CostModel::read). The checksums are re-stamped over the
+// mutated input, so that mutations reach the checks and the model construction behind them:
+// the payload checksum in the JSON header (line 2) and, from version 4, the header checksum of
+// line 3 (inputs whose line 2 is not a JSON object are read as they are).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -10,21 +11,23 @@
 
 #include "FuzzInput.h"
 #include "ompl_deform/gp/CostModel.h"
+#include "ompl_deform/util/Checksum.h"
 
 namespace {
 
-/** FNV-1a over 64-bit words from the file format's offset basis (docs/gp-model-format.md). */
-std::string payloadChecksum(const char* bytes, std::size_t words) {
-  std::uint64_t h = 1469598103934665603ull;
+namespace util = ompl_deform::util;
+
+/** The payload checksum of a model file of \p version (docs/gp-model-format.md): before
+    version 4 FNV-1a over 64-bit words from the legacy start value, then bytewise FNV-1a. */
+std::string payloadChecksum(int version, const char* bytes, std::size_t words) {
+  if (version >= 4) return util::toHex(util::fnv1a64(bytes, 8 * words));
+  std::uint64_t h = util::kLegacyFnvBasis;
   for (std::size_t i = 0; i < words; ++i) {
     std::uint64_t w;
     std::memcpy(&w, bytes + 8 * i, 8);
-    h ^= w;
-    h *= 1099511628211ull;
+    h = util::fnv1a64Step(h, w);
   }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return util::toHex(h);
 }
 
 std::string restamp(const std::string& text) {
@@ -32,13 +35,24 @@ std::string restamp(const std::string& text) {
   if (a == std::string::npos) return text;
   const std::size_t b = text.find('\n', a + 1);
   if (b == std::string::npos) return text;
+  int version = 0;
+  if (std::sscanf(text.c_str(), "%*s %d", &version) != 1) return text;
   nlohmann::json h = nlohmann::json::parse(text.substr(a + 1, b - a - 1), nullptr, false);
   if (h.is_discarded() || !h.is_object()) return text;
-  std::size_t payload = text.size() - (b + 1);
+  std::size_t start = b + 1;  // the payload's first byte
+  if (version >= 4) {
+    const std::size_t c = text.find('\n', b + 1);
+    if (c == std::string::npos) return text;
+    start = c + 1;
+  }
+  std::size_t payload = text.size() - start;
   const char* end = "\nend\n";
   if (payload >= 5 && text.compare(text.size() - 5, 5, end) == 0) payload -= 5;
-  h["payload_checksum"] = payloadChecksum(text.data() + b + 1, payload / 8);
-  return text.substr(0, a + 1) + h.dump() + text.substr(b);
+  h["payload_checksum"] = payloadChecksum(version, text.data() + start, payload / 8);
+  const std::string head = text.substr(0, a + 1) + h.dump() + "\n";
+  if (version < 4) return head + text.substr(b + 1);
+  return head + "header_checksum " + util::toHex(util::fnv1a64(head.data(), head.size())) + "\n" +
+         text.substr(start);
 }
 
 }  // namespace

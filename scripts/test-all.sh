@@ -1,42 +1,50 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything and runs the whole test suite:
-#  1. the full GoogleTest suite under CTest (Release build of the shared libraries; CLI, ROS
-#     and format tests included),
-#  2. the util and FEM tests once more under AddressSanitizer + UndefinedBehaviorSanitizer,
-#  3. downstream projects built against the installed package: every module, and the FEM
+#  1. every test (GoogleTest suites, CLI, ROS and format tests, a short run of every fuzz
+#     target) in one optimised Clang build of the shared libraries under AddressSanitizer +
+#     UndefinedBehaviorSanitizer (leak checking on);
+#  2. the test cases whose code starts threads once more, under ThreadSanitizer (GCC);
+#  3. downstream projects built against the installed package: all modules, and the FEM
 #     component alone.
-# scripts/test-sanitizers.sh runs the whole suite under ASan + UBSan and the threaded tests
-# under ThreadSanitizer.
+# scripts/demo.sh builds the plain GCC Release build that users run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 ./scripts/install-deps.sh
 start=$(date +%s)
 phase() { echo "== $1 ($(($(date +%s) - start)) s)"; }
+common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
+  -DOMPL_DEFORM_PCH=ON)
+ctest_args=(--output-on-failure -j"$jobs" --timeout 1800)
 
-phase "build and test (Release)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
-cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
-
-phase "util and FEM tests under ASan + UBSan"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DEFORM_SANITIZE=ON \
-  -DOMPL_DEFORM_FEM_ONLY=ON -DOMPL_DEFORM_BUILD_BENCHMARKS=OFF \
-  -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
-cmake --build build-asan -j"$jobs" --target test_fem test_util
+phase "build and test everything under ASan + UBSan (Clang, with the fuzz targets)"
+cmake -S . -B build-asan "${common[@]}" -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DCMAKE_CXX_FLAGS=-gline-tables-only -DOMPL_DEFORM_BUILD_FUZZERS=ON \
+  -DOMPL_DEFORM_FUZZ_COVERAGE=OFF >/dev/null
+cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800
+  LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp ctest --test-dir build-asan "${ctest_args[@]}"
+
+phase "threaded tests under ThreadSanitizer (GCC)"
+cmake -S . -B build-tsan "${common[@]}" -DCMAKE_CXX_FLAGS=-g1 -DOMPL_DEFORM_TSAN=ON \
+  -DOMPL_DEFORM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-tsan -j"$jobs" --target threaded_tests
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+  ctest --test-dir build-tsan "${ctest_args[@]}" -L threads \
+  -R "$(sed -n 's/^OMPL_DEFORM_THREAD_TEST_REGEX:STRING=//p' build-tsan/CMakeCache.txt)"
 
 phase "install and build downstream projects with find_package(ompl_deform)"
-rm -rf build/install build/downstream build/downstream-fem
-cmake --install build --prefix build/install >/dev/null
+inst=build-asan/install
+rm -rf "$inst" build-asan/downstream build-asan/downstream-fem
+cmake --install build-asan --prefix "$inst" >/dev/null
 for d in downstream:tests/downstream downstream-fem:tests/downstream/fem_only; do
-  cmake -S "${d#*:}" -B "build/${d%%:*}" -DCMAKE_PREFIX_PATH="$PWD/build/install" >/dev/null
-  cmake --build "build/${d%%:*}" -j"$jobs"
+  cmake -S "${d#*:}" -B "build-asan/${d%%:*}" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DCMAKE_PREFIX_PATH="$PWD/$inst" >/dev/null
+  cmake --build "build-asan/${d%%:*}" -j"$jobs"
 done
-./build/downstream/downstream_fem
-./build/downstream-fem/downstream_fem_only
-./build/downstream/downstream_plan "$PWD/build/install/share/ompl_deform/demos/models/curtain_2d.gpm"
-./build/install/bin/ompl-deform --version
+./build-asan/downstream/downstream_fem
+./build-asan/downstream-fem/downstream_fem_only
+./build-asan/downstream/downstream_plan "$PWD/$inst/share/ompl_deform/demos/models/curtain_2d.gpm"
+"./$inst/bin/ompl-deform" --version
 
 phase "all tests passed"

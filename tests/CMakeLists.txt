@@ -11,6 +11,33 @@ set(OMPL_DEFORM_THREADED_TESTS test_cost_generator test_cost_sharding test_cost_
 set(OMPL_DEFORM_THREAD_TEST_REGEX "Parallel|Concurrent|Thread|Shard" CACHE STRING
   "ctest -R regex of the test cases whose code starts threads")
 add_custom_target(threaded_tests)
+# With OMPL_DEFORM_PCH the test executables of a module share one precompiled header (GoogleTest,
+# Eigen and, for the modules on OMPL, its setup headers), compiled once in test_pch_<module> (a
+# program without tests, so that its flags, -fPIE included, are the test programs').
+function(ompl_deform_test_pch name module)
+  if(NOT OMPL_DEFORM_PCH OR NOT TARGET ompl_deform::${module})
+    return()
+  endif()
+  set(holder test_pch_${module})
+  if(NOT TARGET ${holder})
+    set(stub ${CMAKE_CURRENT_BINARY_DIR}/${holder}.cpp)
+    if(NOT EXISTS ${stub})
+      file(WRITE ${stub} "// The precompiled header of the ${module} tests.\n")
+    endif()
+    add_executable(${holder} ${stub})
+    target_link_libraries(${holder} PRIVATE ompl_deform::${module} GTest::gtest_main)
+    target_compile_definitions(${holder} PRIVATE ${OMPL_DEFORM_TEST_DEFINITIONS})
+    set(headers <gtest/gtest.h> <Eigen/Dense> <memory> <string> <vector>)
+    if(module MATCHES "^(planning|navigation|arm)$")
+      list(APPEND headers <ompl/base/SpaceInformation.h> <ompl/geometric/SimpleSetup.h>)
+    endif()
+    target_precompile_headers(${holder} PRIVATE ${headers})
+  endif()
+  target_precompile_headers(${name} REUSE_FROM ${holder})
+endfunction()
+set(OMPL_DEFORM_TEST_DEFINITIONS OMPL_DEFORM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OMPL_DEFORM_TEST_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/cache")
 # ompl_deform_add_test(<name> <module> <sources...>): the one way to register a GoogleTest
 # executable. Test files are named test_<subject>.cpp; sources are relative to the calling
 # folder (or absolute, e.g. library sources compiled into a test) and are listed explicitly: a
@@ -51,9 +78,9 @@ function(ompl_deform_add_test name module)
     message(FATAL_ERROR "ompl_deform_add_test(${name}): no library ompl_deform::${module}")
   endif()
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    OMPL_DEFORM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-    OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  target_compile_definitions(${name} PRIVATE ${OMPL_DEFORM_TEST_DEFINITIONS})
+  ompl_deform_test_pch(${name} ${module})
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60
     ${OMPL_DEFORM_TEST_PROPERTIES})
 endfunction()

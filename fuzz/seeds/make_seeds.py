@@ -8,18 +8,20 @@ import struct
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-BASIS, PRIME, MASK = 1469598103934665603, 1099511628211, (1 << 64) - 1
+# The standard FNV-1a 64 offset basis, and the start value of the files written before the
+# data-set format 2, model format 4 and roadmap format 3.
+BASIS, LEGACY_BASIS = 14695981039346656037, 1469598103934665603
+PRIME, MASK = 1099511628211, (1 << 64) - 1
 
 
-def fnv_bytes(data):
-    h = BASIS
+def fnv_bytes(data, h=BASIS):
     for b in data:
         h = ((h ^ b) * PRIME) & MASK
     return h
 
 
 def fnv_words(doubles):
-    h = BASIS
+    h = LEGACY_BASIS
     for x in doubles:
         (w,) = struct.unpack("<Q", struct.pack("<d", x))
         h = ((h ^ w) * PRIME) & MASK
@@ -37,9 +39,9 @@ def hexf(x):
 
 
 # Roadmaps (bodies without the checksum line: the target appends it).
-def roadmap(space, dim, reals, costs, objects, verts, edges):
-    out = "ompl_deform_roadmap 2\nspace %d %d %s\ncosts %s\nobjects %d\n" % (
-        dim, reals, space, costs, len(objects))
+def roadmap(space, dim, reals, costs, objects, verts, edges, version=3):
+    out = "ompl_deform_roadmap %d\nspace %d %d %s\ncosts %s\nobjects %d\n" % (
+        version, dim, reals, space, costs, len(objects))
     for radius, odim, pose, name in objects:
         out += "o %s %d %s %s\n" % (float.hex(radius), odim, " ".join(map(hexf, pose)), name)
     out += "vertices %d\nedges %d\n" % (len(verts), len(edges))
@@ -61,6 +63,9 @@ write("roadmap", "r2_generic", roadmap(
     [(0, 1, 1.41, 0, 0, 1.41, 0, 0), (1, 2, 1.41, 0, 0, 1.41, 0, 0)]))
 body = se2.encode()
 write("roadmap", "se2_with_checksum", body + b"checksum %016x\n" % fnv_bytes(body))
+write("roadmap", "r2_generic_v2", roadmap(
+    "RealVector", 2, 2, "generic", [], [[0.0, 0.0], [1.0, 1.0]],
+    [(0, 1, 1.41, 0, 0, 1.41, 0, 0)], version=2))
 
 # STL, ASCII and binary, of the shipped pyramid.
 verts, tris = [], []
@@ -85,16 +90,19 @@ write("stl", "pyramid_ascii.stl", ascii_stl + "endsolid pyramid\n")
 write("stl", "pyramid_binary.stl", bytes(binary))
 
 
-# Short data sets: the first rows of the shipped ones, re-checksummed.
-def short_dataset(name, rows):
+# Short data sets: the first rows of the shipped ones, re-checksummed; version 1 over the
+# reader's %.17g rendering from the legacy start value, version 2 over the rows as written.
+def short_dataset(name, rows, version):
     lines = open(os.path.join(ROOT, "demos/models", name)).read().split("\n")
     header = json.loads(lines[1])
     body = ""
     for line in lines[3:3 + rows]:
         p = line.split()
         body += p[0] + "".join(" %s" % repr_g17(float(x)) for x in p[1:]) + "\n"
-    header["checksum"] = "%016x" % fnv_bytes(body.encode())
-    return "%s\n%s\nrows %d\n%send\n" % (lines[0], json.dumps(header, separators=(",", ":")),
+    basis = LEGACY_BASIS if version == 1 else BASIS
+    header["checksum"] = "%016x" % fnv_bytes(body.encode(), basis)
+    magic = "ompl_deform_dataset %d" % version
+    return "%s\n%s\nrows %d\n%send\n" % (magic, json.dumps(header, separators=(",", ":")),
                                           rows, body)
 
 
@@ -102,12 +110,16 @@ def repr_g17(x):
     return "%.17g" % x
 
 
-write("dataset", "curtain_2d_12rows.ds", short_dataset("curtain_2d.ds", 12))
-write("dataset", "foam_cube_3d_8rows.ds", short_dataset("foam_cube_3d.ds", 8))
+write("dataset", "curtain_2d_12rows.ds", short_dataset("curtain_2d.ds", 12, 1))
+write("dataset", "foam_cube_3d_8rows.ds", short_dataset("foam_cube_3d.ds", 8, 1))
+write("dataset", "curtain_2d_12rows_v2.ds", short_dataset("curtain_2d.ds", 12, 2))
+write("dataset", "foam_cube_3d_8rows_v2.ds", short_dataset("foam_cube_3d.ds", 8, 2))
 
 
-# Short models: the shipped headers with a few training rows.
-def short_model(path, rows, cholesky=False, strategy=None):
+# Short models: the shipped headers with a few training rows, as model format 3 (payload
+# checksum over 64-bit words from the legacy start value) or 4 (bytewise, standard basis, and a
+# header checksum on line 3).
+def short_model(path, rows, cholesky=False, strategy=None, version=3):
     with open(path, "rb") as f:
         magic = f.readline()
         header = json.loads(f.readline())
@@ -126,12 +138,18 @@ def short_model(path, rows, cholesky=False, strategy=None):
         header["strategy"] = "gpf"
     if strategy:
         header["strategy"] = strategy
+    if strategy == "idw":
+        header["target"] = {"back_transform": "median", "scale": 1.0, "transform": "none"}
     header["rows"] = rows
     header["has_cholesky"] = cholesky
     header["payload_doubles"] = len(values)
-    header["payload_checksum"] = "%016x" % fnv_words(values)
     blob = struct.pack("<%dd" % len(values), *values)
-    return magic + json.dumps(header, separators=(",", ":")).encode() + b"\n" + blob + b"\nend\n"
+    if version < 4:
+        header["payload_checksum"] = "%016x" % fnv_words(values)
+        return magic + json.dumps(header, separators=(",", ":")).encode() + b"\n" + blob + b"\nend\n"
+    header["payload_checksum"] = "%016x" % fnv_bytes(blob)
+    head = b"ompl_deform_gp_model 4\n" + json.dumps(header, separators=(",", ":")).encode() + b"\n"
+    return head + b"header_checksum %016x\n" % fnv_bytes(head) + blob + b"\nend\n"
 
 
 models = os.path.join(ROOT, "demos/models")
@@ -143,3 +161,58 @@ write("model", "curtain_2d_6rows_idw.gpm",
 write("model", "foam_cube_3d_6rows.gpm", short_model(os.path.join(models, "foam_cube_3d.gpm"), 6))
 write("model", "curtain_2d_v1_5rows.gpm",
       short_model(os.path.join(ROOT, "tests/gp/data/curtain_2d_v1.gpm"), 5))
+write("model", "curtain_2d_6rows_v4.gpm",
+      short_model(os.path.join(models, "curtain_2d.gpm"), 6, version=4))
+write("model", "curtain_2d_4rows_gpf_v4.gpm",
+      short_model(os.path.join(models, "curtain_2d.gpm"), 4, cholesky=True, version=4))
+
+# Point clouds: ASCII and binary PLY, ASCII and binary PCD (three points).
+cloud = [(0.0, 0.0, 0.0), (0.1, 0.0, 0.05), (0.0, 0.2, -0.1)]
+ply_head = ("ply\nformat %s 1.0\ncomment seed\nelement vertex 3\nproperty float x\n"
+            "property float y\nproperty float z\nproperty uchar red\nend_header\n")
+write("point_cloud", "cloud_ascii.ply",
+      ply_head % "ascii" + "".join("%r %r %r 7\n" % p for p in cloud))
+write("point_cloud", "cloud_binary_le.ply", (ply_head % "binary_little_endian").encode() +
+      b"".join(struct.pack("<3fB", *p, 7) for p in cloud))
+write("point_cloud", "cloud_binary_be.ply", (ply_head % "binary_big_endian").encode() +
+      b"".join(struct.pack(">3fB", *p, 7) for p in cloud))
+pcd_head = ("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 8 2\nTYPE F F F U\n"
+            "COUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA %s\n")
+write("point_cloud", "cloud_ascii.pcd",
+      pcd_head % "ascii" + "".join("%r %r %r 9\n" % p for p in cloud))
+write("point_cloud", "cloud_binary.pcd", (pcd_head % "binary").encode() +
+      b"".join(struct.pack("<ffdH", *p, 9) for p in cloud))
+
+# Estimation files: a material estimate and two probing samples.
+write("material", "foam.material.yaml",
+      "format: ompl_deform-material\nversion: 1\nyoungs_modulus: 14890  # Pa\n"
+      "youngs_modulus_ci95: [13170, 16610]\npoisson_ratio: 0.3\n"
+      "poisson_ratio_ci95: [0.28, 0.32]\ndensity: 30\n")
+samples = "ompl_deform-samples 1\n# two probes\nsamples 2\n"
+for f, c in (((0, 0, -5.0), (0.05, 0.05, 0.1)), ((0, 0, -10.0), (0.02, 0.03, 0.1))):
+    samples += "sample\nforce %r %r %r\ncontact %r %r %r\npoints 3\n" % (f + c)
+    samples += "".join("%r %r %r\n" % p for p in cloud)
+write("material", "foam_no_intervals.material.yaml",
+      "format: ompl_deform-material\nversion: 1\nyoungs_modulus: 1e4\npoisson_ratio: 0.45\n"
+      "density: 100\n")
+write("samples", "two_probes.samples", samples)
+
+# Maps: YAML, "@pgm", image (the target writes them as input.yaml and input.pgm).
+map_yaml = ("image: input.pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: %d\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n")
+pixels = bytes([254, 0, 205, 254, 254, 0, 254, 205, 0, 254, 254, 254])
+write("occupancy_grid", "p5_4x3", (map_yaml % 0 + "\n@pgm\n").encode() +
+      b"P5\n# seed\n4 3\n255\n" + pixels)
+write("occupancy_grid", "p2_4x3_negate", map_yaml % 1 + "\n@pgm\nP2\n4 3\n255\n" +
+      " ".join(str(p) for p in pixels) + "\n")
+write("occupancy_grid", "p5_16bit_2x2", (map_yaml % 0 + "\n@pgm\n").encode() +
+      b"P5\n2 2\n65535\n" + struct.pack(">4H", 65535, 0, 30000, 65535))
+
+# A sensor model: 0.1 m cells over 1 m (10 x 10), 180 beams, three entries.
+write("sensor_model", "three_entries.sensor",
+      "ompl_deform_sensor_model 1\n0.10000000000000001 0.5 180 1.5707963267948966 3\n"
+      "0 0 3 1 1.5 0.80000000000000004\n12 90 0 4 0 0\n99 179 2 2 4.5 10.25\n")
+
+# Rows files of `predict`: the first byte picks the dimension (even 2, odd 3).
+write("prediction_rows", "dim2_header", "0theta_s,theta_e,l\n0.5,3.5,0.4\n\n6.0,1.0,0.9\n")
+write("prediction_rows", "dim3", "1theta_s,phi_s,theta_e,phi_e,l\n0.5,0.1,3.5,-0.2,0.4\n")

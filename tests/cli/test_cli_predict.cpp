@@ -12,6 +12,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "common/ScratchFolder.h"
 #include "ompl_deform/gp/CostModel.h"
 
 namespace ompl_deform {
@@ -19,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string dir() {
-  const fs::path d =
-      fs::temp_directory_path() / ("ompl_deform_cli_predict_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d.string();
-}
+std::string dir() { return test::processScratch().path().string(); }
 
 std::string write(const std::string& name, const std::string& text) {
   const std::string p = dir() + "/" + name;

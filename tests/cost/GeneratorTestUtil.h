@@ -7,6 +7,7 @@
 #include <iterator>
 #include <string>
 
+#include "common/ScratchFolder.h"
 #include "ompl_deform/cost/DataSetGenerator.h"
 
 namespace ompl_deform::cost::test {
@@ -36,10 +37,7 @@ inline std::string readFile(const std::string& path) {
 }
 
 inline std::string tempPath(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("ompl_deform_gen_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  return ompl_deform::test::processScratch().file(name);
 }
 
 }  // namespace ompl_deform::cost::test

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/ScratchFolder.h"
 #include "ompl_deform/fem/FemError.h"
 #include "ompl_deform/fem/SimulationScene.h"
 
@@ -15,9 +16,7 @@ namespace fs = std::filesystem;
 
 /** Write \p text to a scene file in a fresh test folder; returns its path. */
 std::string writeScene(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "ompl_deform_test_simulation_scene";
-  fs::create_directories(dir);
-  const fs::path p = dir / (name + ".yaml");
+  const fs::path p = test::processScratch().path() / (name + ".yaml");
   std::ofstream(p) << text;
   return p.string();
 }

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/ScratchFolder.h"
 #include "ompl_deform/fem/FemError.h"
 #include "ompl_deform/fem/SurfaceMesh.h"
 #include "ompl_deform/fem/VoxelMesher.h"
@@ -26,10 +27,7 @@ using namespace ompl_deform::fem;
 namespace {
 
 std::string tempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ompl_deform_voxel_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  return ompl_deform::test::processScratch().file(name);
 }
 
 std::string writeFile(const std::string& name, const std::string& text) {

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "Synthetic.h"
+#include "common/ScratchFolder.h"
 #include "ompl_deform/gp/GpError.h"
 #include "ompl_deform/gp/PredictionFile.h"
 
@@ -16,10 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string tempFile(const std::string& name, const std::string& text) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ompl_deform_pred_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string p = (dir / name).string();
+  const std::string p = ompl_deform::test::processScratch().file(name);
   test::writeAll(p, text);
   return p;
 }

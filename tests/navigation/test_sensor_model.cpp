@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/ScratchFolder.h"
 #include "ompl_deform/navigation/BeamClassifier.h"
 #include "ompl_deform/navigation/BeamModel.h"
 #include "ompl_deform/navigation/DeformableSensorModel.h"
@@ -66,7 +67,7 @@ TEST(DeformableSensorModel, Eq65CountsOfAHandMadeLog) {
   // The model moves with the object: the same relative pose finds the same cell.
   EXPECT_EQ(m.cellOf({5.55, 3.05, 0.0}, at(6, 3)), cell);
 
-  const fs::path file = fs::temp_directory_path() / ("sensor_" + std::to_string(::getpid()));
+  const fs::path file = ompl_deform::test::processScratch().file("sensor");
   m.write(file.string());
   const DeformableSensorModel r = DeformableSensorModel::read(file.string());
   EXPECT_EQ(r.entries(), m.entries());

@@ -2,8 +2,18 @@
 ompl_deform_add_test(test_planning_geometry planning test_state_geometry.cpp)
 ompl_deform_add_test(test_planning_scene planning test_scene.cpp test_collision.cpp
   test_validity.cpp)
+# The curtain test data set and model (CurtainTestModel.h) are made once, by the fixture test,
+# before the tests that read them, instead of by each parallel test process.
+set(OMPL_DEFORM_TEST_PROPERTIES FIXTURES_REQUIRED curtain_model)
 ompl_deform_add_test(test_planning_objective planning test_cost_functions.cpp test_objective.cpp
   test_path_simulation.cpp)
+unset(OMPL_DEFORM_TEST_PROPERTIES)
+if(TARGET test_planning_objective)
+  add_test(NAME planning_curtain_model COMMAND test_planning_objective
+    --gtest_filter=CurtainTestModel.ModelIsFittedToTheGeneratedData)
+  set_tests_properties(planning_curtain_model PROPERTIES FIXTURES_SETUP curtain_model
+    LABELS "planning;threads")
+endif()
 ompl_deform_add_test(test_planning_prm planning test_prm.cpp test_roadmap_io.cpp
   test_parallel_for.cpp)
 ompl_deform_add_test(test_planning_setup planning test_setup.cpp test_baselines.cpp)

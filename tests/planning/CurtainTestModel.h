@@ -1,7 +1,8 @@
 // Shared fixtures of the objective tests: a small curtain 2D data set generated in the test
 // (fast contact settings) and a GPD-NN model fitted to it. ctest runs every test in its own
-// process, so both are cached in the temporary folder under a key of the generator's
-// fingerprint and the test binary's modification time (any rebuild makes new ones).
+// process, so both are cached in the build tree (OMPL_DEFORM_TEST_CACHE_DIR) under a key of the
+// generator's fingerprint and the test binary's modification time (any rebuild makes new ones);
+// the CTest fixture curtain_model makes them once before the tests that read them.
 #pragma once
 #include <filesystem>
 #include <functional>
@@ -54,7 +55,7 @@ inline std::string cachePath(const std::string& name) {
   const auto stamp = fs::last_write_time("/proc/self/exe", ec).time_since_epoch().count();
   const std::size_t key =
       std::hash<std::string>()(curtainGenerator().fingerprint() + "|" + std::to_string(stamp));
-  const fs::path dir = fs::temp_directory_path() / "ompl_deform_objective_tests";
+  const fs::path dir = OMPL_DEFORM_TEST_CACHE_DIR;
   fs::create_directories(dir, ec);
   return (dir / (std::to_string(key) + "_" + name)).string();
 }

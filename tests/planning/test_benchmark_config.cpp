@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/ScratchFolder.h"
 #include "ompl_deform/planning/BenchmarkConfig.h"
 #include "ompl_deform/planning/PlanningError.h"
 
@@ -15,9 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string writeConfig(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "ompl_deform_bench_cfg";
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
+  const fs::path p = ompl_deform::test::processScratch().path() / name;
   std::ofstream(p) << text;
   return p.string();
 }
@@ -125,8 +124,7 @@ TEST(BenchmarkConfig, NonRegularAndHugeConfigsAreRefused) {
         << e.what();
   }
   fs::remove(path);
-  const std::string fifo =
-      (fs::temp_directory_path() / "ompl_deform_bench_cfg" / "fifo.cfg").string();
+  const std::string fifo = ompl_deform::test::processScratch().file("fifo.cfg");
   fs::remove(fifo);
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   try {

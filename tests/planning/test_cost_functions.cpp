@@ -10,6 +10,7 @@
 #include <random>
 
 #include "CurtainTestModel.h"
+#include "common/ScratchFolder.h"
 #include "ompl_deform/cost/TrajectorySampler.h"
 #include "ompl_deform/planning/GpDeformationCost.h"
 #include "ompl_deform/planning/PlanningError.h"
@@ -199,8 +200,7 @@ TEST(GpDeformationCost, LoadNamesTheInstanceAndFile) {
     EXPECT_NE(what.find("duck 1"), std::string::npos) << what;
     EXPECT_NE(what.find("/nonexistent/model.gpm"), std::string::npos) << what;
   }
-  const auto path =
-      (std::filesystem::temp_directory_path() / "ompl_deform_h2_curtain.gpm").string();
+  const auto path = ompl_deform::test::processScratch().file("h2_curtain.gpm");
   curtainModel()->write(path);
   EXPECT_THROW(GpDeformationCost::read(path, "c", Eigen::Isometry3d::Identity(), "teddy"),
                PlanningError);

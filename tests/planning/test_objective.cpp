@@ -77,6 +77,16 @@ struct Pairs {
   std::vector<std::pair<ob::State*, ob::State*>> pairs;
 };
 
+// Also the CTest fixture that makes the cached data set and model before the other tests.
+TEST(CurtainTestModel, ModelIsFittedToTheGeneratedData) {
+  const auto& data = test::curtainData();
+  ASSERT_GT(data.size(), 100u);
+  EXPECT_EQ(curtainModel()->object(), "curtain");
+  EXPECT_EQ(curtainModel()->dataChecksum(), data.checksum());
+  EXPECT_GT(curtainModel()->size(), 0);
+  EXPECT_LE(static_cast<std::size_t>(curtainModel()->size()), data.size());
+}
+
 TEST(DeformationObjective, AlphaZeroIsExactlyTheDistance) {
   auto si = plane();
   DeformationCostObjective obj(si, twoCurtains(), 0.0);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/ScratchFolder.h"
 #include "ompl_deform/fem/SurfaceMesh.h"
 #include "ompl_deform/planning/CollisionWorld.h"
 #include "ompl_deform/planning/PlanningError.h"
@@ -25,8 +26,7 @@ namespace {
 
 /** A fresh folder with cube.obj (unit cube) and model.gpm (existence is all a scene needs). */
 fs::path sceneDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ompl_deform_scene_" + name + "_" + std::to_string(getpid()));
+  const fs::path dir = ompl_deform::test::processScratch().path() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   ompl_deform::fem::SurfaceMesh::box({1, 1, 1}).writeObj((dir / "cube.obj").string());

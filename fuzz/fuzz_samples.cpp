@@ -1,0 +1,14 @@
+// Fuzz target: probing-samples files (estimation::SamplesFile::read).
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "FuzzInput.h"
+#include "ompl_deform/estimation/SamplesFile.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = ompl_deform::fuzz::writeInput(
+      std::string_view(reinterpret_cast<const char*>(data), size), "input.samples");
+  ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::estimation::SamplesFile::read(path); });
+  return 0;
+}
