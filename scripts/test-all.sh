@@ -4,8 +4,8 @@
 #     target) in one optimised Clang build of the shared libraries under AddressSanitizer +
 #     UndefinedBehaviorSanitizer (leak checking on);
 #  2. the test cases whose code starts threads once more, under ThreadSanitizer (GCC);
-#  3. downstream projects built against the installed package: all modules, and the FEM
-#     component alone.
+#  3. downstream projects built against the installed package: all modules, the FEM component
+#     alone, and the README's examples (examples/), which are also run.
 # scripts/demo.sh builds the plain GCC Release build that users run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,16 +35,18 @@ TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
 
 phase "install and build downstream projects with find_package(ompl_deform)"
 inst=build-asan/install
-rm -rf "$inst" build-asan/downstream build-asan/downstream-fem
+rm -rf "$inst" build-asan/downstream build-asan/downstream-fem build-asan/examples
 cmake --install build-asan --prefix "$inst" >/dev/null
-for d in downstream:tests/downstream downstream-fem:tests/downstream/fem_only; do
+for d in downstream:tests/downstream downstream-fem:tests/downstream/fem_only examples:examples; do
   cmake -S "${d#*:}" -B "build-asan/${d%%:*}" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
     -DCMAKE_PREFIX_PATH="$PWD/$inst" >/dev/null
   cmake --build "build-asan/${d%%:*}" -j"$jobs"
 done
 ./build-asan/downstream/downstream_fem
 ./build-asan/downstream-fem/downstream_fem_only
-./build-asan/downstream/downstream_plan "$PWD/$inst/share/ompl_deform/demos/models/curtain_2d.gpm"
+./build-asan/examples/swap_into_ompl "$PWD/$inst/share/ompl_deform/demos/models/curtain_2d.gpm"
+./build-asan/examples/compare_planners "$PWD/$inst/share/ompl_deform/demos/scenes/curtain_corridor_2d.yaml" 1
+./examples/run_benchmark.sh "$PWD/$inst" build-asan/examples/bench
 "./$inst/bin/ompl-deform" --version
 
 phase "all tests passed"

@@ -5,10 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(ompl_deform REQUIRED)
 add_executable(downstream_fem main.cpp)
 target_link_libraries(downstream_fem PRIVATE ompl_deform::fem)
-# Planning: plain OMPL SimpleSetup with our checker, objective and DeformationPRMstar (run with
-# the path of demos/models/curtain_2d.gpm).
-add_executable(downstream_plan plan_main.cpp)
-target_link_libraries(downstream_plan PRIVATE ompl_deform::planning)
+# (Planning through the installed package: the examples/ project.)
 
 # Every installed header compiles on its own against the installed package (so none includes
 # a header that is not installed), each in its own translation unit.
@@ -23,7 +20,7 @@ foreach(h ${headers})
   list(APPEND header_sources ${src})
 endforeach()
 add_library(downstream_headers OBJECT ${header_sources})
-foreach(module util fem dataset cost gp estimation planning)
+foreach(module util fem dataset cost gp estimation planning navigation)
   if(TARGET ompl_deform::${module})
     target_link_libraries(downstream_headers PRIVATE ompl_deform::${module})
   endif()

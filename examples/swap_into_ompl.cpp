@@ -1,4 +1,4 @@
-// Downstream check of the planning module: a plain OMPL SimpleSetup over R^2 with our validity
+// Example: our classes swapped into a plain OMPL SimpleSetup over R^2: the validity
 // checker, deformation objective (GP curtain model from argv[1]) and DeformationPRMstar. Exit 0
 // only for an exact solution.
 #include <ompl/base/ScopedState.h>
@@ -35,7 +35,7 @@ goal: [1.4, 2.6]
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::cerr << "usage: downstream_plan CURTAIN_MODEL.gpm\n";
+    std::cerr << "usage: swap_into_ompl CURTAIN_MODEL.gpm\n";
     return 2;
   }
   try {
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
         ob::timedPlannerTerminationCondition(10.0),
         ob::exactSolnPlannerTerminationCondition(ss.getProblemDefinition())));
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) {
-      std::cout << "downstream_plan: no exact solution (" << status.asString() << ")\n";
+      std::cout << "swap_into_ompl: no exact solution (" << status.asString() << ")\n";
       return 1;
     }
     const og::PathGeometric& path = ss.getSolutionPath();
@@ -95,12 +95,12 @@ int main(int argc, char** argv) {
       travel += objective->travelCost(path.getState(i), path.getState(i + 1));
       deformation += objective->deformationCost(path.getState(i), path.getState(i + 1));
     }
-    std::cout << "downstream_plan: exact solution, " << path.getStateCount() << " states, travel "
+    std::cout << "swap_into_ompl: exact solution, " << path.getStateCount() << " states, travel "
               << travel << " m, weighted deformation " << deformation << ", "
               << planner->milestoneCount() << " milestones\n";
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "downstream_plan: " << e.what() << "\n";
+    std::cerr << "swap_into_ompl: " << e.what() << "\n";
     return 1;
   }
 }
