@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   }
   try {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(1);  // once, before any sampling: the run is repeatable
     const double seconds = argc == 3 ? std::atof(argv[2]) : 1.0;
     const odp::Scene scene = odp::Scene::read(argv[1]);
     odp::SetupOptions options;
@@ -32,7 +33,6 @@ int main(int argc, char** argv) {
     std::printf("%-20s %-8s %10s %14s %10s\n", "planner", "status", "travel", "deformation",
                 "objective");
     for (const std::string name : {"deformation_prmstar", "prmstar", "rrtstar", "bitstar"}) {
-      ompl::RNG::setSeed(1);
       odp::SceneSetup setup(scene, options);
       setup.setPlanner(name);
       const ob::PlannerStatus status = setup.simpleSetup()->solve(seconds);
