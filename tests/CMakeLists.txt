@@ -12,7 +12,7 @@ set(OMPL_DEFORM_THREAD_TEST_REGEX "Parallel|Concurrent|Thread|Shard" CACHE STRIN
   "ctest -R regex of the test cases whose code starts threads")
 add_custom_target(threaded_tests)
 # With OMPL_DEFORM_PCH the test executables of a module share one precompiled header (GoogleTest,
-# Eigen and, for the modules on OMPL, its setup headers), compiled once in test_pch_<module> (a
+# Eigen above util and, for the modules on OMPL, its setup headers), compiled once in test_pch_<module> (a
 # program without tests, so that its flags, -fPIE included, are the test programs').
 function(ompl_deform_test_pch name module)
   if(NOT OMPL_DEFORM_PCH OR NOT TARGET ompl_deform::${module})
@@ -27,7 +27,10 @@ function(ompl_deform_test_pch name module)
     add_executable(${holder} ${stub})
     target_link_libraries(${holder} PRIVATE ompl_deform::${module} GTest::gtest_main)
     target_compile_definitions(${holder} PRIVATE ${OMPL_DEFORM_TEST_DEFINITIONS})
-    set(headers <gtest/gtest.h> <Eigen/Dense> <memory> <string> <vector>)
+    set(headers <gtest/gtest.h> <memory> <string> <vector>)
+    if(NOT module STREQUAL "util")  # util is the one module without Eigen
+      list(APPEND headers <Eigen/Dense>)
+    endif()
     if(module MATCHES "^(planning|navigation|arm)$")
       list(APPEND headers <ompl/base/SpaceInformation.h> <ompl/geometric/SimpleSetup.h>)
     endif()
