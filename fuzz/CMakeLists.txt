@@ -76,3 +76,7 @@ endforeach()
 
 file(GLOB cfg_seeds ${src}/tests/data/cli/*.cfg ${src}/benchmarks/configs/*.cfg)
 ompl_deform_add_fuzzer(bench_config LIBS ompl_deform_planning SEEDS ${cfg_seeds})
+
+# Observations of the estimation module: depth PNGs with their companion YAML, probing CSVs.
+ompl_deform_add_fuzzer(depth_image LIBS ompl_deform_estimation)
+ompl_deform_add_fuzzer(probe_csv LIBS ompl_deform_estimation)

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang-format clang-14 libclang-rt-14-dev
   libeigen3-dev libnanoflann-dev liblbfgspp-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev libtbb-dev
+  libgtest-dev libbenchmark-dev libtbb-dev libpng-dev
   libbullet-dev libfcl-dev libompl-dev liburdfdom-dev libboost-graph-dev liborocos-kdl-dev
   libopenmpi-dev openmpi-bin python3 python3-sklearn python3-numpy
   # plugins/: pluginlib plugins and the ROS 1 node with its live-master test

@@ -5,6 +5,7 @@ which libFuzzer mutates far faster than the full files. Run from anywhere; idemp
 import json
 import os
 import struct
+import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -143,3 +144,22 @@ write("model", "curtain_2d_6rows_idw.gpm",
 write("model", "foam_cube_3d_6rows.gpm", short_model(os.path.join(models, "foam_cube_3d.gpm"), 6))
 write("model", "curtain_2d_v1_5rows.gpm",
       short_model(os.path.join(ROOT, "tests/gp/data/curtain_2d_v1.gpm"), 5))
+
+
+def png16(rows):
+    """A 16-bit grayscale PNG of the given rows of values."""
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data +
+                struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff))
+    raw = b"".join(b"\x00" + b"".join(struct.pack(">H", v) for v in r) for r in rows)
+    ihdr = struct.pack(">IIBBBBB", len(rows[0]), len(rows), 16, 0, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(raw)) +
+            chunk(b"IEND", b""))
+
+
+# fuzz_depth_image: the first byte picks the fuzzed file (even: the PNG, odd: the YAML).
+write("depth_image", "png", b"\x00" + png16([[1000, 0], [2000, 65535]]))
+write("depth_image", "yaml", b"\x01" + b"format: ompl_deform-depth-camera\nfx: 2\nfy: 2\ncx: 1\n"
+      b"cy: 1\ndepth_scale: 0.001\nmin_range: 0.3\nmax_range: 3\npose: [0, 0, 1, 1, 0, 0, 0]\n")
+write("probe_csv", "probe.csv", b"# probing\ncontact_x,contact_y,contact_z,force_x,force_y,"
+      b"force_z,cloud\n0,0,0.2,0,0,-3,scan01.ply\n0.01,0,0.2,0,0.5,-6,scan02.png\n")

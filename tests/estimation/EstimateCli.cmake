@@ -38,6 +38,17 @@ endif()
 if(EXISTS ${WORK}/bad.yaml)
   message(FATAL_ERROR "a failed run wrote bad.yaml")
 endif()
+# A probing CSV with a zero force: exit 1 naming the file and line, nothing written.
+file(WRITE ${WORK}/probes.csv "contact_x,contact_y,contact_z,force_x,force_y,force_z\n0,0,0.2,0,0,0\n")
+execute_process(COMMAND ${EXE} ${common} --probes ${WORK}/probes.csv --clouds ${WORK}/probes.csv
+    --material-out ${WORK}/bad.yaml
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "probes.csv:2: the force has zero magnitude")
+  message(FATAL_ERROR "bad probes: exit ${rc}, stderr: ${err}")
+endif()
+if(EXISTS ${WORK}/bad.yaml)
+  message(FATAL_ERROR "a failed run wrote bad.yaml")
+endif()
 execute_process(COMMAND ${EXE} estimate --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "--surface-plot")
   message(FATAL_ERROR "estimate --help: exit ${rc}\n${out}")

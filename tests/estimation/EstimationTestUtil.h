@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "ompl_deform/estimation/EstimationError.h"
 #include "ompl_deform/estimation/ProbeModel.h"
 #include "ompl_deform/estimation/ProbingSimulator.h"
 #include "ompl_deform/fem/BoxMesher.h"
@@ -35,6 +36,17 @@ inline std::vector<Sample> samples(const ProbeModelPtr& model, std::vector<doubl
   std::vector<Sample> out;
   for (double f : forces) out.push_back(sim.sampleAtForce(topCentre(), Eigen::Vector3d(0, 0, -f)));
   return out;
+}
+
+/** The message of the EstimationError \p f throws ("" if none). */
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const EstimationError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 /** A unique temporary path, removed on destruction. */

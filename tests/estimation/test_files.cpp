@@ -9,19 +9,6 @@ using namespace ompl_deform;
 using namespace ompl_deform::estimation;
 using namespace ompl_deform::estimation::test;
 
-namespace {
-// The message of the EstimationError \p f throws ("" if none).
-template <class F>
-std::string errorOf(F f) {
-  try {
-    f();
-  } catch (const EstimationError& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
-
 TEST(MaterialFile, RoundTrip) {
   TempPath file("material.yaml");
   MaterialEstimate m;

@@ -11,7 +11,7 @@ using namespace ompl_deform::estimation;
 using namespace ompl_deform::estimation::test;
 
 namespace {
-std::string errorOf(const std::string& path) {
+std::string cloudErrorOf(const std::string& path) {
   try {
     PointCloudFile::read(path);
   } catch (const EstimationError& e) {
@@ -116,10 +116,10 @@ TEST(PointCloudFile, BadCloudsGiveClearErrors) {
   };
   for (const Case& c : cases) {
     c.file.write(c.text);
-    const std::string what = errorOf(c.file.path);
+    const std::string what = cloudErrorOf(c.file.path);
     EXPECT_NE(what.find(c.expected), std::string::npos)
         << "got: " << what << "\nexpected: " << c.expected;
   }
-  EXPECT_NE(errorOf(ply.path + ".xyz"), "");
-  EXPECT_NE(errorOf("/nonexistent/cloud.ply"), "");
+  EXPECT_NE(cloudErrorOf(ply.path + ".xyz"), "");
+  EXPECT_NE(cloudErrorOf("/nonexistent/cloud.ply"), "");
 }

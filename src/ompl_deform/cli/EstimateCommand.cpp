@@ -17,6 +17,7 @@
 #include "ompl_deform/estimation/EstimationError.h"
 #include "ompl_deform/estimation/JointEstimator.h"
 #include "ompl_deform/estimation/MaterialFile.h"
+#include "ompl_deform/estimation/ProbeCsvFile.h"
 #include "ompl_deform/estimation/ProbingSimulator.h"
 #include "ompl_deform/estimation/RpropEstimator.h"
 #include "ompl_deform/estimation/SampleObjective.h"
@@ -34,7 +35,8 @@ namespace est = ompl_deform::estimation;
 namespace {
 
 struct EstimateArgs {
-  std::string mesh, samples, materialOut, surfacePlot, synthesize, method = "both";
+  std::string mesh, samples, probes, materialOut, surfacePlot, synthesize, method = "both";
+  std::vector<std::string> clouds;
   std::vector<double> box;
   int cells = 5, lattice = 6, plotSample = 0, plotGrid = 21, seed = 1;
   double initialE = 50, initialNu = 0.2, density = 100, trueE = 100, trueNu = 0.3;
@@ -171,20 +173,25 @@ void writeSurfacePlot(const EstimateArgs& a, const est::ProbeModel& model,
 }
 
 void runEstimate(const EstimateArgs& a) {
-  if (a.samples.empty() == a.synthesize.empty())
-    throw est::EstimationError("give exactly one of --samples and --synthesize");
+  if (a.samples.empty() + a.synthesize.empty() + a.probes.empty() != 2)
+    throw est::EstimationError("give exactly one of --samples, --probes and --synthesize");
+  if (!a.clouds.empty() && a.probes.empty()) throw est::EstimationError("--clouds needs --probes");
   if (a.method != "rprop" && a.method != "joint" && a.method != "both")
     throw est::EstimationError("--method must be rprop, joint or both");
   std::vector<util::OutputFile::Named> outputs = {{"--material-out", a.materialOut},
                                                   {"--surface-plot", a.surfacePlot},
                                                   {"--synthesize", a.synthesize}};
-  util::OutputFile::checkAll(outputs, {{"--samples", a.samples}, {"--mesh", a.mesh}});
+  util::OutputFile::checkAll(
+      outputs, {{"--samples", a.samples}, {"--probes", a.probes}, {"--mesh", a.mesh}});
   est::ProbeModel::Options po;
   po.latticeDivisions = a.lattice;
   po.density = a.density;
   const auto model = std::make_shared<const est::ProbeModel>(loadMesh(a), po);
-  const std::vector<est::Sample> samples =
-      a.synthesize.empty() ? est::SamplesFile::read(a.samples) : synthesize(a, model);
+  const std::string source = !a.samples.empty() ? a.samples : a.probes;
+  const std::vector<est::Sample> samples = !a.samples.empty() ? est::SamplesFile::read(a.samples)
+                                           : !a.probes.empty()
+                                               ? est::ProbeCsvFile::samples(a.probes, a.clouds)
+                                               : synthesize(a, model);
   if (a.plotSample < 0 || a.plotSample > static_cast<int>(samples.size()))
     throw est::EstimationError("--plot-sample " + std::to_string(a.plotSample) +
                                " is outside [1, " + std::to_string(samples.size()) + "]");
@@ -192,7 +199,7 @@ void runEstimate(const EstimateArgs& a) {
   std::cout << "mesh       " << model->mesh().numTets() << " tets, " << model->fixedNodes().size()
             << " nodes on the table, " << model->surfacePoints().size() << " surface points\n"
             << "samples    " << samples.size() << (a.synthesize.empty() ? " from " : " written to ")
-            << (a.synthesize.empty() ? a.samples : a.synthesize) << "\n";
+            << (a.synthesize.empty() ? source : a.synthesize) << "\n";
 
   est::JointEstimator::Options jo;
   jo.initialE = a.initialE * kPaPerNdm2;
@@ -274,6 +281,14 @@ void addEstimateCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 40));
   c->add_option("--samples", a->samples, "Samples file (docs/estimation.md)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--probes", a->probes,
+                "Instead of --samples: probing CSV of contact points and forces, each row's "
+                "observation in its cloud column or in --clouds (docs/estimation.md)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--clouds", a->clouds,
+                "Observations of the --probes rows in order (.ply, .pcd, or .png with its .yaml) "
+                "when the CSV has no cloud column")
       ->check(CLI::ExistingFile);
   c->add_option("--synthesize", a->synthesize,
                 "Instead of --samples: simulate 10 samples (3..30 N down at the top centre) "

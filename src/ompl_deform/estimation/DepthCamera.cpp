@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "ompl_deform/estimation/DepthImage.h"
 #include "ompl_deform/estimation/EstimationError.h"
 
 namespace ompl_deform::estimation {
@@ -76,21 +77,18 @@ std::vector<double> DepthCamera::depthImage(const fem::SurfaceMesh& mesh) const 
   return depth;
 }
 
-std::vector<Eigen::Vector3d> DepthCamera::pointCloud(const fem::SurfaceMesh& mesh) const {
-  const Options& o = options_;
-  const std::vector<double> depth = depthImage(mesh);
-  std::mt19937_64 rng(o.seed);
+DepthImage DepthCamera::image(const fem::SurfaceMesh& mesh) const {
+  std::vector<double> depth = depthImage(mesh);
+  std::mt19937_64 rng(options_.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  std::vector<Eigen::Vector3d> out;
-  for (int y = 0; y < o.height; ++y)
-    for (int x = 0; x < o.width; ++x) {
-      double z = depth[static_cast<size_t>(y) * o.width + x];
-      if (z == 0) continue;
-      if (o.depthSigma > 0) z += o.depthSigma * normal(rng);
-      const Eigen::Vector3d p((x + 0.5 - o.cx) / o.fx * z, (y + 0.5 - o.cy) / o.fy * z, z);
-      out.push_back(pose_ * p);
-    }
-  return out;
+  if (options_.depthSigma > 0)
+    for (double& z : depth)
+      if (z != 0) z = std::max(0.0, z + options_.depthSigma * normal(rng));
+  return DepthImage(options_, pose_, std::move(depth), "simulated depth image");
+}
+
+std::vector<Eigen::Vector3d> DepthCamera::pointCloud(const fem::SurfaceMesh& mesh) const {
+  return image(mesh).points();
 }
 
 }  // namespace ompl_deform::estimation

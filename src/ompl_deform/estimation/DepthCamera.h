@@ -7,6 +7,8 @@
 
 namespace ompl_deform::estimation {
 
+class DepthImage;
+
 /** \brief Simulated depth camera (thesis 4.1.2): a pinhole camera that renders a triangle
     surface into a depth image by z-buffered rasterisation and returns it as a point cloud.
 
@@ -35,7 +37,10 @@ class DepthCamera {
   DepthCamera(const Options& options, const Eigen::Isometry3d& cameraToWorld);
   /** \brief Depth image (row-major, height x width; 0 where nothing valid is seen). */
   std::vector<double> depthImage(const fem::SurfaceMesh& mesh) const;
-  /** \brief The valid pixels of depthImage() with noise, as points in the world frame. */
+  /** \brief depthImage() with noise (a noisy depth that is no longer positive becomes 0), with
+      the intrinsics and pose. */
+  DepthImage image(const fem::SurfaceMesh& mesh) const;
+  /** \brief The valid pixels of image(), as points in the world frame. */
   std::vector<Eigen::Vector3d> pointCloud(const fem::SurfaceMesh& mesh) const;
   /** \brief The options. */
   const Options& options() const { return options_; }

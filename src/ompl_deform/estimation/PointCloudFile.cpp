@@ -5,9 +5,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "ompl_deform/estimation/EstimationError.h"
+#include "ompl_deform/util/AtomicFileWriter.h"
 #include "ompl_deform/util/InputFile.h"
 #include "ompl_deform/util/IoError.h"
 
@@ -290,6 +292,19 @@ std::vector<Eigen::Vector3d> PointCloudFile::readPcd(const std::string& path) {
       p.fail("DATA " + data + " is not supported (expected ascii or binary)");
     finish(path, points);
     return points;
+  });
+}
+
+void PointCloudFile::writePly(const std::string& path, const std::vector<Eigen::Vector3d>& points) {
+  asEstimationError([&] {
+    util::AtomicFileWriter file(path);
+    std::ostream& out = file.stream();
+    out.precision(std::numeric_limits<double>::max_digits10);
+    out << "ply\nformat ascii 1.0\ncomment ompl_deform point cloud\nelement vertex "
+        << points.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
+        << "end_header\n";
+    for (const auto& p : points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+    file.commit();
   });
 }
 

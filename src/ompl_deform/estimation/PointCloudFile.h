@@ -21,6 +21,9 @@ class PointCloudFile {
   static std::vector<Eigen::Vector3d> readPly(const std::string& path);
   /** \brief Read a PCD file. */
   static std::vector<Eigen::Vector3d> readPcd(const std::string& path);
+  /** \brief Write \p points as an ASCII PLY file (double x, y, z; round trip exact)
+      atomically; throws EstimationError naming the path. */
+  static void writePly(const std::string& path, const std::vector<Eigen::Vector3d>& points);
 };
 
 }  // namespace ompl_deform::estimation
