@@ -25,6 +25,9 @@ void addNavigatePlanCommand(CLI::App& app);
 /** \brief Register `ompl-deform bench` (OMPL benchmark configs, OMPL .log files). */
 void addBenchCommand(CLI::App& app);
 
+/** \brief Register `ompl-deform acquire` (tet mesh from depth scans, thesis 4.1.2). */
+void addAcquireCommand(CLI::App& app);
+
 /** \brief Register `ompl-deform estimate` (E and nu from probing samples, thesis 4.2). */
 void addEstimateCommand(CLI::App& app);
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   ompl_deform::cli::addEvaluateCommand(app);
   ompl_deform::cli::addPlanCommand(app);
   ompl_deform::cli::addBenchCommand(app);
+  ompl_deform::cli::addAcquireCommand(app);
   ompl_deform::cli::addEstimateCommand(app);
   ompl_deform::cli::addPredictCommand(app);
   ompl_deform::cli::addNavigatePlanCommand(app);

@@ -514,4 +514,29 @@ SurfaceMesh SurfaceMesh::box(const Eigen::Vector3d& size, const Eigen::Vector3d&
   return SurfaceMesh(std::move(v), std::move(f), "box");
 }
 
+SurfaceMesh SurfaceMesh::cylinder(double radius, double height, int segments,
+                                  const Eigen::Vector3d& center) {
+  if (!(radius > 0 && height > 0 && std::isfinite(radius) && std::isfinite(height)) ||
+      segments < 3 || !center.allFinite())
+    throw FemError("cylinder: radius and height must be finite and positive, segments >= 3");
+  std::vector<Eigen::Vector3d> v;
+  for (int k = 0; k < segments; ++k) {
+    const double a = 2 * M_PI * k / segments;
+    for (double z : {-0.5 * height, 0.5 * height})
+      v.push_back(center + Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), z));
+  }
+  const int bottom = static_cast<int>(v.size()), top = bottom + 1;
+  v.push_back(center - Eigen::Vector3d(0, 0, 0.5 * height));
+  v.push_back(center + Eigen::Vector3d(0, 0, 0.5 * height));
+  std::vector<Triangle> f;
+  for (int k = 0; k < segments; ++k) {
+    const int b0 = 2 * k, t0 = b0 + 1, b1 = 2 * ((k + 1) % segments), t1 = b1 + 1;
+    f.push_back({b0, b1, t1});
+    f.push_back({b0, t1, t0});
+    f.push_back({bottom, b1, b0});
+    f.push_back({top, t0, t1});
+  }
+  return SurfaceMesh(std::move(v), std::move(f), "cylinder");
+}
+
 }  // namespace ompl_deform::fem

@@ -93,6 +93,10 @@ class SurfaceMesh {
       inside. */
   static Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                            const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+  /** \brief Cylinder of \p radius and \p height with its axis along z, a prism over a regular
+      polygon of \p segments sides (>= 3) with closed caps, outward oriented. */
+  static SurfaceMesh cylinder(double radius, double height, int segments,
+                              const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
   /** \brief Axis-aligned box of extent \p size (12 triangles, outward oriented). */
   static SurfaceMesh box(const Eigen::Vector3d& size,
                          const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
