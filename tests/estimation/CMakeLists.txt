@@ -1,5 +1,6 @@
 ompl_deform_add_test(test_estimation estimation test_acquisition.cpp test_depth_camera.cpp test_estimate.cpp
-  test_files.cpp test_icp.cpp test_model.cpp test_observation_files.cpp test_point_cloud_file.cpp
+  test_files.cpp test_icp.cpp test_leave_one_out.cpp test_model.cpp test_observation_files.cpp
+  test_point_cloud_file.cpp
   test_probing.cpp)
 # `ompl-deform estimate` end to end: synthetic samples -> material file and SVG; a bad
 # samples file fails naming its record and writes nothing; --help.

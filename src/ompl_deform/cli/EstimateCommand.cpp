@@ -16,6 +16,7 @@
 #include "ompl_deform/cli/ProgressBar.h"
 #include "ompl_deform/estimation/EstimationError.h"
 #include "ompl_deform/estimation/JointEstimator.h"
+#include "ompl_deform/estimation/LeaveOneOut.h"
 #include "ompl_deform/estimation/MaterialFile.h"
 #include "ompl_deform/estimation/ProbeCsvFile.h"
 #include "ompl_deform/estimation/ProbingSimulator.h"
@@ -41,7 +42,7 @@ struct EstimateArgs {
   int cells = 5, lattice = 6, plotSample = 0, plotGrid = 21, seed = 1;
   double initialE = 50, initialNu = 0.2, density = 100, trueE = 100, trueNu = 0.3;
   std::vector<std::string> noise;
-  bool quiet = false;
+  bool quiet = false, noLeaveOneOut = false;
 };
 
 constexpr double kPaPerNdm2 = 100.0;  // 1 N/dm^2 = 100 Pa
@@ -172,6 +173,36 @@ void writeSurfacePlot(const EstimateArgs& a, const est::ProbeModel& model,
   file.commit();
 }
 
+// Each sample predicted from the joint estimate on the others (force and displacement).
+void printLeaveOneOut(const EstimateArgs& a, const est::ProbeModel& model,
+                      const std::vector<est::Sample>& samples, const est::JointEstimator& joint) {
+  std::unique_ptr<ProgressBar> bar;
+  if (!a.quiet) {
+    bar = std::make_unique<ProgressBar>(samples.size(), "leave-one-out");
+    bar->start();
+  }
+  const auto r = est::LeaveOneOut::run(model, samples, joint, [&](int done, int) {
+    if (bar) bar->update(static_cast<size_t>(done));
+  });
+  if (bar) bar->finish();
+  std::cout << "leave-one-out (each sample predicted from the joint estimate on the others):\n";
+  for (size_t k = 0; k < r.rows.size(); ++k) {
+    const auto& row = r.rows[k];
+    std::cout << "sample " << std::left << std::setw(5) << k + 1 << std::right << std::fixed
+              << std::setprecision(2) << " E " << std::setw(8)
+              << row.estimate.youngsModulus / kPaPerNdm2 << " N/dm^2  nu " << std::setprecision(3)
+              << row.estimate.poissonRatio << "  force " << std::setprecision(2)
+              << row.measuredForce << " N, predicted " << row.predictedForce << " N ("
+              << std::showpos << std::setprecision(1) << 100 * row.relativeForceError
+              << std::noshowpos << " %), surface rms " << std::setprecision(3)
+              << row.displacementRms * 1e3 << " mm\n";
+  }
+  std::cout << "leave-one-out force error: mean |e| " << std::setprecision(2)
+            << 100 * r.meanAbsRelativeForceError << " %, rms " << 100 * r.rmsRelativeForceError
+            << " %; surface rms " << std::setprecision(3) << r.rmsDisplacement * 1e3 << " mm\n"
+            << std::defaultfloat;
+}
+
 void runEstimate(const EstimateArgs& a) {
   if (a.samples.empty() + a.synthesize.empty() + a.probes.empty() != 2)
     throw est::EstimationError("give exactly one of --samples, --probes and --synthesize");
@@ -235,6 +266,7 @@ void runEstimate(const EstimateArgs& a) {
     });
     std::cout << "joint estimate over " << samples.size() << " samples:\n";
     printEstimate("joint", result);
+    if (!a.noLeaveOneOut && samples.size() >= 2) printLeaveOneOut(a, *model, samples, joint);
   } else {
     // The material of an Rprop-only run: the median over the samples.
     std::vector<double> E, nu;
@@ -315,6 +347,9 @@ void addEstimateCommand(CLI::App& app) {
   c->add_option("--plot-grid", a->plotGrid, "Grid points per axis of --surface-plot")
       ->capture_default_str()
       ->check(CLI::Range(3, 101));
+  c->add_flag("--no-leave-one-out", a->noLeaveOneOut,
+              "Skip the leave-one-out force and displacement prediction (one joint estimate per "
+              "sample)");
   c->add_flag("--quiet", a->quiet, "No progress output");
   c->callback([a] { runEstimate(*a); });
 }
