@@ -20,6 +20,29 @@ endif()
 if(NOT out MATCHES "leave-one-out force error: mean \\|e\\| 0\\.[0-9]+ %")
   message(FATAL_ERROR "no leave-one-out force error below 1 % in:\n${out}")
 endif()
+# The estimated material feeds the data-set generator: its header records the file's E and nu.
+execute_process(COMMAND ${EXE} generate --object foam_cube --dim 3 --count 2 --seed 7 --rows 2
+    --robot sphere:0.04 --step-length 0.02 -q --threads 1 --material ${WORK}/material.yaml
+    --out ${WORK}/estimated.ds
+  RESULT_VARIABLE rc OUTPUT_VARIABLE gout ERROR_VARIABLE gerr)
+file(STRINGS ${WORK}/estimated.ds header LIMIT_COUNT 2)
+# The first 12 characters of each value (the JSON writer prints the shortest round-trip form).
+string(REGEX MATCH "youngs_modulus: ([0-9.e+-]+)" _ "${material}")
+string(SUBSTRING ${CMAKE_MATCH_1} 0 12 fileE)
+string(REGEX MATCH "poisson_ratio: ([0-9.e+-]+)" _ "${material}")
+string(SUBSTRING ${CMAKE_MATCH_1} 0 12 fileNu)
+if(NOT rc EQUAL 0 OR NOT header MATCHES "\"youngs_modulus\":${fileE}"
+    OR NOT header MATCHES "\"poisson_ratio\":${fileNu}")
+  message(FATAL_ERROR "generate --material (${rc}) did not take E ${fileE}, nu ${fileNu}:\n"
+    "${header}\n${gerr}")
+endif()
+file(WRITE ${WORK}/broken.material.yaml "format: ompl_deform-material\nversion: 1\npoisson_ratio: 0.7\n")
+execute_process(COMMAND ${EXE} generate --object foam_cube --dim 3 --count 2 --seed 7 --rows 2 -q
+    --material ${WORK}/broken.material.yaml --out ${WORK}/broken.ds
+  RESULT_VARIABLE rc OUTPUT_VARIABLE gout ERROR_VARIABLE gerr)
+if(NOT rc EQUAL 1 OR NOT gerr MATCHES "broken.material.yaml:3: poisson_ratio" OR EXISTS ${WORK}/broken.ds)
+  message(FATAL_ERROR "a broken material file: exit ${rc}, stderr: ${gerr}")
+endif()
 file(READ ${WORK}/error.svg svg)
 if(NOT svg MATCHES "^<svg" OR NOT svg MATCHES "</svg>\n$")
   message(FATAL_ERROR "error.svg is not a complete SVG")

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "ompl_deform/fem/FemError.h"
+#include "ompl_deform/fem/MaterialFile.h"
 #include "ompl_deform/fem/SimulationScene.h"
 
 namespace ompl_deform::fem {
@@ -224,6 +225,39 @@ INSTANTIATE_TEST_SUITE_P(
                  "8: solve.duration / solve.time_step = 1e+10 steps is more than the limit"},
         BadScene{"unconstrained", std::string(kBox) + "solve:\n  mode: static\n",
                  "4: static solve: the problem is unconstrained"}));
+
+TEST(SimulationScene, ReadsTheMaterialFromAMaterialFile) {
+  // An estimated material (estimate --material-out) named relative to the scene; a key
+  // beside the file overrides it.
+  MaterialEstimate m;
+  m.material.youngsModulus = 14890;
+  m.material.poissonRatio = 0.27;
+  m.material.density = 25;
+  const std::string scene =
+      writeScene("with_material", std::string(kBox) + "material: {file: foam.material.yaml}\n");
+  const std::string matPath = (fs::path(scene).parent_path() / "foam.material.yaml").string();
+  MaterialFile::write(matPath, m);
+  const SimulationScene s = SimulationScene::read(scene);
+  EXPECT_DOUBLE_EQ(s.material.youngsModulus, 14890);
+  EXPECT_DOUBLE_EQ(s.material.poissonRatio, 0.27);
+  EXPECT_DOUBLE_EQ(s.material.density, 25);
+  const SimulationScene o = SimulationScene::read(
+      writeScene("with_material_override",
+                 std::string(kBox) + "material: {file: foam.material.yaml, poisson_ratio: 0.1}\n"));
+  EXPECT_DOUBLE_EQ(o.material.youngsModulus, 14890);
+  EXPECT_DOUBLE_EQ(o.material.poissonRatio, 0.1);
+  // A broken material file: the error names the scene line and the material file's line.
+  std::ofstream(matPath) << "format: ompl_deform-material\nversion: 1\nyoungs_modulus: -3\n";
+  try {
+    SimulationScene::read(scene);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(scene + ":"), std::string::npos) << what;
+    EXPECT_NE(what.find(matPath + ":3: youngs_modulus must be > 0"), std::string::npos) << what;
+  }
+  fs::remove(matPath);
+}
 
 TEST(SimulationScene, MissingAndNonRegularFilesAreNamed) {
   const std::string missing = (fs::temp_directory_path() / "no_such_scene_17.yaml").string();

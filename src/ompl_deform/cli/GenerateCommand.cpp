@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -19,6 +20,8 @@
 #include "ompl_deform/cost/DataSetGenerator.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/cost/ShardedGeneration.h"
+#include "ompl_deform/fem/FemError.h"
+#include "ompl_deform/fem/MaterialFile.h"
 #include "ompl_deform/util/OutputFile.h"
 
 #ifdef OMPL_DEFORM_WITH_MPI
@@ -39,6 +42,7 @@ struct GenerateOptions {
   std::uint64_t seed = 0;
   double radius = 0, stepLength = 0, maxTimeStep = 0;
   double youngsModulus = 0, poissonRatio = 0, density = 0;
+  std::string material;
   bool seedGiven = false, threadsGiven = false, quiet = false;
 };
 
@@ -53,9 +57,31 @@ extern "C" void onSignal(int sig) {
   throw std::runtime_error(option + ": " + what);
 }
 
+// The material file of --material (E, nu, density), or nothing.
+std::optional<fem::Material> materialFile(const GenerateOptions& o) {
+  if (o.material.empty()) return std::nullopt;
+  if (o.youngsModulus > 0 || o.poissonRatio > 0 || o.density > 0)
+    optionError("--material", "replaces --youngs-modulus, --poisson-ratio and --density");
+  try {
+    return fem::MaterialFile::read(o.material).material;
+  } catch (const fem::FemError& e) {
+    optionError("--material", e.what());
+  }
+}
+
 cost::DeformableObjectConstPtr readObject(const GenerateOptions& o) {
-  if (cost::ObjectLibrary::has(o.object))
-    return std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make(o.object));
+  const std::optional<fem::Material> fromFile = materialFile(o);
+  if (cost::ObjectLibrary::has(o.object)) {
+    auto obj = cost::ObjectLibrary::make(o.object);
+    if (fromFile) {
+      // The estimated elasticity and density; the object's damping stays.
+      obj.material.youngsModulus = fromFile->youngsModulus;
+      obj.material.poissonRatio = fromFile->poissonRatio;
+      obj.material.density = fromFile->density;
+      obj.material.validate("--material " + o.material);
+    }
+    return std::make_shared<cost::DeformableObject>(std::move(obj));
+  }
   if (!std::filesystem::is_regular_file(o.object)) {
     std::string names;
     for (const auto& n : cost::ObjectLibrary::names()) names += (names.empty() ? "" : ", ") + n;
@@ -63,6 +89,11 @@ cost::DeformableObjectConstPtr readObject(const GenerateOptions& o) {
                                 ") nor an existing mesh file");
   }
   fem::Material mat;
+  if (fromFile) {
+    mat.youngsModulus = fromFile->youngsModulus;
+    mat.poissonRatio = fromFile->poissonRatio;
+    mat.density = fromFile->density;
+  }
   if (o.youngsModulus > 0) mat.youngsModulus = o.youngsModulus;
   if (o.poissonRatio > 0) mat.poissonRatio = o.poissonRatio;
   if (o.density > 0) mat.density = o.density;
@@ -136,7 +167,8 @@ void describe(const DataSetGenerator& gen, const cost::DeformableObject& obj, st
             << std::flush;
 }
 
-/* The files generate reads: a mesh --object (both files of a TetGen pair) and shard files. */
+/* The files generate reads: a mesh --object (both files of a TetGen pair), --material and shard
+   files. */
 std::vector<util::OutputFile::Named> inputsOf(const GenerateOptions& o) {
   std::vector<util::OutputFile::Named> in;
   if (!o.object.empty() && !cost::ObjectLibrary::has(o.object)) {
@@ -148,6 +180,7 @@ std::vector<util::OutputFile::Named> inputsOf(const GenerateOptions& o) {
                           .replace_extension(p.extension() == ".node" ? ".ele" : ".node")
                           .string());
   }
+  if (!o.material.empty()) in.emplace_back("--material", o.material);
   for (const auto& f : o.shardFiles) in.emplace_back("shard file", f);
   return in;
 }
@@ -405,6 +438,10 @@ void addGenerateCommand(CLI::App& app) {
                   "Young's modulus in Pa (mesh files; default 0: 1e4)");
   cmd->add_option("--poisson-ratio", o->poissonRatio, "Poisson ratio (mesh files; default 0: 0.3)");
   cmd->add_option("--density", o->density, "density in kg/m^3 (mesh files; default 0: 100)");
+  cmd->add_option("--material", o->material,
+                  "material file (estimate --material-out): E, nu and density of the object, "
+                  "built-in or mesh file (replaces --youngs-modulus/--poisson-ratio/--density)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--anchor", o->anchor, "fixed nodes of a mesh file: bottom, top or none")
       ->capture_default_str();
   cmd->add_option("--voxel-cells", o->voxelCells, "voxel cells along the longest axis (.obj/.stl)")

@@ -8,6 +8,7 @@
 #include "ompl_deform/fem/BoxMesher.h"
 #include "ompl_deform/fem/FemError.h"
 #include "ompl_deform/fem/GmshReader.h"
+#include "ompl_deform/fem/MaterialFile.h"
 #include "ompl_deform/fem/StaticSolver.h"
 #include "ompl_deform/fem/TetGenReader.h"
 #include "ompl_deform/util/InputFile.h"
@@ -121,8 +122,24 @@ std::shared_ptr<TetMesh> readMesh(const std::string& file, const YAML::Node& m,
 }
 
 Material readMaterial(const std::string& file, const YAML::Node& m, Material mat) {
-  checkKeys(file, m, "material",
-            {"youngs_modulus", "poisson_ratio", "density", "mass_damping", "stiffness_damping"});
+  checkKeys(
+      file, m, "material",
+      {"file", "youngs_modulus", "poisson_ratio", "density", "mass_damping", "stiffness_damping"});
+  if (m["file"]) {
+    // A material file (estimate --material-out) gives E, nu and density; keys beside it
+    // override them.
+    std::string path = getString(file, m["file"], "material.file");
+    if (std::filesystem::path(path).is_relative())
+      path = (std::filesystem::path(file).parent_path() / path).string();
+    try {
+      const Material read = MaterialFile::read(path).material;
+      mat.youngsModulus = read.youngsModulus;
+      mat.poissonRatio = read.poissonRatio;
+      mat.density = read.density;
+    } catch (const FemError& e) {
+      throw std::runtime_error(where(file, m["file"]) + "material.file: " + e.what());
+    }
+  }
   if (m["youngs_modulus"]) {
     const YAML::Node e = m["youngs_modulus"];
     if (e.IsMap()) {
