@@ -7,7 +7,12 @@
 // residual MSE (Eq. 4.5) and times (CPU seconds of this single-threaded process, and wall),
 // averaged over seeds. ci E / ci nu: mean 95 % half widths relative to the truth.
 //
-// Usage: bench_estimation [--seeds N] [--cells C] [--lattice L] [--rprop-samples K]
+// --objects instead runs the same procedure (all noise) on the simulated foam mat, foam cube
+// and ball of cost::ObjectLibrary with their thesis parameters and prints the estimates
+// beside the thesis's real-object estimates (the upright mat is pushed at the centre of its
+// broad face, along y; the others down at the top centre).
+//
+// Usage: bench_estimation [--seeds N] [--cells C] [--lattice L] [--rprop-samples K] [--objects]
 #include <CLI/CLI.hpp>
 
 #include "../common/Timing.h"
@@ -16,8 +21,10 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/estimation/JointEstimator.h"
 #include "ompl_deform/estimation/ProbingSimulator.h"
 #include "ompl_deform/estimation/RpropEstimator.h"
@@ -30,8 +37,79 @@ using ompl_deform::bench::Clock;
 using bench::cpuSeconds;
 using bench::seconds;
 
+namespace {
+
+// The library objects estimated back from simulated probing with all noise (thesis 4.4.2).
+void runObjects(int seeds, int lattice) {
+  struct Row {
+    const char* name;
+    double thesisE, thesisHalf;  // N/dm^2, the thesis's real-object estimate
+  };
+  const Row rows[] = {{"foam_mat", 340.2, 88.2}, {"foam_cube", 148.9, 17.2}, {"ball", 65.5, 8.1}};
+  std::printf("%-10s | %6s %6s | %-22s %-8s %6s %6s %8s | %-16s\n", "object", "tets", "fixed",
+              "joint E (N/dm^2)", "nu", "dE/E", "dnu/nu", "wall s", "thesis (real)");
+  for (const Row& r : rows) {
+    const cost::DeformableObject obj = cost::ObjectLibrary::make(r.name);
+    const double E = obj.material.youngsModulus, nu = obj.material.poissonRatio;
+    ProbeModel::Options po;
+    po.latticeDivisions = lattice;
+    // The library's anchoring: the lowest nodes (the ball: its 2 cm contact patch).
+    double lowest = INFINITY;
+    for (const auto& x : obj.mesh.nodes()) lowest = std::min(lowest, x.z());
+    double anchored = lowest;
+    for (int i : obj.fixedNodes) anchored = std::max(anchored, obj.mesh.nodes()[i].z());
+    po.tableTolerance = std::max(1e-6, anchored - lowest + 1e-9);
+    const auto model =
+        std::make_shared<const ProbeModel>(std::make_shared<fem::TetMesh>(obj.mesh), po);
+    const auto [lo, hi] = obj.mesh.bounds();
+    // Push down at the top centre; the upright mat at the centre of its broad face, along y.
+    const bool mat = std::string(r.name) == "foam_mat";
+    const Eigen::Vector3d centre = 0.5 * (lo + hi);
+    const Eigen::Vector3d aim = mat ? Eigen::Vector3d(centre.x(), lo.y(), centre.z())
+                                    : Eigen::Vector3d(centre.x(), centre.y(), hi.z());
+    Eigen::Vector3d top = aim;  // the surface node nearest the aim point
+    double best = INFINITY;
+    for (int i : obj.mesh.surfaceNodes())
+      if ((obj.mesh.nodes()[i] - aim).norm() < best) {
+        best = (obj.mesh.nodes()[i] - aim).norm();
+        top = obj.mesh.nodes()[i];
+      }
+    const Eigen::Vector3d direction = mat ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(0, 0, -1);
+    double mE = 0, mNu = 0, half = 0, dE = 0, dNu = 0, wall = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      NoiseModel noise;
+      noise.depth = noise.force = noise.contact = true;
+      noise.seed = static_cast<std::uint64_t>(seed);
+      ProbingSimulator sim(model, E, nu, noise);
+      std::vector<Sample> samples;
+      for (int k = 1; k <= 10; ++k) samples.push_back(sim.sampleAtForce(top, 3.0 * k * direction));
+      JointEstimator::Options jo;
+      jo.initialE = 0.5 * E;
+      jo.initialNu = 0.2;
+      const auto t0 = Clock::now();
+      const Estimate est = JointEstimator(jo).estimate(*model, samples);
+      wall += seconds(t0, Clock::now()) / seeds;
+      mE += est.youngsModulus / seeds;
+      mNu += est.poissonRatio / seeds;
+      half += est.youngsModulusHalfWidth / seeds;
+      dE += std::abs(est.youngsModulus - E) / E / seeds;
+      dNu += std::abs(est.poissonRatio - nu) / nu / seeds;
+    }
+    char joint[64], thesis[32];
+    std::snprintf(joint, sizeof(joint), "%.1f +- %.1f", mE / 100, half / 100);
+    std::snprintf(thesis, sizeof(thesis), "%.1f +- %.1f", r.thesisE, r.thesisHalf);
+    std::printf("%-10s | %6d %6zu | %-22s %-8.3f %5.2f%% %5.2f%% %8.3f | %-16s\n", r.name,
+                obj.mesh.numTets(), model->fixedNodes().size(), joint, mNu, 100 * dE, 100 * dNu,
+                wall, thesis);
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   int seeds = 3, cells = 5, lattice = 6, rpropSamples = 10;
+  bool objects = false;
   CLI::App app{"Elasticity estimation on the synthetic cube of thesis 4.4.1"};
   app.add_option("--seeds", seeds, "noise seeds per run (results are averaged)")
       ->check(CLI::Range(1, 1000));
@@ -42,7 +120,13 @@ int main(int argc, char** argv) {
   app.add_option("--rprop-samples", rpropSamples,
                  "samples estimated by Rprop per run, strongest forces first (default all 10)")
       ->check(CLI::Range(0, 10));
+  app.add_flag("--objects", objects,
+               "the foam mat, foam cube and ball of cost::ObjectLibrary instead of the cube");
   CLI11_PARSE(app, argc, argv);
+  if (objects) {
+    runObjects(seeds, lattice);
+    return 0;
+  }
 
   const double E = 1.0e4, nu = 0.3;  // 100 N/dm^2
   auto mesh = std::make_shared<fem::TetMesh>(fem::BoxMesher::mesh(Eigen::Vector3d::Constant(0.2),
