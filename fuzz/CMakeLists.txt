@@ -89,3 +89,7 @@ ompl_deform_add_fuzzer(sensor_model LIBS ompl_deform_navigation)
 
 # The rows files of `ompl-deform predict`.
 ompl_deform_add_fuzzer(prediction_rows LIBS ompl_deform_gp)
+
+# Observations of the estimation module: depth PNGs with their companion YAML, probing CSVs.
+ompl_deform_add_fuzzer(depth_image LIBS ompl_deform_estimation)
+ompl_deform_add_fuzzer(probe_csv LIBS ompl_deform_estimation)

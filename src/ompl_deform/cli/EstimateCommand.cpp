@@ -16,7 +16,9 @@
 #include "ompl_deform/cli/ProgressBar.h"
 #include "ompl_deform/estimation/EstimationError.h"
 #include "ompl_deform/estimation/JointEstimator.h"
+#include "ompl_deform/estimation/LeaveOneOut.h"
 #include "ompl_deform/estimation/MaterialFile.h"
+#include "ompl_deform/estimation/ProbeCsvFile.h"
 #include "ompl_deform/estimation/ProbingSimulator.h"
 #include "ompl_deform/estimation/RpropEstimator.h"
 #include "ompl_deform/estimation/SampleObjective.h"
@@ -34,12 +36,13 @@ namespace est = ompl_deform::estimation;
 namespace {
 
 struct EstimateArgs {
-  std::string mesh, samples, materialOut, surfacePlot, synthesize, method = "both";
+  std::string mesh, samples, probes, materialOut, surfacePlot, synthesize, method = "both";
+  std::vector<std::string> clouds;
   std::vector<double> box;
   int cells = 5, lattice = 6, plotSample = 0, plotGrid = 21, seed = 1;
   double initialE = 50, initialNu = 0.2, density = 100, trueE = 100, trueNu = 0.3;
   std::vector<std::string> noise;
-  bool quiet = false;
+  bool quiet = false, noLeaveOneOut = false;
 };
 
 constexpr double kPaPerNdm2 = 100.0;  // 1 N/dm^2 = 100 Pa
@@ -170,21 +173,56 @@ void writeSurfacePlot(const EstimateArgs& a, const est::ProbeModel& model,
   file.commit();
 }
 
+// Each sample predicted from the joint estimate on the others (force and displacement).
+void printLeaveOneOut(const EstimateArgs& a, const est::ProbeModel& model,
+                      const std::vector<est::Sample>& samples, const est::JointEstimator& joint) {
+  std::unique_ptr<ProgressBar> bar;
+  if (!a.quiet) {
+    bar = std::make_unique<ProgressBar>(samples.size(), "leave-one-out");
+    bar->start();
+  }
+  const auto r = est::LeaveOneOut::run(model, samples, joint, [&](int done, int) {
+    if (bar) bar->update(static_cast<size_t>(done));
+  });
+  if (bar) bar->finish();
+  std::cout << "leave-one-out (each sample predicted from the joint estimate on the others):\n";
+  for (size_t k = 0; k < r.rows.size(); ++k) {
+    const auto& row = r.rows[k];
+    std::cout << "sample " << std::left << std::setw(5) << k + 1 << std::right << std::fixed
+              << std::setprecision(2) << " E " << std::setw(8)
+              << row.estimate.youngsModulus / kPaPerNdm2 << " N/dm^2  nu " << std::setprecision(3)
+              << row.estimate.poissonRatio << "  force " << std::setprecision(2)
+              << row.measuredForce << " N, predicted " << row.predictedForce << " N ("
+              << std::showpos << std::setprecision(1) << 100 * row.relativeForceError
+              << std::noshowpos << " %), surface rms " << std::setprecision(3)
+              << row.displacementRms * 1e3 << " mm\n";
+  }
+  std::cout << "leave-one-out force error: mean |e| " << std::setprecision(2)
+            << 100 * r.meanAbsRelativeForceError << " %, rms " << 100 * r.rmsRelativeForceError
+            << " %; surface rms " << std::setprecision(3) << r.rmsDisplacement * 1e3 << " mm\n"
+            << std::defaultfloat;
+}
+
 void runEstimate(const EstimateArgs& a) {
-  if (a.samples.empty() == a.synthesize.empty())
-    throw est::EstimationError("give exactly one of --samples and --synthesize");
+  if (a.samples.empty() + a.synthesize.empty() + a.probes.empty() != 2)
+    throw est::EstimationError("give exactly one of --samples, --probes and --synthesize");
+  if (!a.clouds.empty() && a.probes.empty()) throw est::EstimationError("--clouds needs --probes");
   if (a.method != "rprop" && a.method != "joint" && a.method != "both")
     throw est::EstimationError("--method must be rprop, joint or both");
   std::vector<util::OutputFile::Named> outputs = {{"--material-out", a.materialOut},
                                                   {"--surface-plot", a.surfacePlot},
                                                   {"--synthesize", a.synthesize}};
-  util::OutputFile::checkAll(outputs, {{"--samples", a.samples}, {"--mesh", a.mesh}});
+  util::OutputFile::checkAll(
+      outputs, {{"--samples", a.samples}, {"--probes", a.probes}, {"--mesh", a.mesh}});
   est::ProbeModel::Options po;
   po.latticeDivisions = a.lattice;
   po.density = a.density;
   const auto model = std::make_shared<const est::ProbeModel>(loadMesh(a), po);
-  const std::vector<est::Sample> samples =
-      a.synthesize.empty() ? est::SamplesFile::read(a.samples) : synthesize(a, model);
+  const std::string source = !a.samples.empty() ? a.samples : a.probes;
+  const std::vector<est::Sample> samples = !a.samples.empty() ? est::SamplesFile::read(a.samples)
+                                           : !a.probes.empty()
+                                               ? est::ProbeCsvFile::samples(a.probes, a.clouds)
+                                               : synthesize(a, model);
   if (a.plotSample < 0 || a.plotSample > static_cast<int>(samples.size()))
     throw est::EstimationError("--plot-sample " + std::to_string(a.plotSample) +
                                " is outside [1, " + std::to_string(samples.size()) + "]");
@@ -192,7 +230,7 @@ void runEstimate(const EstimateArgs& a) {
   std::cout << "mesh       " << model->mesh().numTets() << " tets, " << model->fixedNodes().size()
             << " nodes on the table, " << model->surfacePoints().size() << " surface points\n"
             << "samples    " << samples.size() << (a.synthesize.empty() ? " from " : " written to ")
-            << (a.synthesize.empty() ? a.samples : a.synthesize) << "\n";
+            << (a.synthesize.empty() ? source : a.synthesize) << "\n";
 
   est::JointEstimator::Options jo;
   jo.initialE = a.initialE * kPaPerNdm2;
@@ -228,6 +266,7 @@ void runEstimate(const EstimateArgs& a) {
     });
     std::cout << "joint estimate over " << samples.size() << " samples:\n";
     printEstimate("joint", result);
+    if (!a.noLeaveOneOut && samples.size() >= 2) printLeaveOneOut(a, *model, samples, joint);
   } else {
     // The material of an Rprop-only run: the median over the samples.
     std::vector<double> E, nu;
@@ -275,6 +314,14 @@ void addEstimateCommand(CLI::App& app) {
       ->check(CLI::Range(1, 40));
   c->add_option("--samples", a->samples, "Samples file (docs/estimation.md)")
       ->check(CLI::ExistingFile);
+  c->add_option("--probes", a->probes,
+                "Instead of --samples: probing CSV of contact points and forces, each row's "
+                "observation in its cloud column or in --clouds (docs/estimation.md)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--clouds", a->clouds,
+                "Observations of the --probes rows in order (.ply, .pcd, or .png with its .yaml) "
+                "when the CSV has no cloud column")
+      ->check(CLI::ExistingFile);
   c->add_option("--synthesize", a->synthesize,
                 "Instead of --samples: simulate 10 samples (3..30 N down at the top centre) "
                 "with --true-E/--true-nu/--noise, write them here and estimate from them");
@@ -300,6 +347,9 @@ void addEstimateCommand(CLI::App& app) {
   c->add_option("--plot-grid", a->plotGrid, "Grid points per axis of --surface-plot")
       ->capture_default_str()
       ->check(CLI::Range(3, 101));
+  c->add_flag("--no-leave-one-out", a->noLeaveOneOut,
+              "Skip the leave-one-out force and displacement prediction (one joint estimate per "
+              "sample)");
   c->add_flag("--quiet", a->quiet, "No progress output");
   c->callback([a] { runEstimate(*a); });
 }
