@@ -76,3 +76,6 @@ endforeach()
 
 file(GLOB cfg_seeds ${src}/tests/data/cli/*.cfg ${src}/benchmarks/configs/*.cfg)
 ompl_deform_add_fuzzer(bench_config LIBS ompl_deform_planning SEEDS ${cfg_seeds})
+
+file(GLOB urdf_seeds ${src}/demos/robots/*.urdf)
+ompl_deform_add_fuzzer(urdf LIBS ompl_deform_arm SEEDS ${urdf_seeds} MAX_LEN 8192)
