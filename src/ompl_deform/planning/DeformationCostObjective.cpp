@@ -1,5 +1,6 @@
 #include "ompl_deform/planning/DeformationCostObjective.h"
 #include "ompl_deform/planning/PlanningError.h"
+#include "ompl_deform/planning/StateGeometry.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <algorithm>
@@ -20,7 +21,7 @@ void checkAlpha(double alpha) {
 
 DeformationCostObjective::DeformationCostObjective(const ob::SpaceInformationPtr& si,
                                                    std::vector<DeformationCostFunctionPtr> objects,
-                                                   double alpha, StateGeometryConstPtr geometry)
+                                                   double alpha, RobotGeometryConstPtr geometry)
     : ob::OptimizationObjective(si),
       objects_(std::move(objects)),
       alpha_(alpha),
@@ -30,6 +31,8 @@ DeformationCostObjective::DeformationCostObjective(const ob::SpaceInformationPtr
     if (!o) throw PlanningError("DeformationCostObjective: null cost function");
   weights_.assign(objects_.size(), 1.0);
   if (!geometry_) geometry_ = std::make_shared<StateGeometry>(si->getStateSpace().get());
+  if (geometry_->numBodyPoints() < 1)
+    throw PlanningError("DeformationCostObjective: the robot has no body points");
   description_ = "Deformation cost (alpha * C_def + (1 - alpha) * C_travel)";
   setCostToGoHeuristic([this](const ob::State* s, const ob::Goal* goal) {
     return ob::Cost((1 - alpha_) * ob::goalRegionCostToGo(s, goal).value());
@@ -70,19 +73,102 @@ DeformationCostObjective::DeformationParts DeformationCostObjective::deformation
 gp::Prediction DeformationCostObjective::deformationPrediction(const ob::State* s1,
                                                                const ob::State* s2) const {
   if (objects_.empty()) return {};
-  const DeformationParts p = deformationParts(geometry_->position(s1), geometry_->position(s2));
+  const DeformationParts p = edgeParts(s1, s2);
   return {p.mean, p.variance};
 }
 
 double DeformationCostObjective::deformationCost(const ob::State* s1, const ob::State* s2) const {
   if (objects_.empty()) return 0;
-  const DeformationParts p = deformationParts(geometry_->position(s1), geometry_->position(s2));
+  const DeformationParts p = edgeParts(s1, s2);
   return riskAdjusted(p.mean, p.stddev, riskFactor_);
+}
+
+std::vector<Eigen::Vector3d> DeformationCostObjective::edgePoints(const ob::State* s1,
+                                                                  const ob::State* s2) const {
+  const int m = geometry_->numBodyPoints();
+  std::vector<Eigen::Vector3d> pts(static_cast<std::size_t>(pieces_ + 1) * m);
+  geometry_->bodyPoints(s1, pts.data());
+  geometry_->bodyPoints(s2, pts.data() + static_cast<std::size_t>(pieces_) * m);
+  if (pieces_ > 1) {
+    ob::State* t = si_->allocState();
+    for (int k = 1; k < pieces_; ++k) {
+      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(k) / pieces_, t);
+      geometry_->bodyPoints(t, pts.data() + static_cast<std::size_t>(k) * m);
+    }
+    si_->freeState(t);
+  }
+  return pts;
+}
+
+DeformationCostObjective::DeformationParts DeformationCostObjective::edgeParts(
+    const ob::State* s1, const ob::State* s2) const {
+  DeformationParts forward, reverse;
+  edgeParts(s1, s2, forward, reverse);
+  return forward;
+}
+
+void DeformationCostObjective::edgeParts(const ob::State* s1, const ob::State* s2,
+                                         DeformationParts& forward,
+                                         DeformationParts& reverse) const {
+  const int m = geometry_->numBodyPoints();
+  if (m == 1 && pieces_ == 1) {  // Eq. 6.2 of the reference point's chord
+    Eigen::Vector3d a, b;
+    geometry_->bodyPoints(s1, &a);
+    geometry_->bodyPoints(s2, &b);
+    forward = deformationParts(a, b);
+    reverse = deformationParts(b, a);
+    return;
+  }
+  const std::vector<Eigen::Vector3d> pts = edgePoints(s1, s2);
+  const auto at = [&](int k, int b) -> const Eigen::Vector3d& {
+    return pts[static_cast<std::size_t>(k) * m + b];
+  };
+  const auto add = [](DeformationParts& sum, const DeformationParts& p) {
+    sum.mean += p.mean;
+    sum.stddev += p.stddev;
+    sum.variance += p.variance;
+  };
+  forward = reverse = DeformationParts{};
+  for (int b = 0; b < m; ++b) {
+    DeformationParts f, r;
+    for (int k = 0; k < pieces_; ++k) {
+      add(f, deformationParts(at(k, b), at(k + 1, b)));
+      add(r, deformationParts(at(pieces_ - k, b), at(pieces_ - k - 1, b)));
+    }
+    if (b == 0 || f.mean > forward.mean) forward = f;
+    if (b == 0 || r.mean > reverse.mean) reverse = r;
+  }
 }
 
 bool DeformationCostObjective::affects(std::size_t index, const ob::State* s1,
                                        const ob::State* s2) const {
-  return objects_.at(index)->mayAffect(geometry_->position(s1), geometry_->position(s2));
+  return affectsAt(index, objects_.at(index)->pose(), s1, s2);
+}
+
+bool DeformationCostObjective::affectsAt(std::size_t index, const Eigen::Isometry3d& pose,
+                                         const ob::State* s1, const ob::State* s2) const {
+  const DeformationCostFunction& f = *objects_.at(index);
+  const int m = geometry_->numBodyPoints();
+  if (m == 1 && pieces_ == 1) {
+    Eigen::Vector3d a, b;
+    geometry_->bodyPoints(s1, &a);
+    geometry_->bodyPoints(s2, &b);
+    return f.mayAffectAt(pose, a, b);
+  }
+  const std::vector<Eigen::Vector3d> pts = edgePoints(s1, s2);
+  for (int k = 0; k < pieces_; ++k)
+    for (int b = 0; b < m; ++b)
+      if (f.mayAffectAt(pose, pts[static_cast<std::size_t>(k) * m + b],
+                        pts[static_cast<std::size_t>(k + 1) * m + b]))
+        return true;
+  return false;
+}
+
+void DeformationCostObjective::setEdgePieces(int pieces) {
+  if (pieces < 1)
+    throw PlanningError("DeformationCostObjective: edge pieces must be >= 1, got " +
+                        std::to_string(pieces));
+  pieces_ = pieces;
 }
 
 void DeformationCostObjective::setAlpha(double alpha) {

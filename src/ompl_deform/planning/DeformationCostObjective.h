@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "ompl_deform/planning/DeformationCostFunction.h"
-#include "ompl_deform/planning/StateGeometry.h"
+#include "ompl_deform/planning/RobotGeometry.h"
 
 namespace ompl_deform::planning {
 
@@ -16,6 +16,12 @@ namespace ompl_deform::planning {
     each times its object weight (1 J = 1 unit of cost by default).
     Objects whose bounding sphere the segment misses are skipped by a line-sphere test.
 
+    A robot of several body points (RobotGeometry, e.g. an arm) is costed by Eq. 6.3: each
+    body point's workspace curve is the polyline through edgePieces() + 1 configurations
+    interpolated along the motion (1: the chord), costed by Eq. 6.2 per piece and summed; the
+    motion's C_def is that of the body point of the largest summed mean, with that point's
+    standard deviation and variance. One body point and one piece is Eq. 6.2 itself.
+
     motionCostHeuristic and costToGo are (1 - alpha) * distance, admissible since C_def >= 0.
     Works with any OMPL planner (PRMstar, RRTstar, BITstar, ...) and with DeformationPRMstar,
     which uses travelCost/deformationCost directly to cache them per edge. All const methods
@@ -23,11 +29,11 @@ namespace ompl_deform::planning {
 class DeformationCostObjective : public ompl::base::OptimizationObjective {
  public:
   /** \brief Objective over \p si with the deformable objects \p objects, weight \p alpha in
-      [0, 1] (throws PlanningError outside) and robot reference point from \p geometry
-      (nullptr: built from si's state space, plane height 0). */
+      [0, 1] (throws PlanningError outside) and robot body points from \p geometry
+      (nullptr: a StateGeometry of si's state space, plane height 0). */
   DeformationCostObjective(const ompl::base::SpaceInformationPtr& si,
                            std::vector<DeformationCostFunctionPtr> objects, double alpha = 0.5,
-                           StateGeometryConstPtr geometry = nullptr);
+                           RobotGeometryConstPtr geometry = nullptr);
 
   /** \brief Eq. 6.1 for the straight motion s1 -> s2. */
   ompl::base::Cost motionCost(const ompl::base::State* s1,
@@ -74,8 +80,23 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   double combine(double deformation, double travel) const {
     return alpha_ * deformation + (1 - alpha_) * travel;
   }
-  /** \brief True if the segment s1 -> s2 may touch object \p index (bounding-sphere test). */
+  /** \brief Eq. 6.3 parts of the motion s1 -> s2: those of the body point whose polyline
+      has the largest summed mean (see the class comment). */
+  DeformationParts edgeParts(const ompl::base::State* s1, const ompl::base::State* s2) const;
+  /** \brief Eq. 6.3 parts of s1 -> s2 (\p forward) and of s2 -> s1 (\p reverse, the same
+      polylines walked backwards). */
+  void edgeParts(const ompl::base::State* s1, const ompl::base::State* s2,
+                 DeformationParts& forward, DeformationParts& reverse) const;
+  /** \brief World positions of the body points at the edgePieces() + 1 configurations of the
+      motion s1 -> s2: entry k * numBodyPoints() + b is body point b at configuration k. */
+  std::vector<Eigen::Vector3d> edgePoints(const ompl::base::State* s1,
+                                          const ompl::base::State* s2) const;
+  /** \brief True if the motion s1 -> s2 may touch object \p index (bounding-sphere test of
+      every body point's polyline). */
   bool affects(std::size_t index, const ompl::base::State* s1, const ompl::base::State* s2) const;
+  /** \brief As affects(), with object \p index placed at \p pose. */
+  bool affectsAt(std::size_t index, const Eigen::Isometry3d& pose, const ompl::base::State* s1,
+                 const ompl::base::State* s2) const;
 
   /** \brief Weight of the deformation cost. */
   double alpha() const { return alpha_; }
@@ -92,14 +113,19 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   void setObjectWeight(std::size_t index, double weight);
   /** \brief The objects. */
   const std::vector<DeformationCostFunctionPtr>& objects() const { return objects_; }
-  /** \brief Robot reference point of states. */
-  const StateGeometry& geometry() const { return *geometry_; }
+  /** \brief Number of polyline pieces per body point and motion (1 = the chord). */
+  int edgePieces() const { return pieces_; }
+  /** \brief Set the number of pieces, >= 1 (not thread safe). */
+  void setEdgePieces(int pieces);
+  /** \brief Body points of states. */
+  const RobotGeometry& geometry() const { return *geometry_; }
 
  private:
   std::vector<DeformationCostFunctionPtr> objects_;
   std::vector<double> weights_;
   double alpha_ = 0.5, riskFactor_ = 0;
-  StateGeometryConstPtr geometry_;
+  int pieces_ = 1;
+  RobotGeometryConstPtr geometry_;
 };
 
 /** \brief Shared pointer to a deformation cost objective. */

@@ -279,13 +279,11 @@ std::vector<std::size_t> DeformationPRMstar::edgesAffectedBy(std::size_t object,
                                                              const Eigen::Isometry3d& a,
                                                              const Eigen::Isometry3d& b) const {
   // Edges whose segment may touch the object at pose a or at pose b.
-  const DeformationCostFunction& f = *dobj_->objects()[object];
-  const StateGeometry& geometry = dobj_->geometry();
   std::vector<std::size_t> out;
   for (std::size_t k = 0; k < edges_.size(); ++k) {
-    const Eigen::Vector3d p = geometry.position(milestones_[edges_[k].from].state);
-    const Eigen::Vector3d q = geometry.position(milestones_[edges_[k].to].state);
-    if (f.mayAffectAt(a, p, q) || f.mayAffectAt(b, p, q)) out.push_back(k);
+    const ob::State* p = milestones_[edges_[k].from].state;
+    const ob::State* q = milestones_[edges_[k].to].state;
+    if (dobj_->affectsAt(object, a, p, q) || dobj_->affectsAt(object, b, p, q)) out.push_back(k);
   }
   return out;
 }
@@ -355,8 +353,8 @@ void DeformationPRMstar::costEdge(EdgeRecord& e) const {
   if (dobj_) {
     fwd.travel = rev.travel = dobj_->travelCost(a, b);  // the distance is symmetric
     if (!dobj_->objects().empty()) {
-      const Eigen::Vector3d pa = dobj_->geometry().position(a), pb = dobj_->geometry().position(b);
-      const auto f = dobj_->deformationParts(pa, pb), r = dobj_->deformationParts(pb, pa);
+      DeformationCostObjective::DeformationParts f, r;
+      dobj_->edgeParts(a, b, f, r);
       fwd.mean = f.mean;
       fwd.stddev = f.stddev;
       rev.mean = r.mean;
