@@ -86,6 +86,7 @@ ArmGeometry::ArmGeometry(RobotModelConstPtr model, const ob::StateSpace* space,
                          const std::vector<std::pair<std::string, std::string>>& allowedPairs)
     : model_(model ? std::move(model) : throw ArmError("ArmGeometry: null robot model")),
       base_(basePose),
+      allowed_(allowedPairs),
       self_(*model_, allowedPairs) {
   const RobotModel& m = *model_;
   if (m.numLinks() > kMaxLinks)

@@ -67,6 +67,8 @@ class ArmGeometry : public planning::RobotGeometry {
   int bodyLink(int i) const { return bodyLinks_.at(i); }
   /** \brief Collision shape of body \p i. */
   const CollisionShape& bodyShape(int i) const { return *bodyShapes_.at(i); }
+  /** \brief Link pairs excluded from self-collision (as given). */
+  const std::vector<std::pair<std::string, std::string>>& allowedPairs() const { return allowed_; }
   /** \brief The self-collision checker. */
   const SelfCollisionChecker& selfCollision() const { return self_; }
 
@@ -77,6 +79,7 @@ class ArmGeometry : public planning::RobotGeometry {
   std::vector<BodyPoint> points_;
   std::vector<int> bodyLinks_;
   std::vector<const CollisionShape*> bodyShapes_;
+  std::vector<std::pair<std::string, std::string>> allowed_;
   SelfCollisionChecker self_;
 };
 

@@ -20,6 +20,13 @@ struct CollisionShape {
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
   /** \brief Mesh vertices and triangles, already scaled (Type::Mesh only). */
   std::shared_ptr<const fem::SurfaceMesh> mesh;
+
+  /** \brief Radius of the smallest sphere about the shape's origin that holds it. */
+  double boundingRadius() const;
+  /** \brief A shape that holds every point within \p margin of this one: a box or cylinder
+      grown by \p margin on every side, a sphere's radius grown by it, a mesh replaced by its
+      bounding box grown by it. */
+  CollisionShape inflated(double margin) const;
 };
 
 }  // namespace ompl_deform::arm

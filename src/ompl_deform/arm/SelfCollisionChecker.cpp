@@ -3,6 +3,7 @@
 #include <fcl/fcl.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "ompl_deform/arm/ArmError.h"
 
@@ -44,7 +45,10 @@ struct SelfCollisionChecker::Impl {
 };
 
 SelfCollisionChecker::SelfCollisionChecker(
-    const RobotModel& model, const std::vector<std::pair<std::string, std::string>>& allowed) {
+    const RobotModel& model, const std::vector<std::pair<std::string, std::string>>& allowed,
+    double margin) {
+  if (!(margin >= 0) || !std::isfinite(margin))
+    throw ArmError("SelfCollisionChecker: margin must be finite and >= 0");
   auto impl = std::make_unique<Impl>();
   std::vector<std::pair<int, int>> skip;
   for (const auto& [a, b] : allowed) {
@@ -56,7 +60,7 @@ SelfCollisionChecker::SelfCollisionChecker(
   }
   for (int l = 0; l < model.numLinks(); ++l)
     for (const CollisionShape& s : model.collisionShapes(l))
-      impl->bodies.push_back({l, s.origin, toFcl(s)});
+      impl->bodies.push_back({l, s.origin, toFcl(margin > 0 ? s.inflated(margin) : s)});
   for (int i = 0; i < model.numLinks(); ++i)
     for (int j = i + 2; j < model.numLinks(); ++j) {
       if (model.collisionShapes(i).empty() || model.collisionShapes(j).empty()) continue;

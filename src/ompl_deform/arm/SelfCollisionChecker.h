@@ -15,9 +15,11 @@ namespace ompl_deform::arm {
 class SelfCollisionChecker {
  public:
   /** \brief Checker of \p model's chain; \p allowed lists link-name pairs never tested (in
-      either order). Throws ArmError for a pair naming a link not on the chain. */
+      either order); every shape grows by \p margin >= 0 m (CollisionShape::inflated()).
+      Throws ArmError for a pair naming a link not on the chain. */
   SelfCollisionChecker(const RobotModel& model,
-                       const std::vector<std::pair<std::string, std::string>>& allowed = {});
+                       const std::vector<std::pair<std::string, std::string>>& allowed = {},
+                       double margin = 0);
   ~SelfCollisionChecker();
   /** \brief True if any tested pair touches for the link poses \p linkPoses
       (RobotModel::linkPoses()). */

@@ -194,7 +194,10 @@ struct BulletCollisionWorld::Impl {
 };
 
 BulletCollisionWorld::BulletCollisionWorld(const Scene& scene)
-    : CollisionWorld(robotShape(scene)), impl_(std::make_unique<Impl>()) {
+    : BulletCollisionWorld(scene, robotShape(scene)) {}
+
+BulletCollisionWorld::BulletCollisionWorld(const Scene& scene, const RobotShape& shape)
+    : CollisionWorld(shape), impl_(std::make_unique<Impl>()) {
   const RobotShape& r = robot();
   impl_->robotRadius = boundingRadius(r);
   switch (r.kind) {

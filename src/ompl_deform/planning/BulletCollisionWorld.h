@@ -24,6 +24,9 @@ class BulletCollisionWorld : public CollisionWorld {
  public:
   /** \brief World of the rigid obstacles of \p scene (deformables ignored). */
   explicit BulletCollisionWorld(const Scene& scene);
+  /** \brief As above with the robot shape \p robot instead of the scene's (e.g. one link of
+      an arm). */
+  BulletCollisionWorld(const Scene& scene, const RobotShape& robot);
   ~BulletCollisionWorld() override;
   /** \brief See CollisionWorld::inCollision(). */
   bool inCollision(const Eigen::Isometry3d& robotPose) const override;

@@ -106,13 +106,33 @@ bool CollisionWorld::meshContains(const RigidObstacle& o, const Eigen::Vector3d&
 
 std::vector<std::string> CollisionWorld::backends() { return {"bullet", "fcl"}; }
 
-CollisionWorldConstPtr makeCollisionWorld(const Scene& scene, const std::string& backend) {
-  if (backend == "bullet") return std::make_shared<BulletCollisionWorld>(scene);
-  if (backend == "fcl") return std::make_shared<FclCollisionWorld>(scene);
+namespace {
+[[noreturn]] void unknownBackend(const std::string& backend) {
   std::string names;
   for (const auto& n : CollisionWorld::backends()) names += (names.empty() ? "" : ", ") + n;
   throw PlanningError("unknown collision backend '" + backend + "' (expected one of: " + names +
                       ")");
+}
+}  // namespace
+
+CollisionWorldConstPtr makeCollisionWorld(const Scene& scene, const std::string& backend) {
+  if (backend == "bullet") return std::make_shared<BulletCollisionWorld>(scene);
+  if (backend == "fcl") return std::make_shared<FclCollisionWorld>(scene);
+  unknownBackend(backend);
+}
+
+CollisionWorldConstPtr makeCollisionWorld(const Scene& scene,
+                                          const CollisionWorld::RobotShape& robot,
+                                          const std::string& backend) {
+  using Kind = CollisionWorld::RobotShape::Kind;
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  const bool ok = robot.kind == Kind::Box ? robot.size.allFinite() && (robot.size.array() > 0).all()
+                                          : positive(robot.radius) && (robot.kind == Kind::Sphere ||
+                                                                       positive(robot.height));
+  if (!ok) throw PlanningError("makeCollisionWorld: robot shape sizes must be positive and finite");
+  if (backend == "bullet") return std::make_shared<BulletCollisionWorld>(scene, robot);
+  if (backend == "fcl") return std::make_shared<FclCollisionWorld>(scene, robot);
+  unknownBackend(backend);
 }
 
 }  // namespace ompl_deform::planning

@@ -94,4 +94,10 @@ using CollisionWorldConstPtr = std::shared_ptr<const CollisionWorld>;
 CollisionWorldConstPtr makeCollisionWorld(const Scene& scene,
                                           const std::string& backend = "bullet");
 
+/** \brief As above with the robot shape \p robot instead of the scene's (a Cylinder along the
+    pose's z in 3D too; sizes must be positive and finite, else PlanningError). */
+CollisionWorldConstPtr makeCollisionWorld(const Scene& scene,
+                                          const CollisionWorld::RobotShape& robot,
+                                          const std::string& backend);
+
 }  // namespace ompl_deform::planning

@@ -121,7 +121,11 @@ std::shared_ptr<fcl::CollisionGeometryd> geometry(const RigidObstacle& o) {
 
 }  // namespace
 
-FclCollisionWorld::FclCollisionWorld(const Scene& scene) : CollisionWorld(robotShape(scene)) {
+FclCollisionWorld::FclCollisionWorld(const Scene& scene)
+    : FclCollisionWorld(scene, robotShape(scene)) {}
+
+FclCollisionWorld::FclCollisionWorld(const Scene& scene, const RobotShape& shape)
+    : CollisionWorld(shape) {
   auto impl = std::make_unique<Impl>();
   const RobotShape& r = robot();
   switch (r.kind) {

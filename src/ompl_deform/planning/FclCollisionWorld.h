@@ -21,6 +21,9 @@ class FclCollisionWorld : public CollisionWorld {
  public:
   /** \brief World of the rigid obstacles of \p scene (deformables ignored). */
   explicit FclCollisionWorld(const Scene& scene);
+  /** \brief As above with the robot shape \p robot instead of the scene's (e.g. one link of
+      an arm). */
+  FclCollisionWorld(const Scene& scene, const RobotShape& robot);
   ~FclCollisionWorld() override;
   /** \brief See CollisionWorld::inCollision(). */
   bool inCollision(const Eigen::Isometry3d& robotPose) const override;

@@ -1,0 +1,238 @@
+#include <gtest/gtest.h>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+#include "ArmTestPaths.h"
+#include "ompl_deform/arm/ArmError.h"
+#include "ompl_deform/arm/ArmMotionValidator.h"
+#include "ompl_deform/arm/ArmValidityChecker.h"
+#include "ompl_deform/planning/DeformationCostObjective.h"
+#include "ompl_deform/planning/DeformationPRMstar.h"
+#include "ompl_deform/planning/PlanningError.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using ompl_deform::arm::ArmGeometry;
+using ompl_deform::arm::ArmMotionValidator;
+using ompl_deform::arm::ArmValidityChecker;
+using ompl_deform::arm::RobotModel;
+using ompl_deform::planning::RigidObstacle;
+using ompl_deform::planning::Scene;
+using ompl_deform::planning::ShapeKind;
+
+namespace {
+
+RigidObstacle obstacle(ShapeKind kind, const Eigen::Vector3d& at) {
+  RigidObstacle o;
+  o.name = "o";
+  o.kind = kind;
+  o.pose.translation() = at;
+  return o;
+}
+
+// A wall on the +x side of the arm and a ball that the outstretched arm's tool can reach.
+Scene wallScene(double ballX) {
+  Scene s;
+  s.dimension = 3;
+  RigidObstacle wall = obstacle(ShapeKind::Box, {0.6, 0, 0.34});
+  wall.size = Eigen::Vector3d(0.1, 0.4, 0.4);
+  s.obstacles.push_back(wall);
+  RigidObstacle ball = obstacle(ShapeKind::Sphere, {ballX, 0, 0.34});
+  ball.radius = 0.05;
+  s.obstacles.push_back(ball);
+  return s;
+}
+
+struct Arm {
+  std::shared_ptr<const RobotModel> model = std::make_shared<const RobotModel>(
+      RobotModel::readFile(ompl_deform::arm::test::arm7Path(), "base_link", "tcp"));
+  ob::StateSpacePtr space = ArmGeometry::makeStateSpace(*model);
+  ob::SpaceInformationPtr si = std::make_shared<ob::SpaceInformation>(space);
+  std::shared_ptr<const ArmGeometry> geometry =
+      std::make_shared<const ArmGeometry>(model, space.get());
+};
+
+}  // namespace
+
+TEST(ArmValidity, LinksAgainstObstaclesByHand) {
+  Arm a;
+  for (const char* backend : {"bullet", "fcl"}) {
+    // The tool ends at the tcp, 0.96 m from the shoulder.
+    for (double gap : {0.01, -0.01}) {
+      const Scene scene = wallScene(-(0.96 + 0.05 + gap));
+      const ArmValidityChecker checker(a.si, a.geometry, scene, backend);
+      ob::ScopedState<> s(a.space);
+      std::vector<double> q(7, 0.0);
+      a.geometry->setConfiguration(s.get(), q.data());
+      EXPECT_TRUE(checker.isValid(s.get())) << backend;  // straight up
+      q[1] = M_PI / 2;                                   // along +x: into the wall
+      a.geometry->setConfiguration(s.get(), q.data());
+      EXPECT_TRUE(checker.touchesObstacle(s.get())) << backend;
+      q[0] = M_PI / 2;  // along +y: free
+      a.geometry->setConfiguration(s.get(), q.data());
+      EXPECT_FALSE(checker.touchesObstacle(s.get())) << backend;
+      q[0] = M_PI;  // along -x: the tool reaches the ball only when the gap is negative
+      a.geometry->setConfiguration(s.get(), q.data());
+      EXPECT_EQ(checker.touchesObstacle(s.get()), gap < 0) << backend << " gap " << gap;
+    }
+  }
+}
+
+TEST(ArmValidity, BackendsAgreeOnRandomConfigurations) {
+  Arm a;
+  const Scene scene = wallScene(-0.7);
+  const ArmValidityChecker bullet(a.si, a.geometry, scene, "bullet");
+  const ArmValidityChecker fcl(a.si, a.geometry, scene, "fcl");
+  std::mt19937 rng(5);
+  ob::ScopedState<> s(a.space);
+  int touching = 0, disagree = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<double> q(7);
+    for (int v = 0; v < 7; ++v)
+      q[v] = std::uniform_real_distribution<double>(a.model->variableJoint(v).lower,
+                                                    a.model->variableJoint(v).upper)(rng);
+    a.geometry->setConfiguration(s.get(), q.data());
+    const bool b = bullet.touchesObstacle(s.get());
+    touching += b;
+    disagree += b != fcl.touchesObstacle(s.get());
+  }
+  EXPECT_GT(touching, 10);
+  EXPECT_LE(disagree, 2);  // single-precision Bullet may differ at grazing contacts
+}
+
+// Paths of DeformationPRMstar on the arm, every state re-checked at 10x the planner's
+// resolution, touch neither the obstacles nor the arm itself.
+TEST(ArmValidity, ReturnedPathsAreDenselyFree) {
+  Arm a;
+  const Scene scene = wallScene(-0.7);
+  auto checker = std::make_shared<ArmValidityChecker>(a.si, a.geometry, scene);
+  a.si->setStateValidityChecker(checker);
+  auto validator = std::make_shared<ArmMotionValidator>(
+      a.si, std::make_shared<ArmValidityChecker>(a.si, a.geometry, scene, "bullet", 0.02));
+  a.si->setMotionValidator(validator);
+  a.si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(a.si);
+  auto objective = std::make_shared<ompl_deform::planning::DeformationCostObjective>(
+      a.si, std::vector<ompl_deform::planning::DeformationCostFunctionPtr>{}, 0.5, a.geometry);
+  pdef->setOptimizationObjective(objective);
+  ob::ScopedState<> start(a.space), goal(a.space);
+  pdef->addStartState(start);
+  pdef->setGoalState(goal);
+  auto planner = std::make_shared<ompl_deform::planning::DeformationPRMstar>(a.si);
+  planner->setThreads(1);
+  planner->setMaxNearestNeighbors(10);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  planner->growRoadmap(300);
+
+  ob::StateSamplerPtr sampler = a.si->allocStateSampler();
+  const double step =
+      0.1 * a.si->getStateValidityCheckingResolution() * a.space->getMaximumExtent();
+  int solved = 0;
+  long checks = 0;
+  ob::ScopedState<> t(a.space);
+  for (int query = 0; query < 100; ++query) {
+    do sampler->sampleUniform(start.get());
+    while (!checker->isValid(start.get()));
+    do sampler->sampleUniform(goal.get());
+    while (!checker->isValid(goal.get()));
+    pdef->clearStartStates();
+    pdef->clearSolutionPaths();
+    pdef->addStartState(start);
+    pdef->setGoalState(goal);
+    planner->clearQuery();
+    if (planner->solve(ob::timedPlannerTerminationCondition(0.3)) !=
+        ob::PlannerStatus::EXACT_SOLUTION)
+      continue;
+    ++solved;
+    const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+      const double d = a.si->distance(path.getState(i - 1), path.getState(i));
+      const int n = std::max(1, static_cast<int>(std::ceil(d / step)));
+      for (int k = 0; k <= n; ++k) {
+        a.space->interpolate(path.getState(i - 1), path.getState(i), static_cast<double>(k) / n,
+                             t.get());
+        ASSERT_FALSE(a.geometry->selfCollides(t.get())) << "query " << query;
+        ASSERT_FALSE(checker->touchesObstacle(t.get())) << "query " << query;
+        ++checks;
+      }
+    }
+  }
+  EXPECT_GE(solved, 10);  // a sparse 300-milestone roadmap in 7-D: most queries do not connect
+  std::cout << "[ figures  ] sweep bound " << validator->sweepBound() << " m/rad, step "
+            << validator->step() << ", " << solved << " of 100 queries solved, " << checks
+            << " dense checks\n";
+}
+
+// The sweep bound holds: no body point moves farther than sweepBound() times the
+// configuration distance, over random short motions.
+TEST(ArmValidity, SweepBoundHoldsForRandomMotions) {
+  Arm a;
+  ompl_deform::arm::BodyPointOptions opt;
+  opt.spacing = 0.01;
+  const ArmGeometry dense(a.model, a.space.get(), Eigen::Isometry3d::Identity(), opt);
+  const double bound = ArmMotionValidator::sweepBound(*a.model);
+  EXPECT_GT(bound, 1.0);
+  EXPECT_LT(bound, 5.0);
+  std::mt19937 rng(9);
+  ob::ScopedState<> s1(a.space), s2(a.space);
+  std::vector<Eigen::Vector3d> p1(dense.numBodyPoints()), p2(dense.numBodyPoints());
+  double worst = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<double> q(7), r(7);
+    for (int v = 0; v < 7; ++v) {
+      const auto& j = a.model->variableJoint(v);
+      q[v] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+      r[v] = q[v] + std::normal_distribution<double>(0, 0.01)(rng);
+    }
+    dense.setConfiguration(s1.get(), q.data());
+    dense.setConfiguration(s2.get(), r.data());
+    dense.bodyPoints(s1.get(), p1.data());
+    dense.bodyPoints(s2.get(), p2.data());
+    const double d = a.space->distance(s1.get(), s2.get());
+    for (std::size_t i = 0; i < p1.size(); ++i) worst = std::max(worst, (p1[i] - p2[i]).norm() / d);
+  }
+  EXPECT_LE(worst, bound);
+  EXPECT_GT(worst, 0.3 * bound);  // and it is not loose by orders of magnitude
+}
+
+TEST(ArmValidity, MotionValidatorRejectsMotionsThroughTheWall) {
+  Arm a;
+  const Scene scene = wallScene(-0.7);
+  a.si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(a.si, a.geometry, scene));
+  const ArmMotionValidator validator(
+      a.si, std::make_shared<ArmValidityChecker>(a.si, a.geometry, scene, "fcl", 0.02));
+  ob::ScopedState<> up(a.space), wall(a.space), turned(a.space), last(a.space);
+  std::vector<double> q(7, 0.0);
+  a.geometry->setConfiguration(up.get(), q.data());
+  q[0] = 2.5;  // turning about the vertical axis while straight up touches nothing
+  a.geometry->setConfiguration(turned.get(), q.data());
+  q = std::vector<double>(7, 0.0);
+  q[1] = M_PI / 2;
+  a.geometry->setConfiguration(wall.get(), q.data());
+  EXPECT_TRUE(validator.checkMotion(up.get(), turned.get()));
+  EXPECT_FALSE(validator.checkMotion(up.get(), wall.get()));
+  std::pair<ob::State*, double> lastValid(last.get(), 0.0);
+  EXPECT_FALSE(validator.checkMotion(up.get(), wall.get(), lastValid));
+  EXPECT_GT(lastValid.second, 0.1);
+  EXPECT_LT(lastValid.second, 1.0);
+  const ArmValidityChecker exact(a.si, a.geometry, scene, "fcl");
+  EXPECT_TRUE(exact.isValid(last.get()));
+  // A checker without margin certifies nothing.
+  EXPECT_THROW(ArmMotionValidator(
+                   a.si, std::make_shared<ArmValidityChecker>(a.si, a.geometry, scene, "fcl", 0.0)),
+               ompl_deform::arm::ArmError);
+  ompl_deform::planning::CollisionWorld::RobotShape bad;
+  bad.kind = ompl_deform::planning::CollisionWorld::RobotShape::Kind::Cylinder;
+  bad.radius = 0.1;
+  EXPECT_THROW(ompl_deform::planning::makeCollisionWorld(scene, bad, "fcl"),
+               ompl_deform::planning::PlanningError);
+}
