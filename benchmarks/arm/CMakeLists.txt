@@ -1,0 +1,9 @@
+# Arm kinematics and Eq. 6.3 edge costing (thesis 6.2). Not a test: run
+# build/benchmarks/arm/bench_arm.
+if(NOT TARGET ompl_deform_arm)
+  return()
+endif()
+add_executable(bench_arm bench_arm.cpp)
+target_link_libraries(bench_arm PRIVATE ompl_deform::arm)
+target_include_directories(bench_arm PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
+target_compile_definitions(bench_arm PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
