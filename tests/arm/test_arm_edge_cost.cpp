@@ -218,4 +218,7 @@ TEST(ArmEdgeCost, DeformationPrmStarCachesTheArmEdgeCosts) {
   ball->setPose(Eigen::Isometry3d(Eigen::Translation3d(-0.4, 0.3, 0.8)));
   EXPECT_GT(planner->objectMoved(0, oldPose), 0u);
   EXPECT_GT(check(0.2), 5);
+  obj->setEdgePieces(1);  // other polylines: the next roadmap step re-costs every edge
+  planner->growRoadmap(1);
+  EXPECT_GT(check(0.2), 5);
 }

@@ -250,12 +250,14 @@ DeformationPRMstar::CostKey DeformationPRMstar::currentKey() const {
     }
     k.alpha = dobj_->alpha();
     k.risk = dobj_->riskFactor();
+    k.pieces = dobj_->edgePieces();
   }
   return k;
 }
 
 bool DeformationPRMstar::CostKey::operator==(const CostKey& o) const {
   return objective == o.objective && weights == o.weights && alpha == o.alpha && risk == o.risk &&
+         pieces == o.pieces &&
          std::equal(poses.begin(), poses.end(), o.poses.begin(), o.poses.end(), samePose);
 }
 
@@ -317,7 +319,7 @@ void DeformationPRMstar::syncObjective() {
   }
   const CostKey now = currentKey();
   if (dobj_) {
-    if (now.weights != key_.weights) {
+    if (now.weights != key_.weights || now.pieces != key_.pieces) {
       markAllUncosted();
     } else {
       for (std::size_t i = 0; i < now.poses.size(); ++i)

@@ -195,7 +195,9 @@ class DeformationPRMstar : public ompl::base::Planner {
     std::vector<double> weights;
     std::vector<Eigen::Isometry3d> poses;
     double alpha = -1, risk = -1;
-    /** True if both rank paths the same: same objective, weights, poses, alpha and risk. */
+    int pieces = 1;
+    /** True if both rank paths the same: same objective, weights, poses, alpha, risk and
+        edge pieces. */
     bool operator==(const CostKey& o) const;
   };
 
