@@ -107,3 +107,12 @@ TEST(UrdfErrors, NotXmlAndNotAFile) {
   EXPECT_THROW(RobotModel::readFile(std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos", "", "b"),
                ArmError);
 }
+
+TEST(UrdfErrors, JointCycleAboveTheTip) {
+  // b and c are each other's parent; a is the only root.
+  const std::string text =
+      "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+      "<joint name=\"jb\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>"
+      "<joint name=\"jc\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint></robot>";
+  expectMentions(errorOf(text, "a", "b"), "cycle", "tip link 'b'");
+}

@@ -85,7 +85,14 @@ class UrdfReader {
       if (!l->parent_joint)
         throw ArmError(source_ + ": no chain from base link '" + base + "' to tip link '" +
                        tipLink + "' (the base is not an ancestor of the tip)");
-      l = model->getLink(l->parent_joint->parent_link_name);
+      const std::string& parent = l->parent_joint->parent_link_name;
+      l = model->getLink(parent);
+      if (!l)
+        throw ArmError(where("joint", links.front()->parent_joint->name) + ": parent link '" +
+                       parent + "' not found");
+      if (links.size() > model->links_.size())
+        throw ArmError(source_ + ": the joints from tip link '" + tipLink +
+                       "' towards the root form a cycle (at link '" + l->name + "')");
     }
     RobotModel m;
     m.source_ = source_;
