@@ -93,3 +93,6 @@ ompl_deform_add_fuzzer(prediction_rows LIBS ompl_deform_gp)
 # Observations of the estimation module: depth PNGs with their companion YAML, probing CSVs.
 ompl_deform_add_fuzzer(depth_image LIBS ompl_deform_estimation)
 ompl_deform_add_fuzzer(probe_csv LIBS ompl_deform_estimation)
+
+file(GLOB urdf_seeds ${src}/demos/robots/*.urdf)
+ompl_deform_add_fuzzer(urdf LIBS ompl_deform_arm SEEDS ${urdf_seeds} MAX_LEN 8192)
