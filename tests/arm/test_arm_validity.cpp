@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -133,25 +135,36 @@ TEST(ArmValidity, ReturnedPathsAreDenselyFree) {
   planner->setup();
   planner->growRoadmap(300);
 
-  ob::StateSamplerPtr sampler = a.si->allocStateSampler();
+  // Queries between milestones of one connected component (PlannerData tags them with their
+  // component), so that every query has a solution however slowly the machine runs: solve()
+  // still connects its own start and goal milestones and searches the roadmap.
+  ob::PlannerData data(a.si);
+  planner->getPlannerData(data);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<unsigned> pick(0, data.numVertices() - 1);
   const double step =
       0.1 * a.si->getStateValidityCheckingResolution() * a.space->getMaximumExtent();
   int solved = 0;
   long checks = 0;
   ob::ScopedState<> t(a.space);
   for (int query = 0; query < 100; ++query) {
-    do sampler->sampleUniform(start.get());
-    while (!checker->isValid(start.get()));
-    do sampler->sampleUniform(goal.get());
-    while (!checker->isValid(goal.get()));
+    unsigned u = pick(rng), v = pick(rng);
+    for (int tries = 0; v == u || data.getVertex(v).getTag() != data.getVertex(u).getTag();
+         ++tries) {
+      ASSERT_LT(tries, 100000) << "no two milestones share a component";
+      u = pick(rng), v = pick(rng);
+    }
+    a.space->copyState(start.get(), data.getVertex(u).getState());
+    a.space->copyState(goal.get(), data.getVertex(v).getState());
     pdef->clearStartStates();
     pdef->clearSolutionPaths();
     pdef->addStartState(start);
     pdef->setGoalState(goal);
     planner->clearQuery();
-    if (planner->solve(ob::timedPlannerTerminationCondition(0.3)) !=
-        ob::PlannerStatus::EXACT_SOLUTION)
-      continue;
+    const ob::PlannerStatus status = planner->solve(
+        ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(60.0),
+                                          ob::exactSolnPlannerTerminationCondition(pdef)));
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "query " << query;
     ++solved;
     const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
     for (std::size_t i = 1; i < path.getStateCount(); ++i) {
@@ -166,7 +179,7 @@ TEST(ArmValidity, ReturnedPathsAreDenselyFree) {
       }
     }
   }
-  EXPECT_GE(solved, 10);  // a sparse 300-milestone roadmap in 7-D: most queries do not connect
+  EXPECT_EQ(solved, 100);
   std::cout << "[ figures  ] sweep bound " << validator->sweepBound() << " m/rad, step "
             << validator->step() << ", " << solved << " of 100 queries solved, " << checks
             << " dense checks\n";
