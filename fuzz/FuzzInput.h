@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace ompl_deform::fuzz {
@@ -56,6 +57,16 @@ inline std::string writeInput(std::string_view data, const std::string& name) {
     std::abort();
   }
   return path;
+}
+
+/** \brief The two files of an input that holds them joined by \p separator (e.g. "\n@ele\n"):
+    the text before its first occurrence and the text after it (no separator: all of the input,
+    and an empty second file). */
+inline std::pair<std::string_view, std::string_view> splitInput(std::string_view all,
+                                                                std::string_view separator) {
+  const std::size_t cut = all.find(separator);
+  if (cut == std::string_view::npos) return {all, std::string_view()};
+  return {all.substr(0, cut), all.substr(cut + separator.size())};
 }
 
 /** \brief Run \p read on one input: a reader may reject the input only with a

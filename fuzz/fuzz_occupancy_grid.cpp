@@ -9,12 +9,8 @@
 #include "ompl_deform/navigation/OccupancyGrid.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string_view all(reinterpret_cast<const char*>(data), size);
-  const std::string_view separator = "\n@pgm\n";
-  const std::size_t cut = all.find(separator);
-  const std::string_view yaml = all.substr(0, cut);
-  const std::string_view image =
-      cut == std::string_view::npos ? std::string_view() : all.substr(cut + separator.size());
+  const auto [yaml, image] = ompl_deform::fuzz::splitInput(
+      std::string_view(reinterpret_cast<const char*>(data), size), "\n@pgm\n");
   ompl_deform::fuzz::writeInput(image, "input.pgm");
   const std::string path = ompl_deform::fuzz::writeInput(yaml, "input.yaml");
   ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::navigation::OccupancyGrid::read(path); });

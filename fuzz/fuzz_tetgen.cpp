@@ -8,12 +8,8 @@
 #include "ompl_deform/fem/TetGenReader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string_view all(reinterpret_cast<const char*>(data), size);
-  const std::string_view separator = "\n@ele\n";
-  const std::size_t cut = all.find(separator);
-  const std::string_view node = all.substr(0, cut);
-  const std::string_view ele =
-      cut == std::string_view::npos ? std::string_view() : all.substr(cut + separator.size());
+  const auto [node, ele] = ompl_deform::fuzz::splitInput(
+      std::string_view(reinterpret_cast<const char*>(data), size), "\n@ele\n");
   ompl_deform::fuzz::writeInput(node, "input.node");
   const std::string base = ompl_deform::fuzz::writeInput(ele, "input.ele");
   ompl_deform::fuzz::expectCleanResult([&] { ompl_deform::fem::TetGenReader::read(base); });
