@@ -65,7 +65,10 @@ arm7Space() {
 }  // namespace
 
 TEST(ArmEdgeCost, MaxOverBodyPointsEqualsBruteForce) {
-  const auto [model, space, si] = arm7Space();
+  std::shared_ptr<const RobotModel> model;  // (lambdas below may not capture structured bindings)
+  ob::StateSpacePtr space;
+  ob::SpaceInformationPtr si;
+  std::tie(model, space, si) = arm7Space();
   ompl_deform::arm::BodyPointOptions opt;
   opt.spacing = 0.08;
   const auto geometry =
@@ -145,7 +148,10 @@ TEST(ArmEdgeCost, MaxOverBodyPointsEqualsBruteForce) {
 }
 
 TEST(ArmEdgeCost, OnePieceOfTheEndEffectorIsTheChordCost) {
-  const auto [model, space, si] = arm7Space();
+  std::shared_ptr<const RobotModel> model;  // (lambdas below may not capture structured bindings)
+  ob::StateSpacePtr space;
+  ob::SpaceInformationPtr si;
+  std::tie(model, space, si) = arm7Space();
   ompl_deform::arm::BodyPointOptions opt;
   opt.alongShapes = false;
   const auto geometry =
@@ -167,7 +173,10 @@ TEST(ArmEdgeCost, OnePieceOfTheEndEffectorIsTheChordCost) {
 // DeformationPRMstar on the arm: its cached two-direction costs are the objective's Eq. 6.3
 // parts, alpha re-combines them, and moving an object re-costs what it touches.
 TEST(ArmEdgeCost, DeformationPrmStarCachesTheArmEdgeCosts) {
-  const auto [model, space, si] = arm7Space();
+  std::shared_ptr<const RobotModel> model;  // (lambdas below may not capture structured bindings)
+  ob::StateSpacePtr space;
+  ob::SpaceInformationPtr si;
+  std::tie(model, space, si) = arm7Space();
   ompl_deform::arm::BodyPointOptions opt;
   opt.spacing = 0.15;
   const auto geometry =
