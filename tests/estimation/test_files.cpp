@@ -50,6 +50,10 @@ TEST(MaterialFile, ErrorsNameFileAndLine) {
        ":4: youngs_modulus_ci95: low is above high"},
       {head + "youngs_modulus: 1e4\nyoungs_modulus_ci95: [2 3\n" + rest,
        ":4: youngs_modulus_ci95: expected [low, high]"},
+      // Found by fuzz_material: an interval given as one number was read past its end.
+      {head + "youngs_modulus: 1e4\nyoungs_modulus_ci95: 1\n" + rest,
+       ":4: youngs_modulus_ci95: expected [low, high]"},
+      {head + "youngs_modulus: [1e4, 2e4]\n" + rest, ":3: youngs_modulus: expected one number"},
       {"format: ompl_deform-material\nversion: 2\n", ":2: version 2 is not supported"},
       {head + rest, ": missing key 'youngs_modulus'"},
       {"youngs_modulus: 1e4\n", ":1: the first key must be 'format: ompl_deform-material'"},

@@ -18,11 +18,13 @@ void writeInterval(std::ostream& out, const char* key, const Eigen::Vector2d& v,
   if (v.allFinite()) out << key << ": [" << v[0] << ", " << v[1] << "]" << unit << "\n";
 }
 
-// Numbers of a value: "x" or "[x, y]" (the rest of the line after the key).
-std::vector<double> values(const LineReader& r, const std::string& key) {
+// Numbers of a value: "x", or "[x, y]" for an \p interval (the rest of the line after the key).
+std::vector<double> values(const LineReader& r, const std::string& key, bool interval = false) {
   std::string text;
   for (std::size_t i = 1; i < r.size(); ++i) text += r.token(i) + " ";
   const bool list = !text.empty() && text.front() == '[';
+  if (list != interval)
+    r.fail(key + (interval ? ": expected [low, high]" : ": expected one number"));
   if (list) {
     const auto close = text.find(']');
     if (close == std::string::npos || text.find_first_not_of(' ', close + 1) != std::string::npos)
@@ -105,7 +107,7 @@ MaterialEstimate MaterialFile::read(const std::string& path) {
         m.material.density = values(r, key)[0];
         if (!(m.material.density > 0)) r.fail("density must be > 0");
       } else if (key == "youngs_modulus_ci95" || key == "poisson_ratio_ci95") {
-        const auto v = values(r, key);
+        const auto v = values(r, key, true);
         if (v[0] > v[1]) r.fail(key + ": low is above high");
         (key[0] == 'y' ? m.youngsModulusInterval : m.poissonRatioInterval) << v[0], v[1];
       } else {
