@@ -29,6 +29,19 @@ class CaptureHandler : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+/** \p model, released link by link: urdfdom's links own their child links through shared_ptr,
+    so a joint cycle in the file (an error the reader reports) would leak them as a cycle. */
+urdf::ModelInterfaceSharedPtr releasingLinks(urdf::ModelInterfaceSharedPtr model) {
+  urdf::ModelInterface* raw = model.get();
+  return urdf::ModelInterfaceSharedPtr(raw, [model](urdf::ModelInterface*) mutable {
+    for (auto& entry : model->links_) {
+      entry.second->child_links.clear();
+      entry.second->child_joints.clear();
+    }
+    model.reset();
+  });
+}
+
 /** Parse URDF text; on failure the error carries urdfdom's own messages. */
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& text, const std::string& source) {
   static std::mutex mutex;  // the console_bridge handler is process-wide
@@ -44,7 +57,7 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& text, const std::stri
     thrown = e.what();
   }
   console_bridge::useOutputHandler(previous);
-  if (model) return model;
+  if (model) return releasingLinks(model);
   std::string why = !thrown.empty() ? thrown : capture.text();
   throw ArmError(source + ": invalid URDF" + (why.empty() ? std::string() : ": " + why));
 }
