@@ -25,7 +25,10 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generate_mpi -DMODE=mpi
       -DMPIEXEC=${MPIEXEC_EXECUTABLE} -P ${gen_script})
-  set_tests_properties(cli_generate_mpi PROPERTIES LABELS "cli;mpi" TIMEOUT 300)
+  # OpenMPI's plugins allocate at MPI_Init and are unloaded before exit, so LeakSanitizer can
+  # neither free nor name them: leak checking is off for this test only (ASan stays on).
+  set_tests_properties(cli_generate_mpi PROPERTIES LABELS "cli;mpi" TIMEOUT 300
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
 # Errors name the offending option.
 foreach(case
