@@ -84,7 +84,8 @@ function(ompl_deform_add_test name module)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${name} PRIVATE ${OMPL_DEFORM_TEST_DEFINITIONS})
   ompl_deform_test_pch(${name} ${module})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60
+  # (PROPERTIES last: gtest_discover_tests would take what follows DISCOVERY_TIMEOUT as its own.)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}"
     ${OMPL_DEFORM_TEST_PROPERTIES})
 endfunction()
 add_subdirectory(format)

@@ -7,8 +7,8 @@ function(plugin_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ompl_deform_plugin_support GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS plugins ENVIRONMENT "${prefix_env}"
-    DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugins
+    ENVIRONMENT "${prefix_env}")
 endfunction()
 plugin_test(test_plugin_allocator test_plugin_allocator.cpp)
 plugin_test(test_plugin_loader test_plugin_loader.cpp)
