@@ -30,7 +30,7 @@ cmake -S . -B build-tsan "${common[@]}" -DCMAKE_CXX_FLAGS=-g1 -DOMPL_DEFORM_TSAN
   -DOMPL_DEFORM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-tsan -j"$jobs" --target threaded_tests
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-  ctest --test-dir build-tsan "${ctest_args[@]}" -L threads \
+  ctest --test-dir build-tsan "${ctest_args[@]}" \
   -R "$(sed -n 's/^OMPL_DEFORM_THREAD_TEST_REGEX:STRING=//p' build-tsan/CMakeCache.txt)"
 
 phase "install and build downstream projects with find_package(ompl_deform)"

@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # Test executables whose code under test starts threads (DeformationPRMstar's edge costing,
-# DataSetGenerator, the GP's parallel training and prediction, the thread-safety tests): they
-# also carry the label "threads" and are what the ThreadSanitizer build (OMPL_DEFORM_TSAN)
-# builds and runs.
+# DataSetGenerator, the GP's parallel training and prediction, the thread-safety tests): the
+# only ones the ThreadSanitizer build (OMPL_DEFORM_TSAN) builds (target threaded_tests). Their
+# tests keep the one label of their module: gtest_discover_tests would split a list of labels
+# into separate arguments and so misread the properties after it.
 set(OMPL_DEFORM_THREADED_TESTS test_cost_generator test_cost_sharding test_cost_objects test_gp
   test_planning_scene test_planning_objective test_planning_prm test_planning_setup
   test_planning_motion)
@@ -70,7 +71,6 @@ function(ompl_deform_add_test name module)
   set(labels ${module})
   add_executable(${name} ${srcs})
   if(name IN_LIST OMPL_DEFORM_THREADED_TESTS)
-    list(APPEND labels threads)
     add_dependencies(threaded_tests ${name})
   endif()
   if(TARGET ompl_deform::${module})

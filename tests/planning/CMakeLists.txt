@@ -12,7 +12,7 @@ if(TARGET test_planning_objective)
   add_test(NAME planning_curtain_model COMMAND test_planning_objective
     --gtest_filter=CurtainTestModel.ModelIsFittedToTheGeneratedData)
   set_tests_properties(planning_curtain_model PROPERTIES FIXTURES_SETUP curtain_model
-    LABELS "planning;threads")
+    LABELS planning)
 endif()
 ompl_deform_add_test(test_planning_prm planning test_prm.cpp test_roadmap_io.cpp
   test_parallel_for.cpp)
