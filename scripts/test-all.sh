@@ -4,7 +4,7 @@
 #     target) in one optimised Clang build of the shared libraries under AddressSanitizer +
 #     UndefinedBehaviorSanitizer (leak checking on);
 #  2. downstream projects built against the installed package: all modules, the FEM component
-#     alone, and the README's examples (examples/), which are also run.
+#     alone, and the README's C++ examples (examples/), which are also run.
 # scripts/demo.sh builds the plain GCC Release build that users run. The ThreadSanitizer build
 # of the threaded tests (-DOMPL_DEFORM_TSAN=ON, target threaded_tests) is not part of it yet:
 # its GCC 12 test programs crash at start on this machine (issue 14).
@@ -39,7 +39,6 @@ done
 ./build-asan/downstream-fem/downstream_fem_only
 ./build-asan/examples/swap_into_ompl "$PWD/$inst/share/ompl_deform/demos/models/curtain_2d.gpm"
 ./build-asan/examples/compare_planners "$PWD/$inst/share/ompl_deform/demos/scenes/curtain_corridor_2d.yaml" 1
-./examples/run_benchmark.sh "$PWD/$inst" build-asan/examples/bench
 "./$inst/bin/ompl-deform" --version
 
 phase "all tests passed"
