@@ -65,3 +65,36 @@ TEST(DepthCamera, DepthNoiseHasTheGivenSigma) {
   o.width = 0;
   EXPECT_THROW(DepthCamera(o, above()), EstimationError);
 }
+
+// A floor that extends behind a camera looking horizontally: every triangle has a vertex behind
+// the camera, yet the visible part is rendered (clipped at the near plane) and every pixel's
+// depth equals the analytic ray-plane intersection.
+TEST(DepthCamera, ClipsSurfacesThatPassBehindTheCamera) {
+  const double h = 0.5;
+  const Eigen::Isometry3d pose = DepthCamera::lookAt(
+      Eigen::Vector3d(0, 0, h), Eigen::Vector3d(1, 0, h), Eigen::Vector3d::UnitZ());
+  const fem::SurfaceMesh floor({{-5, -5, 0}, {5, -5, 0}, {5, 5, 0}, {-5, 5, 0}},
+                               {{0, 1, 2}, {0, 2, 3}});
+  const DepthCamera::Options o = noiseFree();
+  const auto depth = DepthCamera(o, pose).depthImage(floor);
+  int seen = 0, expectedSeen = 0;
+  for (int v = 0; v < o.height; ++v)
+    for (int u = 0; u < o.width; ++u) {
+      // Camera ray with camera-frame z = 1, in the world; it meets z = 0 at depth t.
+      const Eigen::Vector3d ray((u + 0.5 - o.cx) / o.fx, (v + 0.5 - o.cy) / o.fy, 1.0);
+      const Eigen::Vector3d world = pose.linear() * ray;
+      const double t = world.z() < 0 ? h / -world.z() : INFINITY;
+      const Eigen::Vector3d hit = pose.translation() + t * world;
+      const bool valid =
+          t >= o.minRange && t <= o.maxRange && std::abs(hit.x()) <= 5 && std::abs(hit.y()) <= 5;
+      const double d = depth[static_cast<size_t>(v) * o.width + u];
+      if (d > 0) {
+        ++seen;
+        EXPECT_NEAR(d, t, 1e-9 * t) << "pixel " << u << ", " << v;
+      }
+      expectedSeen += valid;
+    }
+  EXPECT_GT(expectedSeen, 1000);
+  // Pixels exactly on a triangle's edge may fall to either side: allow one row's worth.
+  EXPECT_NEAR(seen, expectedSeen, o.width);
+}

@@ -15,7 +15,8 @@ class DepthImage;
     Camera frame: x right, y down, z along the optical axis; pixel (u, v) sees the ray through
     ((u + 0.5 - cx) / fx, (v + 0.5 - cy) / fy, 1). Depth is the camera-frame z of the nearest
     surface along the pixel's ray; pixels whose depth lies outside [minRange, maxRange] are
-    dropped. Depth noise is Gaussian with depthSigma along z, seeded. */
+    dropped. Triangles are clipped at a near plane, so surfaces reaching behind the camera show
+    their visible part. Depth noise is Gaussian with depthSigma along z, seeded. */
 class DepthCamera {
  public:
   /** \brief Intrinsics, range limits and noise. */

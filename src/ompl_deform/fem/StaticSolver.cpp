@@ -57,6 +57,7 @@ namespace {
 
 // Reduced system of the free DOFs shared by the Newton iterations of one solve.
 struct FreeSystem {
+  FreeSystem(const FemModel& m, int dofs) : model(m), freeIndex(dofs, 0) {}
   const FemModel& model;
   std::vector<int> freeIndex;  // DOF -> free index, -1 for a prescribed DOF
   int nFree = 0;
@@ -224,7 +225,7 @@ StaticSolver::Result StaticSolver::solve(int maxIterations, double tolerance) co
     throw FemError("static solve: tolerance must be finite and > 0");
   const int n = model_->numDofs();
   const Eigen::VectorXd& rest = model_->restPositions();
-  FreeSystem sys{*model_, std::vector<int>(n, 0)};
+  FreeSystem sys(*model_, n);
   Eigen::VectorXd x = rest;
   for (const auto& [dof, u] : prescribed_) {
     sys.freeIndex[dof] = -1;
