@@ -1,1 +1,1 @@
-ompl_deform_add_test(test_util util test_util.cpp test_number_parser.cpp)
+ompl_deform_add_test(test_util util test_util.cpp test_csv_line.cpp test_number_parser.cpp)

@@ -11,6 +11,7 @@
 #include "ompl_deform/estimation/EstimationError.h"
 #include "ompl_deform/estimation/PointCloudFile.h"
 #include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/CsvLine.h"
 #include "ompl_deform/util/InputFile.h"
 #include "ompl_deform/util/NumberParser.h"
 
@@ -20,24 +21,6 @@ namespace {
 
 const std::array<const char*, 6> kNumeric = {"contact_x", "contact_y", "contact_z",
                                              "force_x",   "force_y",   "force_z"};
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    out.push_back(
-        trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
 
 std::string folderOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -68,9 +51,9 @@ std::vector<ProbeRecord> ProbeCsvFile::read(const std::string& path) {
       if (got == util::InputFile::Line::End) break;
       ++line;
       if (got == util::InputFile::Line::TooLong) throw fail(line, "line too long");
-      const std::string t = trim(text);
+      const std::string t = util::CsvLine::trim(text);
       if (t.empty() || t[0] == '#') continue;
-      const std::vector<std::string> fields = split(t);
+      const std::vector<std::string> fields = util::CsvLine::split(t);
       if (column.empty()) {
         for (size_t i = 0; i < fields.size(); ++i) {
           const std::string& name = fields[i];

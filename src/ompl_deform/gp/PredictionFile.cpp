@@ -11,28 +11,10 @@
 #include "ompl_deform/dataset/DataSet.h"
 #include "ompl_deform/gp/GpError.h"
 #include "ompl_deform/util/AtomicFileWriter.h"
+#include "ompl_deform/util/CsvLine.h"
 #include "ompl_deform/util/InputFile.h"
 
 namespace ompl_deform::gp {
-namespace {
-
-std::string trim(const std::string& s) {
-  const size_t a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) out.push_back(trim(field));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-}  // namespace
-
 std::string PredictionFile::inputHeader(int dim) {
   return dim == 2 ? "theta_s,theta_e,l" : "theta_s,phi_s,theta_e,phi_e,l";
 }
@@ -56,9 +38,9 @@ Eigen::MatrixXd PredictionFile::readRows(const std::string& path, int dim, doubl
   };
   while (std::getline(in, line)) {
     ++lineNo;
-    const std::string t = trim(line);
+    const std::string t = util::CsvLine::trim(line);
     if (t.empty()) continue;
-    const std::vector<std::string> fields = split(t);
+    const std::vector<std::string> fields = util::CsvLine::split(t);
     if (first) {
       first = false;
       const char c = fields[0].empty() ? ' ' : fields[0][0];
