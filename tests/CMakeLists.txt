@@ -12,6 +12,15 @@ set(OMPL_DEFORM_THREADED_TESTS test_cost_generator test_cost_sharding test_cost_
 set(OMPL_DEFORM_THREAD_TEST_REGEX "Parallel|Concurrent|Thread|Shard" CACHE STRING
   "ctest -R regex of the test cases whose code starts threads")
 add_custom_target(threaded_tests)
+# Under ThreadSanitizer a program with a deliberate race must fail: the instrumentation works.
+if(OMPL_DEFORM_TSAN)
+  add_executable(tsan_canary tsan_canary.cpp)
+  target_link_libraries(tsan_canary PRIVATE Threads::Threads)
+  add_dependencies(threaded_tests tsan_canary)
+  add_test(NAME ThreadSanitizer.ReportsADeliberateRace COMMAND tsan_canary)
+  set_tests_properties(ThreadSanitizer.ReportsADeliberateRace PROPERTIES WILL_FAIL TRUE
+    LABELS util ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 exitcode=66")
+endif()
 # With OMPL_DEFORM_PCH the test executables of a module share one precompiled header (GoogleTest,
 # Eigen above util and, for the modules on OMPL, its setup headers), compiled once in test_pch_<module> (a
 # program without tests, so that its flags, -fPIE included, are the test programs').

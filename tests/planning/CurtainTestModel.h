@@ -1,9 +1,11 @@
 // Shared fixtures of the objective tests: a small curtain 2D data set generated in the test
 // (fast contact settings) and a GPD-NN model fitted to it. ctest runs every test in its own
 // process, so both are cached in the build tree (OMPL_DEFORM_TEST_CACHE_DIR) under a key of the
-// generator's fingerprint and the test binary's modification time (any rebuild makes new ones);
+// generator's fingerprint and the test binary's modification time (any rebuild makes new ones;
+// see cachePath() for a cache shared by two builds);
 // the CTest fixture curtain_model makes them once before the tests that read them.
 #pragma once
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -48,16 +50,22 @@ inline const cost::DataSetGenerator& curtainGenerator() {
   return gen;
 }
 
-/** Cache file \p name of this binary's build. */
+/** Cache file \p name of this binary's build, or, if the environment names a cache shared by
+    builds of the same source (OMPL_DEFORM_TEST_SHARED_CACHE: the test command's ThreadSanitizer
+    phase reads what its ASan phase made), of that cache. */
 inline std::string cachePath(const std::string& name) {
   namespace fs = std::filesystem;
+  const char* shared = std::getenv("OMPL_DEFORM_TEST_SHARED_CACHE");
+  std::string key = curtainGenerator().fingerprint();
+  if (!shared || !*shared) {
+    std::error_code ec;
+    key +=
+        "|" + std::to_string(fs::last_write_time("/proc/self/exe", ec).time_since_epoch().count());
+  }
+  const fs::path dir = shared && *shared ? fs::path(shared) : fs::path(OMPL_DEFORM_TEST_CACHE_DIR);
   std::error_code ec;
-  const auto stamp = fs::last_write_time("/proc/self/exe", ec).time_since_epoch().count();
-  const std::size_t key =
-      std::hash<std::string>()(curtainGenerator().fingerprint() + "|" + std::to_string(stamp));
-  const fs::path dir = OMPL_DEFORM_TEST_CACHE_DIR;
   fs::create_directories(dir, ec);
-  return (dir / (std::to_string(key) + "_" + name)).string();
+  return (dir / (std::to_string(std::hash<std::string>()(key)) + "_" + name)).string();
 }
 
 /** The training data set. */
