@@ -147,3 +147,12 @@ foreach(case "plan|plan;no_such_scene.yaml" "train|train;--data;no_such.ds;--out
     COMMAND sh -c "\"$0\" \"$@\"; test $? -eq 1" $<TARGET_FILE:ompl-deform> ${args})
   set_tests_properties(cli_exit_status_${name} PROPERTIES LABELS cli)
 endforeach()
+# ompl-deform learn-sensor: deterministic model files for a seed, errors (LearnSensor.cmake).
+add_test(NAME cli_learn_sensor
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform> -DSRC=${PROJECT_SOURCE_DIR}
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/learn_sensor -P ${CMAKE_CURRENT_SOURCE_DIR}/LearnSensor.cmake)
+set_tests_properties(cli_learn_sensor PROPERTIES LABELS cli TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "all checks passed")
+add_test(NAME cli_learn_sensor_help COMMAND $<TARGET_FILE:ompl-deform> learn-sensor --help)
+set_tests_properties(cli_learn_sensor_help PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--traversals.*--seed.*--out.*--trajectory")

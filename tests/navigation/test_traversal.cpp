@@ -180,4 +180,10 @@ TEST(TraversalLearning, BadInputIsRejected) {
   EXPECT_THROW(TraversalRecorder(r.map, r.recorder.objects(), 0, {}, bad), NavigationError);
   EXPECT_THROW(TraversalRecorder(r.map, r.recorder.objects(), 1, {}), NavigationError);
   EXPECT_THROW(TraversalRecorder(r.map, {}, 0, {}), NavigationError);
+  TraversalSettings crowded;
+  crowded.people = 1;
+  crowded.personRange = 1.0;
+  crowded.personClearance = 2.0;  // no point of the 2 m square is 2 m from the path
+  const TraversalRecorder nowhere(r.map, r.recorder.objects(), 0, {}, crowded);
+  EXPECT_THROW(nowhere.record(r.trajectory, rng), NavigationError);
 }

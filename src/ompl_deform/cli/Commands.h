@@ -22,6 +22,9 @@ void addPlanCommand(CLI::App& app);
 /** \brief Register `ompl-deform navigate-plan` (grid-map planning, thesis 6.3). */
 void addNavigatePlanCommand(CLI::App& app);
 
+/** \brief Register `ompl-deform learn-sensor` (sensor model from simulated traversals, 6.4.1). */
+void addLearnSensorCommand(CLI::App& app);
+
 /** \brief Register `ompl-deform bench` (OMPL benchmark configs, OMPL .log files). */
 void addBenchCommand(CLI::App& app);
 

@@ -221,13 +221,15 @@ Traversal TraversalRecorder::record(const std::vector<Eigen::Vector2d>& trajecto
   return out;
 }
 
-std::vector<Traversal> TraversalRecorder::record(const std::vector<Eigen::Vector2d>& trajectory,
-                                                 unsigned count, unsigned seed) const {
+std::vector<Traversal> TraversalRecorder::record(
+    const std::vector<Eigen::Vector2d>& trajectory, unsigned count, unsigned seed,
+    const std::function<void(unsigned)>& progress) const {
   std::vector<Traversal> out;
   for (unsigned i = 0; i < count; ++i) {
     std::seed_seq seq{seed, i};
     std::mt19937 rng(seq);
     out.push_back(record(trajectory, rng));
+    if (progress) progress(i + 1);
   }
   return out;
 }

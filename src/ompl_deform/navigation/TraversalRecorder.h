@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <random>
 #include <vector>
@@ -99,9 +100,11 @@ class TraversalRecorder {
       placed, cost::CostError from the contact simulation. */
   Traversal record(const std::vector<Eigen::Vector2d>& trajectory, std::mt19937& rng) const;
   /** \brief \p count traversals; traversal i draws from std::mt19937 seeded with
-      std::seed_seq{seed, i}, so it does not depend on the others. */
+      std::seed_seq{seed, i}, so it does not depend on the others; \p progress (if set) is
+      called with the number of traversals done after each. */
   std::vector<Traversal> record(const std::vector<Eigen::Vector2d>& trajectory, unsigned count,
-                                unsigned seed) const;
+                                unsigned seed,
+                                const std::function<void(unsigned)>& progress = {}) const;
 
   /** \brief World height of the scan plane through \p object placed at \p pose:
       \p mountHeight above the object's lowest rest point. */
