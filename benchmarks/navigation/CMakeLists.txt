@@ -7,3 +7,10 @@ add_executable(bench_grid bench_grid.cpp)
 target_link_libraries(bench_grid PRIVATE ompl_deform::navigation)
 target_include_directories(bench_grid PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 target_compile_definitions(bench_grid PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Beam classification of thesis 6.4.2 (Tables 6.1 and 6.2, leave-one-out over simulated
+# traversals). Not a test: run build/benchmarks/navigation/bench_beam_classification.
+add_executable(bench_beam_classification bench_beam_classification.cpp)
+target_link_libraries(bench_beam_classification PRIVATE ompl_deform::navigation)
+target_include_directories(bench_beam_classification PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
+target_compile_definitions(bench_beam_classification PRIVATE
+  OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

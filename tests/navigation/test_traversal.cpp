@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ompl_deform/cost/ObjectLibrary.h"
+#include "ompl_deform/navigation/BeamClassifier.h"
+#include "ompl_deform/navigation/ConfusionMatrix.h"
 #include "ompl_deform/navigation/NavigationError.h"
 #include "ompl_deform/navigation/TraversalRecorder.h"
 
@@ -85,6 +88,9 @@ TEST(TraversalLearning, LearntCountsEqualEq65OnAHandMadeLog) {
   EXPECT_DOUBLE_EQ(m.prior(c1, 0), 0.5);
   EXPECT_DOUBLE_EQ(m.prior(c1, 1), 0.0);
   EXPECT_DOUBLE_EQ(m.prior(c1, 2), 1.0);
+  EXPECT_DOUBLE_EQ(m.prior(c1, 2, 1.0), 3.0 / 4.0);  // (2 + 1) / (2 + 0 + 2)
+  EXPECT_DOUBLE_EQ(m.prior(c1, 1, 1.0), 1.0 / 4.0);
+  EXPECT_EQ(m.prior(c1 + 1, 1, 1.0), 0.0);  // nothing counted
   double mean = 0, var = 0;
   ASSERT_TRUE(m.gaussian(c1, 2, mean, var));
   EXPECT_NEAR(mean, 1.1, 1e-12);
@@ -164,7 +170,15 @@ TEST(TraversalLearning, LabelsAgreeWithTheGeometry) {
         }
       }
     }
-    for (const auto& p : t.people) EXPECT_TRUE(r.map->isFreeAt(p.position));
+    for (const auto& p : t.people) {
+      EXPECT_TRUE(r.map->isFreeAt(p.position));
+      // No leg within 0.1 m of the resting curtain (x in [1.99, 2.01], y in [1, 2]).
+      for (const Eigen::Vector2d& leg : {p.legs().first, p.legs().second}) {
+        const Eigen::Vector2d nearest(std::clamp(leg.x(), 1.99, 2.01),
+                                      std::clamp(leg.y(), 1.0, 2.0));
+        EXPECT_GE((leg - nearest).norm(), p.legRadius + 0.1 - 1e-9);
+      }
+    }
   }
   // Every class was seen.
   for (unsigned c : counts) EXPECT_GT(c, 0u);
@@ -186,4 +200,50 @@ TEST(TraversalLearning, BadInputIsRejected) {
   crowded.personClearance = 2.0;  // no point of the 2 m square is 2 m from the path
   const TraversalRecorder nowhere(r.map, r.recorder.objects(), 0, {}, crowded);
   EXPECT_THROW(nowhere.record(r.trajectory, rng), NavigationError);
+}
+
+TEST(LeaveOneOut, ALegInFrontOfTheCurtainIsNotDeformable) {
+  // Four traversals through the same cell: beam 0 always sees the curtain about 2 m ahead,
+  // beam 1 too, except in the last one, where a leg stands 1 m in front of the curtain.
+  const auto D = BeamClass::Deformable, P = BeamClass::Person;
+  const Eigen::Isometry3d object = at(2, 0);
+  const Eigen::Vector3d pose(1.55, 0.05, 0);
+  const double curtain[4] = {2.00, 2.03, 1.97, 2.00};
+  std::vector<Traversal> recs(4);
+  for (int k = 0; k < 4; ++k)
+    recs[k].scans.push_back(
+        scanOf({{curtain[k], D}, {k == 3 ? 1.0 : curtain[k], k == 3 ? P : D}}, pose, object));
+  LaserSettings settings;
+  settings.beams = 2;
+  const auto empty = std::make_shared<const LaserSimulator>(nullptr, settings);
+  const BeamModel beamModel({}, settings.maxRange);
+  for (double a : {0.0, 1.0}) {
+    const ConfusionMatrix m = leaveOneOut(recs, empty, beamModel, 0.1, 1.0, P, 0.5, a);
+    EXPECT_EQ(m.total(true), 7u);
+    EXPECT_EQ(m.count(true, true), 7u) << a;
+    EXPECT_EQ(m.total(false), 1u);
+    EXPECT_EQ(m.count(false, false), 1u) << a;
+    EXPECT_DOUBLE_EQ(m.rate(true, true), 1.0);
+  }
+  // The fold that leaves the leg out, by hand: beam 0 learnt from 2.00, 2.03, 1.97 (mean 2,
+  // variance 0.0006, prior (3 + 1) / (3 + 2) = 0.8 with a pseudo count of 1): N(2; 2, 0.0006)
+  // = 16.28675; nothing expected on the map: p(z | not c) = 0.1 e^-2 / (1 - e^-8) + 0.05 / 8 =
+  // 0.0197881; Eq. 6.4: 0.9996963. The leg at 1 m lies 40.8 sd from the mean: 0.
+  auto model = std::make_shared<const DeformableSensorModel>(
+      learnSensorModel({recs[0], recs[1], recs[2]}, 0.1, 1.0));
+  const BeamClassifier classifier(empty, beamModel, {{model, object}}, 1.0);
+  const auto p = classifier.probabilities(recs[3].scans[0].scan, pose);
+  EXPECT_NEAR(p[0], 0.9996963473, 1e-9);
+  EXPECT_EQ(p[1], 0.0);
+  EXPECT_THROW(leaveOneOut({recs[0]}, empty, beamModel, 0.1, 1.0, P), NavigationError);
+  // The thesis's layout: columns the true class, rows the prediction, column percentages.
+  ConfusionMatrix t;
+  for (int i = 0; i < 3; ++i) t.add(true, true);
+  t.add(true, false);
+  t.add(false, false);
+  const std::string s = t.table("Dynamic");
+  EXPECT_NE(s.find("3 (75.0%)"), std::string::npos) << s;
+  EXPECT_NE(s.find("1 (25.0%)"), std::string::npos) << s;
+  EXPECT_NE(s.find("0 (0.0%)"), std::string::npos) << s;
+  EXPECT_NE(s.find("1 (100.0%)"), std::string::npos) << s;
 }

@@ -8,9 +8,15 @@
 namespace ompl_deform::navigation {
 
 BeamClassifier::BeamClassifier(std::shared_ptr<const LaserSimulator> mapScanner,
-                               const BeamModel& beamModel, std::vector<PlacedModel> models)
-    : mapScanner_(std::move(mapScanner)), beamModel_(beamModel), models_(std::move(models)) {
+                               const BeamModel& beamModel, std::vector<PlacedModel> models,
+                               double priorPseudoCount)
+    : mapScanner_(std::move(mapScanner)),
+      beamModel_(beamModel),
+      models_(std::move(models)),
+      pseudoCount_(priorPseudoCount) {
   if (!mapScanner_) throw NavigationError("beam classifier: no map scanner");
+  if (!(priorPseudoCount >= 0) || !std::isfinite(priorPseudoCount))
+    throw NavigationError("beam classifier: the prior pseudo count must be finite and >= 0");
   for (const auto& m : models_)
     if (!m.model || m.model->beams() != mapScanner_->settings().beams)
       throw NavigationError("beam classifier: every sensor model needs the scanner's " +
@@ -41,8 +47,9 @@ std::vector<double> BeamClassifier::probabilities(const LaserScan& scan,
     for (std::size_t k = 0; k < models_.size(); ++k) {
       if (cells[k] < 0) continue;
       const auto beam = static_cast<unsigned>(i);
-      out[i] = std::max(out[i], posterior(models_[k].model->likelihood(cells[k], beam, b.range),
-                                          models_[k].model->prior(cells[k], beam), pStatic));
+      out[i] = std::max(out[i],
+                        posterior(models_[k].model->likelihood(cells[k], beam, b.range),
+                                  models_[k].model->prior(cells[k], beam, pseudoCount_), pStatic));
     }
   }
   return out;

@@ -26,9 +26,11 @@ class BeamClassifier {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   };
   /** \brief Classifier with the static-map scanner \p mapScanner (its map and settings give
-      the expected ranges), \p beamModel and the placed \p models. */
+      the expected ranges), \p beamModel and the placed \p models; the priors are
+      DeformableSensorModel::prior() with \p priorPseudoCount (0: Eq. 6.5, under which a
+      prior of 1 classifies every range as deformable however far from the learnt mean). */
   BeamClassifier(std::shared_ptr<const LaserSimulator> mapScanner, const BeamModel& beamModel,
-                 std::vector<PlacedModel> models);
+                 std::vector<PlacedModel> models, double priorPseudoCount = 0);
   /** \brief Eq. 6.4 for one beam from its three terms (0 if the denominator is 0). */
   static double posterior(double likelihoodDeformable, double prior, double likelihoodStatic);
   /** \brief p(c_i | x, z_i) of every beam of \p scan taken at robot pose \p robotPose. */
@@ -41,6 +43,7 @@ class BeamClassifier {
   std::shared_ptr<const LaserSimulator> mapScanner_;
   BeamModel beamModel_;
   std::vector<PlacedModel> models_;
+  double pseudoCount_ = 0;
 };
 
 }  // namespace ompl_deform::navigation

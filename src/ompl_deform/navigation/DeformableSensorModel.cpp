@@ -69,9 +69,9 @@ DeformableSensorModel::Stats DeformableSensorModel::stats(long cell, unsigned be
   return it == stats_.end() ? Stats{} : it->second;
 }
 
-double DeformableSensorModel::prior(long cell, unsigned beam) const {
+double DeformableSensorModel::prior(long cell, unsigned beam, double pseudoCount) const {
   const Stats s = stats(cell, beam);
-  return s.hit + s.miss == 0 ? 0.0 : static_cast<double>(s.hit) / (s.hit + s.miss);
+  return s.hit + s.miss == 0 ? 0.0 : (s.hit + pseudoCount) / (s.hit + s.miss + 2 * pseudoCount);
 }
 
 bool DeformableSensorModel::gaussian(long cell, unsigned beam, double& mean,

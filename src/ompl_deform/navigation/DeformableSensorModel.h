@@ -51,8 +51,10 @@ class DeformableSensorModel {
   long cellOf(const Eigen::Vector3d& robotPose, const Eigen::Isometry3d& objectPose) const;
   /** \brief Counts of \p cell (from cellOf) and \p beam (zero counts if never seen). */
   Stats stats(long cell, unsigned beam) const;
-  /** \brief p(c_i | x) of Eq. 6.5 (0 where nothing was counted). */
-  double prior(long cell, unsigned beam) const;
+  /** \brief p(c_i | x) of Eq. 6.5 (0 where nothing was counted); with \p pseudoCount a > 0
+      the smoothed (hit + a) / (hit + miss + 2 a) (a = 1: Laplace's rule of succession), which
+      keeps a prior learnt from few scans away from 0 and 1. */
+  double prior(long cell, unsigned beam, double pseudoCount = 0) const;
   /** \brief p(z | x, c_i): the Gaussian of the deformable ranges of \p cell and \p beam at
       \p z (0 without deformable beams). */
   double likelihood(long cell, unsigned beam, double z) const;

@@ -70,6 +70,8 @@ void TraversalSettings::validate() const {
   check(people <= 100, "people");
   check(personRange > 0 && std::isfinite(personRange), "person_range");
   check(personClearance >= 0 && std::isfinite(personClearance), "person_clearance");
+  check(personObjectClearance >= 0 && std::isfinite(personObjectClearance),
+        "person_object_clearance");
   check(walkSpeed >= 0 && std::isfinite(walkSpeed), "walk_speed");
 }
 
@@ -131,7 +133,8 @@ double TraversalRecorder::scanHeight(const cost::DeformableObject& object,
 }
 
 void TraversalRecorder::placePeople(const std::vector<Eigen::Vector3d>& poses, double speed,
-                                    std::mt19937& rng, Traversal& out) const {
+                                    const std::vector<Segment>& rest, std::mt19937& rng,
+                                    Traversal& out) const {
   const Eigen::Isometry3d& object = objects_[reference_].pose;
   std::uniform_real_distribution<double> side(-settings_.personRange, settings_.personRange);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
@@ -152,6 +155,10 @@ void TraversalRecorder::placePeople(const std::vector<Eigen::Vector3d>& poses, d
         const auto [l, r] = now.legs();
         const bool free = !map_ || (map_->isFreeAt(l) && map_->isFreeAt(r));
         placed = free && distanceToPath(out.path, now.position) >= settings_.personClearance;
+        for (const Segment& s : rest)
+          for (const Eigen::Vector2d& leg : {l, r})
+            placed = placed && distanceToPath({s.a, s.b}, leg) >=
+                                   now.legRadius + settings_.personObjectClearance;
       }
       if (placed) {
         out.people.push_back(p);
@@ -193,15 +200,17 @@ Traversal TraversalRecorder::record(const std::vector<Eigen::Vector2d>& trajecto
   std::vector<double> arcLength;
   const std::vector<Eigen::Vector3d> poses = posesAlong(out.path, settings_.scanSpacing, arcLength);
   const double speed = objects_[reference_].simulator->settings().speed;
-  placePeople(poses, speed, rng, out);
-
   std::vector<DeformedSection> sections;
+  std::vector<Segment> rest;
   for (const auto& o : objects_) {
     std::vector<Eigen::Vector3d> path3;
     for (const auto& p : out.path) path3.emplace_back(p.x(), p.y(), o.pose.translation().z());
     sections.emplace_back(o.simulator, o.pose, path3,
                           scanHeight(o.simulator->object(), o.pose, laser_.mountHeight));
+    const auto r = sections.back().restSection();
+    rest.insert(rest.end(), r.begin(), r.end());
   }
+  placePeople(poses, speed, rest, rng, out);
   LaserSimulator laser(map_, laser_);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     std::vector<Segment> cut;

@@ -31,6 +31,9 @@ struct TraversalSettings {
   double personRange = 2.0;
   /** \brief Least distance of a person's midpoint from the robot's path in m (>= 0). */
   double personClearance = 0.5;
+  /** \brief Least distance of a leg's surface from the objects' rest sections in m (>= 0):
+      no one stands inside a curtain. */
+  double personObjectClearance = 0.1;
   /** \brief Largest walking speed in m/s (>= 0); each person walks on a straight line at a
       uniform random speed in [0, walkSpeed] (0: everyone stands). */
   double walkSpeed = 0.2;
@@ -120,8 +123,8 @@ class TraversalRecorder {
   const TraversalSettings& settings() const { return settings_; }
 
  private:
-  void placePeople(const std::vector<Eigen::Vector3d>& poses, double speed, std::mt19937& rng,
-                   Traversal& out) const;
+  void placePeople(const std::vector<Eigen::Vector3d>& poses, double speed,
+                   const std::vector<Segment>& rest, std::mt19937& rng, Traversal& out) const;
   OccupancyGridConstPtr map_;
   std::vector<DeformablePlacement> objects_;
   std::size_t reference_ = 0;
