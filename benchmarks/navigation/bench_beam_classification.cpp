@@ -7,6 +7,7 @@
 // traversals with PEOPLE people within 1 m of the curtain. Max-range beams are left out.
 // Usage: bench_beam_classification [SCENE] [TRAVERSALS] [SEED] [PEOPLE] [SPACING] [LATERAL_SD]
 //        [HEADING_SD]
+#include <array>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -27,9 +28,9 @@ int main(int argc, char** argv) {
   const unsigned seed = argc > 3 ? static_cast<unsigned>(std::atoi(argv[3])) : 1;
   const unsigned people = argc > 4 ? static_cast<unsigned>(std::atoi(argv[4])) : 2;
   TraversalSettings quiet;
-  quiet.scanSpacing = argc > 5 ? std::atof(argv[5]) : 0.02;
-  quiet.lateralSd = argc > 6 ? std::atof(argv[6]) : 0.01;
-  quiet.headingSd = argc > 7 ? std::atof(argv[7]) : 0.01;
+  if (argc > 5) quiet.scanSpacing = std::atof(argv[5]);
+  if (argc > 6) quiet.lateralSd = std::atof(argv[6]);
+  if (argc > 7) quiet.headingSd = std::atof(argv[7]);
   TraversalSettings crowd = quiet;
   crowd.people = people;
   crowd.personRange = 1.0;
@@ -50,23 +51,29 @@ int main(int argc, char** argv) {
   const BeamModel beamModel({}, laser.maxRange);
   const auto mapScanner = std::make_shared<const LaserSimulator>(setup->map(), laser);
   const double resolution = setup->map()->resolution(), halfSize = 1.5;
-  // [pseudo count 0, 1][Table 6.1, 6.2]
-  ConfusionMatrix tables[2][2];
+  // Eq. 6.5 as printed; the smoothed prior; that and the nearest visited cell within 2 cells.
+  const std::vector<std::pair<std::string, BeamClassifier::Options>> variants{
+      {"prior of Eq. 6.5", {0, 0}},
+      {"prior (hit + 1) / (hit + miss + 2)", {1, 0}},
+      {"prior (hit + 1) / (hit + miss + 2), unvisited cells read from the nearest visited one "
+       "within 2 cells",
+       {1, 2}}};
+  std::vector<std::array<ConfusionMatrix, 2>> tables(variants.size());  // [variant][6.1, 6.2]
   const double t0 = bench::cpuSeconds();
   for (const auto& [name, trajectory] : trajectories) {
     for (const bool dynamic : {false, true}) {
       const TraversalSettings& settings = dynamic ? crowd : quiet;
       const auto recorder = TraversalRecorder::fromSetup(*setup, trajectory, laser, settings);
       const auto recordings = recorder.record(trajectory, traversals, seed);
-      for (int a = 0; a < 2; ++a) {
+      for (std::size_t v = 0; v < variants.size(); ++v) {
         const ConfusionMatrix m =
             leaveOneOut(recordings, mapScanner, beamModel, resolution, halfSize,
-                        dynamic ? BeamClass::Person : BeamClass::Map, 0.5, a);
-        std::printf("%-17s %-7s prior a=%d: deformable %zu/%zu (%.1f%%), %s %zu/%zu (%.1f%%)\n",
-                    name.c_str(), dynamic ? "people" : "static", a, m.count(true, true),
+                        dynamic ? BeamClass::Person : BeamClass::Map, 0.5, variants[v].second);
+        std::printf("%-17s %-7s variant %zu: deformable %zu/%zu (%.1f%%), %s %zu/%zu (%.1f%%)\n",
+                    name.c_str(), dynamic ? "people" : "static", v + 1, m.count(true, true),
                     m.total(true), 100 * m.rate(true, true), dynamic ? "dynamic" : "static",
                     m.count(false, false), m.total(false), 100 * m.rate(false, false));
-        tables[a][dynamic] += m;
+        tables[v][dynamic] += m;
       }
     }
   }
@@ -75,11 +82,11 @@ int main(int argc, char** argv) {
       "heading sd %.3f rad, %.1f s CPU\n",
       traversals, seed, quiet.scanSpacing, quiet.lateralSd, quiet.headingSd,
       bench::cpuSeconds() - t0);
-  for (int a = 0; a < 2; ++a)
-    std::cout << "\nprior " << (a == 0 ? "of Eq. 6.5" : "(hit + 1) / (hit + miss + 2)")
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    std::cout << "\nvariant " << v + 1 << ": " << variants[v].first
               << "\nTable 6.1 (deformable vs static map; thesis 97.1 % / 99.1 %)\n"
-              << tables[a][0].table("Non-deformable") << "Table 6.2 (deformable vs dynamic, "
+              << tables[v][0].table("Non-deformable") << "Table 6.2 (deformable vs dynamic, "
               << people << " people within 1 m of the curtain; thesis 96.5 % / 97.9 %)\n"
-              << tables[a][1].table("Dynamic");
+              << tables[v][1].table("Dynamic");
   return 0;
 }

@@ -100,6 +100,16 @@ TEST(TraversalLearning, LearntCountsEqualEq65OnAHandMadeLog) {
   EXPECT_EQ(m.stats(c2, 0).hit, 0u);
   EXPECT_DOUBLE_EQ(m.prior(c2, 1), 1.0);
   EXPECT_DOUBLE_EQ(m.prior(c2, 2), 0.0);
+  // Nearest visited cells: c1 (ix 5) and c2 (ix 12) on row 10.
+  EXPECT_TRUE(m.visited(c1));
+  EXPECT_FALSE(m.visited(c1 + 1));
+  EXPECT_EQ(m.nearestVisited(c1, 0), c1);
+  EXPECT_EQ(m.nearestVisited(c1 + 1, 0), -1);
+  EXPECT_EQ(m.nearestVisited(c1 + 1 + 20, 1), c1);  // diagonal neighbour
+  EXPECT_EQ(m.nearestVisited(c1 + 3, 3), c1);       // 3 from c1, 4 from c2
+  EXPECT_EQ(m.nearestVisited(c1 + 3, 2), -1);
+  EXPECT_EQ(m.nearestVisited(c1 + 5, 2), c2);  // 5 from c1, 2 from c2
+  EXPECT_EQ(m.nearestVisited(-1, 2), -1);
   EXPECT_THROW(learnSensorModel({}, 0.1, 1.0), NavigationError);
   EXPECT_THROW(learnSensorModel({Traversal{}}, 0.1, 1.0), NavigationError);
 }
@@ -218,7 +228,7 @@ TEST(LeaveOneOut, ALegInFrontOfTheCurtainIsNotDeformable) {
   const auto empty = std::make_shared<const LaserSimulator>(nullptr, settings);
   const BeamModel beamModel({}, settings.maxRange);
   for (double a : {0.0, 1.0}) {
-    const ConfusionMatrix m = leaveOneOut(recs, empty, beamModel, 0.1, 1.0, P, 0.5, a);
+    const ConfusionMatrix m = leaveOneOut(recs, empty, beamModel, 0.1, 1.0, P, 0.5, {a, 0});
     EXPECT_EQ(m.total(true), 7u);
     EXPECT_EQ(m.count(true, true), 7u) << a;
     EXPECT_EQ(m.total(false), 1u);
@@ -231,10 +241,16 @@ TEST(LeaveOneOut, ALegInFrontOfTheCurtainIsNotDeformable) {
   // 0.0197881; Eq. 6.4: 0.9996963. The leg at 1 m lies 40.8 sd from the mean: 0.
   auto model = std::make_shared<const DeformableSensorModel>(
       learnSensorModel({recs[0], recs[1], recs[2]}, 0.1, 1.0));
-  const BeamClassifier classifier(empty, beamModel, {{model, object}}, 1.0);
+  const BeamClassifier classifier(empty, beamModel, {{model, object}}, {1.0, 0});
   const auto p = classifier.probabilities(recs[3].scans[0].scan, pose);
   EXPECT_NEAR(p[0], 0.9996963473, 1e-9);
   EXPECT_EQ(p[1], 0.0);
+  // One cell further on (never visited): nothing learnt there, unless read from the nearest
+  // visited cell.
+  const Eigen::Vector3d next(1.65, 0.05, 0);
+  EXPECT_EQ(classifier.probabilities(recs[3].scans[0].scan, next)[0], 0.0);
+  const BeamClassifier near(empty, beamModel, {{model, object}}, {1.0, 1});
+  EXPECT_NEAR(near.probabilities(recs[3].scans[0].scan, next)[0], 0.9996963473, 1e-9);
   EXPECT_THROW(leaveOneOut({recs[0]}, empty, beamModel, 0.1, 1.0, P), NavigationError);
   // The thesis's layout: columns the true class, rows the prediction, column percentages.
   ConfusionMatrix t;

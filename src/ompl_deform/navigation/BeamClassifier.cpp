@@ -9,13 +9,13 @@ namespace ompl_deform::navigation {
 
 BeamClassifier::BeamClassifier(std::shared_ptr<const LaserSimulator> mapScanner,
                                const BeamModel& beamModel, std::vector<PlacedModel> models,
-                               double priorPseudoCount)
+                               const Options& options)
     : mapScanner_(std::move(mapScanner)),
       beamModel_(beamModel),
       models_(std::move(models)),
-      pseudoCount_(priorPseudoCount) {
+      options_(options) {
   if (!mapScanner_) throw NavigationError("beam classifier: no map scanner");
-  if (!(priorPseudoCount >= 0) || !std::isfinite(priorPseudoCount))
+  if (!(options_.priorPseudoCount >= 0) || !std::isfinite(options_.priorPseudoCount))
     throw NavigationError("beam classifier: the prior pseudo count must be finite and >= 0");
   for (const auto& m : models_)
     if (!m.model || m.model->beams() != mapScanner_->settings().beams)
@@ -34,7 +34,13 @@ std::vector<double> BeamClassifier::probabilities(const LaserScan& scan,
                                                   const Eigen::Vector3d& robotPose) const {
   std::vector<double> out(scan.beams.size(), 0.0);
   std::vector<long> cells;
-  for (const auto& m : models_) cells.push_back(m.model->cellOf(robotPose, m.pose));
+  for (const auto& m : models_) {
+    const long cell = m.model->cellOf(robotPose, m.pose);
+    const long near = options_.searchRadius > 0 && cell >= 0
+                          ? m.model->nearestVisited(cell, options_.searchRadius)
+                          : -1;
+    cells.push_back(near >= 0 ? near : cell);
+  }
   if (std::all_of(cells.begin(), cells.end(), [](long c) { return c < 0; })) return out;
   const double maxRange = mapScanner_->settings().maxRange;
   const Eigen::Vector2d origin = scan.pose.head<2>();
@@ -47,9 +53,10 @@ std::vector<double> BeamClassifier::probabilities(const LaserScan& scan,
     for (std::size_t k = 0; k < models_.size(); ++k) {
       if (cells[k] < 0) continue;
       const auto beam = static_cast<unsigned>(i);
-      out[i] = std::max(out[i],
-                        posterior(models_[k].model->likelihood(cells[k], beam, b.range),
-                                  models_[k].model->prior(cells[k], beam, pseudoCount_), pStatic));
+      out[i] = std::max(
+          out[i],
+          posterior(models_[k].model->likelihood(cells[k], beam, b.range),
+                    models_[k].model->prior(cells[k], beam, options_.priorPseudoCount), pStatic));
     }
   }
   return out;

@@ -42,7 +42,8 @@ std::string ConfusionMatrix::table(const std::string& otherName) const {
 ConfusionMatrix leaveOneOut(const std::vector<Traversal>& recordings,
                             std::shared_ptr<const LaserSimulator> mapScanner,
                             const BeamModel& beamModel, double resolution, double halfSize,
-                            BeamClass other, double threshold, double priorPseudoCount) {
+                            BeamClass other, double threshold,
+                            const BeamClassifier::Options& options) {
   if (recordings.size() < 2)
     throw NavigationError("leave-one-out: needs at least 2 recordings, got " +
                           std::to_string(recordings.size()));
@@ -55,7 +56,7 @@ ConfusionMatrix leaveOneOut(const std::vector<Traversal>& recordings,
     auto model = std::make_shared<const DeformableSensorModel>(
         learnSensorModel(training, resolution, halfSize));
     const Eigen::Isometry3d& pose = recordings[k].scans.front().objectPose;
-    const BeamClassifier classifier(mapScanner, beamModel, {{model, pose}}, priorPseudoCount);
+    const BeamClassifier classifier(mapScanner, beamModel, {{model, pose}}, options);
     for (const auto& s : recordings[k].scans) {
       if (model->cellOf(s.robotPose, s.objectPose) < 0) continue;
       const std::vector<bool> predicted = classifier.classify(s.scan, s.robotPose, threshold);

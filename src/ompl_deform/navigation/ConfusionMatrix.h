@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "ompl_deform/navigation/BeamClassifier.h"
 #include "ompl_deform/navigation/BeamModel.h"
 #include "ompl_deform/navigation/LaserSimulator.h"
 #include "ompl_deform/navigation/TraversalRecorder.h"
@@ -44,7 +45,7 @@ class ConfusionMatrix {
 /** \brief Leave-one-out evaluation of the beam classification (thesis 6.4.2, Tables 6.1 and
     6.2): for each recording k, learnSensorModel() on all the others (cells of \p resolution
     m, \p halfSize), a BeamClassifier with that model at the recordings' reference object
-    pose, \p mapScanner, \p beamModel and \p priorPseudoCount (BeamClassifier), and Eq. 6.4
+    pose, \p mapScanner, \p beamModel and \p options, and Eq. 6.4
     with \p threshold on every scan of k
     where the model applies; the beams labelled Deformable count as deformable, those labelled
     \p other as the other class, all others are left out. Returns the sum over k. Throws
@@ -52,6 +53,7 @@ class ConfusionMatrix {
 ConfusionMatrix leaveOneOut(const std::vector<Traversal>& recordings,
                             std::shared_ptr<const LaserSimulator> mapScanner,
                             const BeamModel& beamModel, double resolution, double halfSize,
-                            BeamClass other, double threshold = 0.5, double priorPseudoCount = 0);
+                            BeamClass other, double threshold = 0.5,
+                            const BeamClassifier::Options& options = {});
 
 }  // namespace ompl_deform::navigation

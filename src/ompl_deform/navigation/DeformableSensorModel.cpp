@@ -64,6 +64,27 @@ bool DeformableSensorModel::add(const LaserScan& scan, const Eigen::Vector3d& ro
   return true;
 }
 
+bool DeformableSensorModel::visited(long cell) const {
+  const auto it = stats_.lower_bound({cell, 0u});
+  return it != stats_.end() && it->first.first == cell;
+}
+
+long DeformableSensorModel::nearestVisited(long cell, unsigned radius) const {
+  if (cell < 0 || cell >= side_ * side_) return -1;
+  if (visited(cell)) return cell;
+  const long cx = cell % side_, cy = cell / side_, r = static_cast<long>(radius);
+  long best = -1, bestDist = 0;
+  for (long y = std::max(0L, cy - r); y <= std::min(side_ - 1, cy + r); ++y)
+    for (long x = std::max(0L, cx - r); x <= std::min(side_ - 1, cx + r); ++x) {
+      const long d = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+      if (visited(y * side_ + x) && (best < 0 || d < bestDist)) {
+        best = y * side_ + x;
+        bestDist = d;
+      }
+    }
+  return best;
+}
+
 DeformableSensorModel::Stats DeformableSensorModel::stats(long cell, unsigned beam) const {
   const auto it = stats_.find({cell, beam});
   return it == stats_.end() ? Stats{} : it->second;

@@ -49,6 +49,11 @@ class DeformableSensorModel {
            const Eigen::Isometry3d& objectPose);
   /** \brief Cell index of the robot pose, or -1 where the model does not apply. */
   long cellOf(const Eigen::Vector3d& robotPose, const Eigen::Isometry3d& objectPose) const;
+  /** \brief True if some scan was counted in \p cell. */
+  bool visited(long cell) const;
+  /** \brief The visited cell nearest \p cell (by centre distance, ties to the lower index)
+      within \p radius cells along each axis (\p cell itself if visited); -1 if none. */
+  long nearestVisited(long cell, unsigned radius) const;
   /** \brief Counts of \p cell (from cellOf) and \p beam (zero counts if never seen). */
   Stats stats(long cell, unsigned beam) const;
   /** \brief p(c_i | x) of Eq. 6.5 (0 where nothing was counted); with \p pseudoCount a > 0

@@ -17,12 +17,13 @@ class NavigationSetup;
 /** \brief How simulated traversals vary around the preferred trajectory. */
 struct TraversalSettings {
   /** \brief Standard deviation of the trajectory's lateral offset in m (>= 0). */
-  double lateralSd = 0.03;
+  double lateralSd = 0.01;
   /** \brief Standard deviation of the trajectory's heading noise in rad (>= 0): the
       trajectory is turned about its point nearest the reference object. */
-  double headingSd = 0.03;
-  /** \brief Distance travelled between two scans in m (> 0). */
-  double scanSpacing = 0.05;
+  double headingSd = 0.01;
+  /** \brief Distance travelled between two scans in m (> 0; 2 cm: a 12.5 Hz scanner at the
+      contact simulation's 0.25 m/s). */
+  double scanSpacing = 0.02;
   /** \brief People per traversal, placed at random where the map is free within
       personRange of the reference object (object frame square), at least personClearance
       from the robot's path at every scan. */
