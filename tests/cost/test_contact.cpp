@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <random>
 
+#include "ContactResultCheck.h"
 #include "ompl_deform/cost/ContactSimulator.h"
 #include "ompl_deform/cost/CostError.h"
 #include "ompl_deform/cost/SpatialHash.h"
@@ -147,15 +148,6 @@ TEST(Contact, SlidingContactPushesAThinSlabHitEdgeOnAsideWhole) {
   // Edge-on and 3 deg cost about the same; face-on, where the whole width bends, costs more.
   EXPECT_NEAR(cost[1], cost[0], 0.3 * cost[0]);
   EXPECT_GT(cost[2], 3 * cost[0]);
-}
-
-void expectSameResult(const TrajectoryResult& a, const TrajectoryResult& b) {
-  EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(a.arcLength, b.arcLength);
-  EXPECT_EQ(a.cumulativeCost, b.cumulativeCost);
-  EXPECT_EQ(a.contactSteps, b.contactSteps);
-  EXPECT_EQ(a.peakEnergy, b.peakEnergy);
-  EXPECT_EQ(a.simulatedSteps, b.simulatedSteps);
 }
 
 TEST(ContactPath, TwoPointPathIsSimulateBitwise) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ompl_deform/cost/PoseTrack.h"
 #include "ompl_deform/cost/SpatialHash.h"
 
 namespace ompl_deform::cost {
@@ -55,22 +56,85 @@ ContactSimulator::ContactSimulator(DeformableObjectConstPtr object, const RobotS
     for (int k = 0; k < 3; ++k) maxEdge_ = std::max(maxEdge_, (p[t[k]] - p[t[(k + 1) % 3]]).norm());
 }
 
-bool ContactSimulator::robotNearObject(const Eigen::Vector3d& p, double margin) const {
-  const Eigen::Vector3d h = robot_.halfExtents() + Eigen::Vector3d::Constant(margin);
-  const auto [zLo, zHi] = robot_.zRange();
-  const Eigen::Vector3d rlo(p.x() - h.x(), p.y() - h.y(), p.z() + zLo - margin);
-  const Eigen::Vector3d rhi(p.x() + h.x(), p.y() + h.y(), p.z() + zHi + margin);
-  return (rlo.array() <= hi_.array()).all() && (rhi.array() >= lo_.array()).all();
+namespace {
+
+bool upright(const Eigen::Isometry3d& pose) { return pose.linear() == Eigen::Matrix3d::Identity(); }
+
+// World box [lo, hi] around \p shape at \p pose, grown by \p margin.
+void shapeBox(const RobotShape& shape, const Eigen::Isometry3d& pose, double margin,
+              Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  const Eigen::Vector3d& p = pose.translation();
+  const Eigen::Vector3d h = shape.halfExtents() + Eigen::Vector3d::Constant(margin);
+  const auto [zLo, zHi] = shape.zRange();
+  if (upright(pose)) {
+    lo = Eigen::Vector3d(p.x() - h.x(), p.y() - h.y(), p.z() + zLo - margin);
+    hi = Eigen::Vector3d(p.x() + h.x(), p.y() + h.y(), p.z() + zHi + margin);
+    return;
+  }
+  const Eigen::Vector3d centre(0, 0, (zLo + zHi) / 2);
+  const Eigen::Vector3d half(h.x(), h.y(), (zHi - zLo) / 2 + margin);
+  const Eigen::Vector3d c = pose * centre, e = pose.linear().cwiseAbs() * half;
+  lo = c - e;
+  hi = c + e;
+}
+
+void checkPath(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 2)
+    throw CostError("ContactSimulator::simulatePath: need >= 2 points, got " +
+                    std::to_string(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite())
+      throw CostError("ContactSimulator::simulatePath: point " + std::to_string(i) +
+                      " is not finite");
+}
+
+void checkBodyPath(const MovingBody& body, const std::vector<PoseTrack::Poses>& poses) {
+  const std::string where = "ContactSimulator::simulateBody: ";
+  if (body.numShapes() == 0) throw CostError(where + "the body has no shapes");
+  if (poses.size() < 2)
+    throw CostError(where + "need >= 2 waypoints, got " + std::to_string(poses.size()));
+  for (size_t w = 0; w < poses.size(); ++w) {
+    if (poses[w].size() != static_cast<size_t>(body.numShapes()))
+      throw CostError(where + "waypoint " + std::to_string(w) + " has " +
+                      std::to_string(poses[w].size()) + " poses for " +
+                      std::to_string(body.numShapes()) + " shapes");
+    for (const auto& q : poses[w]) {
+      const Eigen::Matrix3d r = q.linear();
+      if (!q.matrix().allFinite() ||
+          !(r.transpose() * r - Eigen::Matrix3d::Identity()).isZero(1e-6) || r.determinant() < 0)
+        throw CostError(where + "waypoint " + std::to_string(w) +
+                        " has a pose that is not finite or not a rotation");
+    }
+  }
+}
+
+}  // namespace
+
+bool ContactSimulator::nearObject(const std::vector<RobotShape>& shapes,
+                                  const PoseTrack::Poses& poses, double margin) const {
+  Eigen::Vector3d rlo, rhi;
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    shapeBox(shapes[i], poses[i], margin, rlo, rhi);
+    if ((rlo.array() <= hi_.array()).all() && (rhi.array() >= lo_.array()).all()) return true;
+  }
+  return false;
 }
 
 bool ContactSimulator::mayTouch(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  return mayTouchSegment(robot_, a, b, true);
+}
+
+bool ContactSimulator::mayTouchSegment(const RobotShape& shape, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, bool isUpright) const {
   // Inflate by the longest surface edge: a node-only test cannot miss a face farther away.
+  // A rotating shape stays within its bounding radius of its reference point, which moves on
+  // the straight segment a -> b.
   const double margin = maxEdge_;
   const Eigen::Vector3d d = b - a;
   const double len2 = d.squaredNorm();
-  const bool planar = robot_.type() == RobotShape::Type::Cylinder;
-  const auto [zLo, zHi] = robot_.zRange();
-  const double reach = (planar ? robot_.planarRadius() : robot_.boundingRadius()) + margin;
+  const bool planar = isUpright && shape.type() == RobotShape::Type::Cylinder;
+  const auto [zLo, zHi] = shape.zRange();
+  const double reach = (planar ? shape.planarRadius() : shape.boundingRadius()) + margin;
   for (const auto& x : object_->mesh.nodes()) {
     const double t = len2 > 0 ? std::clamp((x - a).dot(d) / len2, 0.0, 1.0) : 0.0;
     const Eigen::Vector3d c = a + t * d;
@@ -86,114 +150,101 @@ bool ContactSimulator::mayTouch(const Eigen::Vector3d& a, const Eigen::Vector3d&
   return false;
 }
 
-namespace {
-
-// Arc-length parametrisation of a polyline.
-class Polyline {
- public:
-  explicit Polyline(const std::vector<Eigen::Vector3d>& points) : points_(points) {
-    cum_.assign(points.size(), 0.0);
-    for (size_t i = 1; i < points.size(); ++i)
-      cum_[i] = cum_[i - 1] + (points[i] - points[i - 1]).norm();
-  }
-  double length() const { return cum_.back(); }
-  bool straight() const { return points_.size() == 2; }
-  // Segment index j with cum_[j] <= t < cum_[j + 1] (the last segment at the end).
-  size_t segmentAt(double t) const {
-    const auto it = std::upper_bound(cum_.begin(), cum_.end(), t);
-    const size_t j = it == cum_.begin() ? 0 : static_cast<size_t>(it - cum_.begin()) - 1;
-    return std::min(j, points_.size() - 2);
-  }
-  Eigen::Vector3d at(double t) const {
-    if (t <= 0) return points_.front();
-    if (t >= length()) return points_.back();
-    const size_t j = segmentAt(t);
-    const double len = cum_[j + 1] - cum_[j];
-    if (!(len > 0)) return points_[j + 1];
-    return points_[j] + (points_[j + 1] - points_[j]) * ((t - cum_[j]) / len);
-  }
-
- private:
-  const std::vector<Eigen::Vector3d>& points_;
-  std::vector<double> cum_;  // arc length at each vertex
-};
-
-// The path cut into steps of equal arc length as the simulation does.
-struct Steps {
-  Steps(const std::vector<Eigen::Vector3d>& points, double stepLength) : path(points) {
-    steps = std::max(1, static_cast<int>(std::ceil(path.length() / stepLength - 1e-9)));
-    step = path.length() / steps;
-  }
-  // Robot position after k steps; a straight path keeps simulate()'s arithmetic exactly.
-  Eigen::Vector3d point(const std::vector<Eigen::Vector3d>& points, int k) const {
-    if (path.straight())
-      return points.front() + (points.back() - points.front()) * (static_cast<double>(k) / steps);
-    return k >= steps ? points.back() : path.at(step * k);
-  }
-  Polyline path;
-  int steps = 1;
-  double step = 0;
-};
-
-void checkPath(const std::vector<Eigen::Vector3d>& points) {
-  if (points.size() < 2)
-    throw CostError("ContactSimulator::simulatePath: need >= 2 points, got " +
-                    std::to_string(points.size()));
-  for (size_t i = 0; i < points.size(); ++i)
-    if (!points[i].allFinite())
-      throw CostError("ContactSimulator::simulatePath: point " + std::to_string(i) +
-                      " is not finite");
+bool ContactSimulator::mayTouchPath(const std::vector<RobotShape>& shapes, const PoseTrack& track,
+                                    std::size_t segment, const PoseTrack::Poses& from) const {
+  const auto touches = [&](const PoseTrack::Poses& a, const PoseTrack::Poses& b) {
+    for (size_t i = 0; i < shapes.size(); ++i)
+      if (mayTouchSegment(shapes[i], a[i].translation(), b[i].translation(),
+                          upright(a[i]) && upright(b[i])))
+        return true;
+    return false;
+  };
+  if (touches(from, track.waypoint(segment + 1))) return true;
+  for (size_t j = segment + 1; j + 1 < track.numWaypoints(); ++j)
+    if (touches(track.waypoint(j), track.waypoint(j + 1))) return true;
+  return false;
 }
-
-}  // namespace
 
 std::vector<Eigen::Vector3d> ContactSimulator::stepPoints(
     const std::vector<Eigen::Vector3d>& points) const {
   checkPath(points);
-  const Steps s(points, settings_.stepLength);
+  const PoseTrack track(PoseTrack::translations(points), {robot_}, settings_.stepLength);
   std::vector<Eigen::Vector3d> out;
-  out.reserve(s.steps);
-  for (int k = 1; k <= s.steps; ++k) out.push_back(s.point(points, k));
+  out.reserve(track.steps());
+  PoseTrack::Poses at;
+  for (int k = 1; k <= track.steps(); ++k) {
+    track.stepPoses(k, at);
+    out.push_back(at[0].translation());
+  }
   return out;
-}
-
-bool ContactSimulator::mayTouchPath(const std::vector<Eigen::Vector3d>& points, std::size_t segment,
-                                    const Eigen::Vector3d& from) const {
-  if (mayTouch(from, points[segment + 1])) return true;
-  for (size_t j = segment + 1; j + 1 < points.size(); ++j)
-    if (mayTouch(points[j], points[j + 1])) return true;
-  return false;
 }
 
 TrajectoryResult ContactSimulator::simulate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                             std::vector<Eigen::VectorXd>* frames) const {
   if (!a.allFinite() || !b.allFinite())
     throw CostError("ContactSimulator: trajectory end points must be finite");
-  return run({a, b}, frames);
+  return run({robot_}, PoseTrack(PoseTrack::translations({a, b}), {robot_}, settings_.stepLength),
+             frames);
 }
 
 TrajectoryResult ContactSimulator::simulatePath(const std::vector<Eigen::Vector3d>& points,
                                                 std::vector<Eigen::VectorXd>* frames) const {
   checkPath(points);
-  return run(points, frames);
+  return run({robot_}, PoseTrack(PoseTrack::translations(points), {robot_}, settings_.stepLength),
+             frames);
 }
 
-TrajectoryResult ContactSimulator::run(const std::vector<Eigen::Vector3d>& points,
+TrajectoryResult ContactSimulator::simulateBody(
+    const MovingBody& body, const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses,
+    std::vector<Eigen::VectorXd>* frames) const {
+  checkBodyPath(body, shapePoses);
+  return run(body.shapes(), PoseTrack(shapePoses, body.shapes(), settings_.stepLength), frames);
+}
+
+bool ContactSimulator::pushNodes(const std::vector<RobotShape>& shapes,
+                                 const PoseTrack::Poses& poses, const SpatialHash& hash,
+                                 std::vector<int>& candidates, fem::DynamicSimulator& sim) const {
+  bool contact = false;
+  Eigen::Vector3d qlo, qhi, normal;
+  for (size_t j = 0; j < shapes.size(); ++j) {
+    const Eigen::Vector3d& p = poses[j].translation();
+    const bool straightUp = upright(poses[j]);
+    const Eigen::Matrix3d rot = poses[j].linear();
+    shapeBox(shapes[j], poses[j], 0.0, qlo, qhi);
+    candidates.clear();
+    hash.query(qlo, qhi, candidates);
+    for (int i : candidates) {
+      if (sim.isFixed(i)) continue;
+      // In the shape's frame (an upright shape's frame is only shifted).
+      const Eigen::Vector3d x = sim.positions().segment<3>(3 * i);
+      Eigen::Vector3d local =
+          straightUp ? Eigen::Vector3d(x - p) : Eigen::Vector3d(rot.transpose() * (x - p));
+      if (!shapes[j].pushOut(local, &normal)) continue;
+      const Eigen::Vector3d target =
+          straightUp ? Eigen::Vector3d(p + local) : Eigen::Vector3d(p + rot * local);
+      if (!straightUp) normal = rot * normal;
+      if (settings_.response == ContactResponse::Sliding)
+        sim.setContactPlane(i, target, normal);
+      else
+        sim.setKinematicTarget(i, target);
+      contact = true;
+    }
+  }
+  return contact;
+}
+
+TrajectoryResult ContactSimulator::run(const std::vector<RobotShape>& shapes,
+                                       const PoseTrack& track,
                                        std::vector<Eigen::VectorXd>* frames) const {
-  const Steps cut(points, settings_.stepLength);
-  const Polyline& path = cut.path;
-  const bool straight = path.straight();
-  const Eigen::Vector3d& a = points.front();
+  const bool straight = track.straight();
   TrajectoryResult r;
-  const int steps = cut.steps;
-  const double step = cut.step;
+  const int steps = track.steps();
+  const double step = track.step();
   const double scale = step / settings_.referenceStep;
   r.arcLength.resize(steps);
   r.cumulativeCost.assign(steps, 0.0);
   for (int k = 0; k < steps; ++k) r.arcLength[k] = step * (k + 1);
-  if (!mayTouchPath(points, 0, a)) return r;
-
-  auto stepPoint = [&](int k) { return cut.point(points, k); };
+  if (!mayTouchPath(shapes, track, 0, track.waypoint(0))) return r;
 
   const int substeps = std::max(
       1, static_cast<int>(std::ceil(step / (settings_.speed * settings_.maxTimeStep) - 1e-9)));
@@ -202,17 +253,20 @@ TrajectoryResult ContactSimulator::run(const std::vector<Eigen::Vector3d>& point
   dyn.solverTolerance = settings_.solverTolerance;
   fem::DynamicSimulator sim(model_, dyn);
   sim.fixNodes(object_->fixedNodes);
-  SpatialHash hash(std::max(robot_.boundingRadius(), maxEdge_), 4 * object_->mesh.numNodes() + 1);
+  double cell = maxEdge_;
+  for (const auto& s : shapes) cell = std::max(cell, s.boundingRadius());
+  SpatialHash hash(cell, 4 * object_->mesh.numNodes() + 1);
   std::vector<int> candidates;
+  PoseTrack::Poses p0, p1, p;
   const double margin = 1e-9;
   bool started = false, touchPossibleLater = true;
   double cumulative = 0;
   for (int k = 0; k < steps; ++k) {
-    const Eigen::Vector3d p0 = stepPoint(k);
-    const Eigen::Vector3d p1 = stepPoint(k + 1);
+    track.stepPoses(k, p0);
+    track.stepPoses(k + 1, p1);
     if (!started) {
       // The object rests exactly until the robot first reaches its bounding box.
-      if (!robotNearObject(p1, margin)) {
+      if (!nearObject(shapes, p1, margin)) {
         r.cumulativeCost[k] = cumulative;
         if (frames) frames->push_back(sim.positions());
         continue;
@@ -221,26 +275,9 @@ TrajectoryResult ContactSimulator::run(const std::vector<Eigen::Vector3d>& point
     }
     bool contact = false;
     for (int s = 1; s <= substeps; ++s) {
-      const double f = static_cast<double>(s) / substeps;
-      const Eigen::Vector3d p = straight ? Eigen::Vector3d(p0 + (p1 - p0) * f)
-                                         : (s == substeps ? p1 : path.at(step * (k + f)));
+      track.subStepPoses(k, s, substeps, p0, p1, p);
       hash.build(sim.positions());
-      candidates.clear();
-      const auto [zLo, zHi] = robot_.zRange();
-      const Eigen::Vector3d h = robot_.halfExtents();
-      hash.query(Eigen::Vector3d(p.x() - h.x(), p.y() - h.y(), p.z() + zLo),
-                 Eigen::Vector3d(p.x() + h.x(), p.y() + h.y(), p.z() + zHi), candidates);
-      for (int i : candidates) {
-        if (sim.isFixed(i)) continue;
-        Eigen::Vector3d local = sim.positions().segment<3>(3 * i) - p, normal;
-        if (robot_.pushOut(local, &normal)) {
-          if (settings_.response == ContactResponse::Sliding)
-            sim.setContactPlane(i, p + local, normal);
-          else
-            sim.setKinematicTarget(i, p + local);
-          contact = true;
-        }
-      }
+      if (pushNodes(shapes, p, hash, candidates, sim)) contact = true;
       sim.step();
       ++r.simulatedSteps;
     }
@@ -250,9 +287,9 @@ TrajectoryResult ContactSimulator::run(const std::vector<Eigen::Vector3d>& point
     r.cumulativeCost[k] = cumulative;
     if (contact) ++r.contactSteps;
     if (frames) frames->push_back(sim.positions());
-    const bool away = !robotNearObject(p1, maxEdge_);
+    const bool away = !nearObject(shapes, p1, maxEdge_);
     if (touchPossibleLater && away && k > 0 &&
-        !mayTouchPath(points, straight ? 0 : path.segmentAt(step * (k + 1)), p1))
+        !mayTouchPath(shapes, track, straight ? 0 : track.segmentAt(step * (k + 1)), p1))
       touchPossibleLater = false;
     auto settled = [&] {
       return settings_.settleTolerance > 0 &&

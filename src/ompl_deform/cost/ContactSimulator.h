@@ -1,14 +1,18 @@
 #pragma once
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "ompl_deform/cost/MovingBody.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/cost/RobotShape.h"
 #include "ompl_deform/fem/DynamicSimulator.h"
 
 namespace ompl_deform::cost {
+
+class PoseTrack;
+class SpatialHash;
 
 /** \brief How nodes inside the robot are moved out of it. */
 enum class ContactResponse {
@@ -80,16 +84,19 @@ struct TrajectoryResult {
   double costAt(double l) const;
 };
 
-/** \brief Simulates a kinematic rigid robot moving on a straight line through a deformable
-    object, and its deformation cost (thesis 3.1, 5.1).
+/** \brief Simulates a kinematic rigid robot moving on a straight line, a polyline or (a
+    MovingBody of several shapes) through a sequence of poses through a deformable object, and
+    its deformation cost (thesis 3.1, 5.1).
 
     Per FEM step: nodes are hashed (SpatialHash); nodes inside the robot get a frictionless
     contact on its tangent plane at their closest surface point (or, with
     ContactResponse::Held, are held at that point) for this step (with a kinematic robot the
     contact response acts on the object only, thesis 3.1.2); then the implicit FEM step runs.
     Limits: only nodes are tested, so a robot thinner than the mesh's elements can slip between
-    nodes; there is no friction and no self-collision of the object. simulate() and
-    simulatePath() are const and thread safe. */
+    nodes; there is no friction and no self-collision of the object; a node inside two shapes
+    of a body is moved out of the later one. All three kinds of motion share one stepping loop
+    (the same contact, energy and settling rules). simulate(), simulatePath() and
+    simulateBody() are const and thread safe. */
 class ContactSimulator {
  public:
   /** \brief Simulator for \p object pushed by \p robot. */
@@ -114,6 +121,20 @@ class ContactSimulator {
       CostError for fewer than 2 points or non-finite points. */
   TrajectoryResult simulatePath(const std::vector<Eigen::Vector3d>& points,
                                 std::vector<Eigen::VectorXd>* frames = nullptr) const;
+  /** \brief Simulate \p body following the waypoints \p shapePoses: shapePoses[w][i] is
+      the pose of shape i at waypoint w (object frame; for example the links' poses at
+      successive configurations of an arm, MovingBody::place()). Between waypoints each shape
+      translates linearly and rotates by slerp. One FEM state for the whole motion, stepped as
+      simulatePath(): the motion's length is, per waypoint interval, the largest distance a
+      point of a shape can move (translation plus rotation angle times the shape's bounding
+      radius), cut into steps of equal length, each step's elastic energy weighted by its
+      length / referenceStep. For one shape with identity rotations this is simulatePath()
+      of the shape's positions. Throws CostError for an empty body, fewer than 2 waypoints,
+      a waypoint with another number of poses than shapes, or a pose that is not finite or
+      not a rotation. */
+  TrajectoryResult simulateBody(const MovingBody& body,
+                                const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses,
+                                std::vector<Eigen::VectorXd>* frames = nullptr) const;
   /** \brief Robot position after each step of simulatePath(\p points) (object frame, one per
       entry of TrajectoryResult::arcLength): the configurations whose elastic energies the cost
       sums. Throws CostError as simulatePath(). */
@@ -128,10 +149,16 @@ class ContactSimulator {
   const fem::FemModelConstPtr& model() const { return model_; }
 
  private:
-  bool robotNearObject(const Eigen::Vector3d& p, double margin) const;
-  bool mayTouchPath(const std::vector<Eigen::Vector3d>& points, std::size_t segment,
-                    const Eigen::Vector3d& from) const;
-  TrajectoryResult run(const std::vector<Eigen::Vector3d>& points,
+  bool nearObject(const std::vector<RobotShape>& shapes,
+                  const std::vector<Eigen::Isometry3d>& poses, double margin) const;
+  bool mayTouchSegment(const RobotShape& shape, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                       bool upright) const;
+  bool mayTouchPath(const std::vector<RobotShape>& shapes, const PoseTrack& track,
+                    std::size_t segment, const std::vector<Eigen::Isometry3d>& from) const;
+  bool pushNodes(const std::vector<RobotShape>& shapes, const std::vector<Eigen::Isometry3d>& poses,
+                 const SpatialHash& hash, std::vector<int>& candidates,
+                 fem::DynamicSimulator& sim) const;
+  TrajectoryResult run(const std::vector<RobotShape>& shapes, const PoseTrack& track,
                        std::vector<Eigen::VectorXd>* frames) const;
   DeformableObjectConstPtr object_;
   RobotShape robot_;

@@ -2,6 +2,7 @@
 #include "ompl_deform/cost/CostError.h"
 #include "ompl_deform/util/NumberParser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -43,6 +44,18 @@ RobotShape RobotShape::box(const Eigen::Vector3d& halfExtents) {
   return s;
 }
 
+RobotShape RobotShape::capsule(double radius, double halfLength) {
+  requirePositive(radius, "robot capsule radius");
+  if (!(halfLength >= 0) || !std::isfinite(halfLength))
+    throw CostError("robot capsule half length must be finite and >= 0");
+  RobotShape s;
+  s.type_ = Type::Capsule;
+  s.radius_ = radius;
+  s.zMin_ = -halfLength;
+  s.zMax_ = halfLength;
+  return s;
+}
+
 RobotShape RobotShape::parse(const std::string& spec, const std::string& field) {
   std::vector<std::string> parts;
   std::stringstream ss(spec);
@@ -60,12 +73,14 @@ RobotShape RobotShape::parse(const std::string& spec, const std::string& field) 
       return cylinder(num(1), num(2), num(3));
     if (!parts.empty() && parts[0] == "box" && parts.size() == 4)
       return box({num(1), num(2), num(3)});
+    if (!parts.empty() && parts[0] == "capsule" && parts.size() == 3)
+      return capsule(num(1), num(2));
   } catch (const CostError& e) {
     const std::string what = e.what();
     throw CostError(what.rfind(field, 0) == 0 ? what : field + ": " + what);
   }
   throw CostError(field + ": unknown robot shape '" + spec +
-                  "' (use sphere:R, cylinder:R:ZMIN:ZMAX or box:HX:HY:HZ)");
+                  "' (use sphere:R, cylinder:R:ZMIN:ZMAX, box:HX:HY:HZ or capsule:R:H)");
 }
 
 std::string RobotShape::toString() const {
@@ -74,6 +89,7 @@ std::string RobotShape::toString() const {
   if (type_ == Type::Sphere) s << "sphere:" << radius_;
   if (type_ == Type::Cylinder) s << "cylinder:" << radius_ << ":" << zMin_ << ":" << zMax_;
   if (type_ == Type::Box) s << "box:" << half_.x() << ":" << half_.y() << ":" << half_.z();
+  if (type_ == Type::Capsule) s << "capsule:" << radius_ << ":" << zMax_;
   return s.str();
 }
 
@@ -81,6 +97,7 @@ double RobotShape::boundingRadius() const {
   if (type_ == Type::Sphere) return radius_;
   if (type_ == Type::Cylinder)
     return std::hypot(radius_, std::max(std::abs(zMin_), std::abs(zMax_)));
+  if (type_ == Type::Capsule) return zMax_ + radius_;
   return half_.norm();
 }
 
@@ -88,6 +105,7 @@ Eigen::Vector3d RobotShape::halfExtents() const {
   if (type_ == Type::Sphere) return Eigen::Vector3d::Constant(radius_);
   if (type_ == Type::Cylinder)
     return {radius_, radius_, std::max(std::abs(zMin_), std::abs(zMax_))};
+  if (type_ == Type::Capsule) return {radius_, radius_, zMax_ + radius_};
   return half_;
 }
 
@@ -122,6 +140,14 @@ bool RobotShape::pushOut(Eigen::Vector3d& p, Eigen::Vector3d* normal) const {
       n = Eigen::Vector3d(0, 0, top < bottom ? 1 : -1);
       p.z() = top < bottom ? zMax_ : zMin_;
     }
+  } else if (type_ == Type::Capsule) {
+    // Leave radially from the closest point of the segment.
+    const Eigen::Vector3d axis(0, 0, std::clamp(p.z(), zMin_, zMax_));
+    const Eigen::Vector3d d = p - axis;
+    const double r = d.norm();
+    if (r >= radius_) return false;
+    n = r > 1e-12 ? Eigen::Vector3d(d / r) : Eigen::Vector3d::UnitX();
+    p = axis + radius_ * n;
   } else {
     const Eigen::Vector3d gap = half_ - p.cwiseAbs();
     if ((gap.array() <= 0).any()) return false;
