@@ -87,6 +87,33 @@ TEST(MovingBody, RotatedShapesActAsTheirUprightEquivalents) {
   EXPECT_NEAR(turned, swapped, 1e-6 * swapped);
 }
 
+TEST(MovingBody, TurningShapesWeightTheEnergyByTheirCentresTravel) {
+  // A disc robot carried on a 0.6 m arm about a vertical axis through the curtain turns as it
+  // goes: its step length counts the turn at its bounding radius (0.76 m), so it takes over
+  // twice the steps, but its energy is weighted by its centre's travel, so it costs what the
+  // disc translating through the same centres does, up to the step grid (unweighted it would
+  // cost about 2.3 times as much).
+  auto curtain = std::make_shared<DeformableObject>(ObjectLibrary::make("curtain"));
+  const auto [lo, hi] = curtain->mesh.bounds();
+  const RobotShape disc = RobotShape::cylinder(0.15, lo.z() - 0.15, hi.z() + 0.15);
+  const ContactSimulator sim(curtain, disc);
+  Waypoints turning;
+  std::vector<Eigen::Vector3d> centres;
+  for (int k = 0; k <= 20; ++k) {
+    const Eigen::Isometry3d pose =
+        Eigen::Translation3d(0.6, 0, 0) *
+        Eigen::AngleAxisd(M_PI - 0.6 + 0.06 * k, Eigen::Vector3d::UnitZ()) *
+        Eigen::Translation3d(0.6, 0, 0);
+    turning.push_back({pose});
+    centres.push_back(pose.translation());
+  }
+  const TrajectoryResult turned = sim.simulateBody(single(disc), turning);
+  const TrajectoryResult shifted = sim.simulatePath(centres);
+  ASSERT_GT(shifted.cost, 0);
+  EXPECT_GT(turned.arcLength.size(), 2 * shifted.arcLength.size());
+  EXPECT_NEAR(turned.cost, shifted.cost, 0.05 * shifted.cost);
+}
+
 TEST(MovingBody, CapsulePushOutMatchesTheDistanceToItsSegment) {
   const double r = 0.05, h = 0.12;
   const RobotShape c = RobotShape::capsule(r, h);

@@ -240,7 +240,6 @@ TrajectoryResult ContactSimulator::run(const std::vector<RobotShape>& shapes,
   TrajectoryResult r;
   const int steps = track.steps();
   const double step = track.step();
-  const double scale = step / settings_.referenceStep;
   r.arcLength.resize(steps);
   r.cumulativeCost.assign(steps, 0.0);
   for (int k = 0; k < steps; ++k) r.arcLength[k] = step * (k + 1);
@@ -283,7 +282,7 @@ TrajectoryResult ContactSimulator::run(const std::vector<RobotShape>& shapes,
     }
     const double energy = sim.updateElasticEnergy();
     r.peakEnergy = std::max(r.peakEnergy, energy);
-    cumulative += scale * energy;
+    cumulative += track.travel(k) / settings_.referenceStep * energy;
     r.cumulativeCost[k] = cumulative;
     if (contact) ++r.contactSteps;
     if (frames) frames->push_back(sim.positions());

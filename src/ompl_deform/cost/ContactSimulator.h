@@ -127,8 +127,10 @@ class ContactSimulator {
       translates linearly and rotates by slerp. One FEM state for the whole motion, stepped as
       simulatePath(): the motion's length is, per waypoint interval, the largest distance a
       point of a shape can move (translation plus rotation angle times the shape's bounding
-      radius), cut into steps of equal length, each step's elastic energy weighted by its
-      length / referenceStep. For one shape with identity rotations this is simulatePath()
+      radius), cut into steps of equal length (TrajectoryResult::arcLength counts this
+      length), each step's elastic energy weighted by the distance the fastest shape's
+      reference point travels in it / referenceStep (a step that only turns shapes in place:
+      by its length). For one shape with identity rotations this is simulatePath()
       of the shape's positions. Throws CostError for an empty body, fewer than 2 waypoints,
       a waypoint with another number of poses than shapes, or a pose that is not finite or
       not a rotation. */

@@ -9,17 +9,21 @@ PoseTrack::PoseTrack(std::vector<Poses> waypoints, const std::vector<RobotShape>
                      double stepLength)
     : waypoints_(std::move(waypoints)) {
   cum_.assign(waypoints_.size(), 0.0);
+  ratio_.assign(waypoints_.size() - 1, 1.0);
   for (std::size_t w = 1; w < waypoints_.size(); ++w) {
-    double d = 0;
+    double d = 0, travel = 0;
     for (std::size_t i = 0; i < shapes.size(); ++i) {
       const Eigen::Isometry3d &a = waypoints_[w - 1][i], &b = waypoints_[w][i];
-      double move = (b.translation() - a.translation()).norm();
+      const double shift = (b.translation() - a.translation()).norm();
+      double move = shift;
       if (a.linear() != b.linear())
         move += Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() *
                 shapes[i].boundingRadius();
       d = std::max(d, move);
+      travel = std::max(travel, shift);
     }
     cum_[w] = cum_[w - 1] + d;
+    if (travel > 0 && travel < d) ratio_[w - 1] = travel / d;
   }
   steps_ = std::max(1, static_cast<int>(std::ceil(cum_.back() / stepLength - 1e-9)));
   step_ = cum_.back() / steps_;
@@ -35,6 +39,10 @@ std::size_t PoseTrack::segmentAt(double t) const {
   const auto it = std::upper_bound(cum_.begin(), cum_.end(), t);
   const std::size_t j = it == cum_.begin() ? 0 : static_cast<std::size_t>(it - cum_.begin()) - 1;
   return std::min(j, waypoints_.size() - 2);
+}
+
+double PoseTrack::travel(int k) const {
+  return step_ * ratio_[straight() ? 0 : segmentAt(step_ * (k + 0.5))];
 }
 
 void PoseTrack::interpolate(const Poses& a, const Poses& b, double f, Poses& out) {

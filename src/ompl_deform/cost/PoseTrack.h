@@ -15,7 +15,14 @@ namespace ompl_deform::cost {
     any point of a shape can move, |translation| plus rotation angle times the shape's bounding
     radius, maximised over the shapes; for one translating shape that is the reference point's
     arc length, so a polyline path keeps exactly its arithmetic. The length is cut into
-    ceil(length / stepLength) equal steps. */
+    ceil(length / stepLength) equal steps, so no point of a shape moves more than stepLength
+    in a step.
+
+    A step's energy is weighted by the distance the body travels in it: step() times, for the
+    interval holding the step's middle, the travel of the fastest shape's reference point
+    divided by the interval's length (1 for translating shapes). So a rotating body's cost is
+    the integral of its energy over its fastest shape's path, as a translating shape's is over
+    its own; an interval that only turns shapes in place is weighted by its length. */
 class PoseTrack {
  public:
   /** \brief Poses of one shape per waypoint. */
@@ -28,6 +35,8 @@ class PoseTrack {
   int steps() const { return steps_; }
   /** \brief Length of one step. */
   double step() const { return step_; }
+  /** \brief Distance travelled in step \p k (see the class comment). */
+  double travel(int k) const;
   /** \brief True for two waypoints (one straight interval). */
   bool straight() const { return waypoints_.size() == 2; }
   /** \brief Waypoint \p j. */
@@ -46,7 +55,8 @@ class PoseTrack {
   void at(double t, Poses& out) const;
   static void interpolate(const Poses& a, const Poses& b, double f, Poses& out);
   std::vector<Poses> waypoints_;
-  std::vector<double> cum_;  // length at each waypoint
+  std::vector<double> cum_;    // length at each waypoint
+  std::vector<double> ratio_;  // per interval: fastest reference point's travel / length
   int steps_ = 1;
   double step_ = 0;
 };
