@@ -49,6 +49,30 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> shapeAxis(const CollisionShape& s) {
 
 }  // namespace
 
+std::pair<cost::RobotShape, Eigen::Isometry3d> ArmGeometry::capsuleAround(const CollisionShape& s) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), extent = s.size;
+  if (s.type == CollisionShape::Type::Cylinder)
+    return {cost::RobotShape::capsule(s.size.x(), s.size.y() / 2), Eigen::Isometry3d::Identity()};
+  if (s.type == CollisionShape::Type::Sphere)
+    return {cost::RobotShape::sphere(s.size.x()), Eigen::Isometry3d::Identity()};
+  if (s.type == CollisionShape::Type::Mesh) {
+    const auto [lo, hi] = s.mesh->bounds();
+    centre = (lo + hi) / 2;
+    extent = hi - lo;
+  }
+  // Box (or a mesh's bounding box): the capsule's z axis along the longest side.
+  int axis = 0;
+  extent.maxCoeff(&axis);
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  frame.translation() = centre;
+  frame.linear().col(0) = Eigen::Vector3d::Unit(u);
+  frame.linear().col(1) = Eigen::Vector3d::Unit(v);
+  frame.linear().col(2) = Eigen::Vector3d::Unit(axis);
+  const double radius = std::max(1e-9, std::hypot(extent(u), extent(v)) / 2);
+  return {cost::RobotShape::capsule(radius, extent(axis) / 2), frame};
+}
+
 ob::StateSpacePtr ArmGeometry::makeStateSpace(const RobotModel& model) {
   if (model.numVariables() == 0)
     throw ArmError(model.source() + ": the chain has no movable joint");
@@ -130,6 +154,12 @@ ArmGeometry::ArmGeometry(RobotModelConstPtr model, const ob::StateSpace* space,
       for (int k = 0; k < count; ++k)
         along.push_back({l, count == 1 ? a : Eigen::Vector3d(a + (b - a) * k / (count - 1))});
     }
+  auto contact = std::make_shared<cost::MovingBody>();
+  for (std::size_t i = 0; i < bodyShapes_.size(); ++i) {
+    const auto [capsule, offset] = capsuleAround(*bodyShapes_[i]);
+    contact->add(capsule, static_cast<int>(i), offset);
+  }
+  contact_ = contact;
   const int room = options.maxPoints == 0 ? static_cast<int>(along.size()) : options.maxPoints - 1;
   if (room >= static_cast<int>(along.size())) {
     points_.insert(points_.end(), along.begin(), along.end());

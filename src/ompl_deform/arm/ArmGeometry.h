@@ -10,6 +10,7 @@
 #include "ompl_deform/arm/BodyPointOptions.h"
 #include "ompl_deform/arm/RobotModel.h"
 #include "ompl_deform/arm/SelfCollisionChecker.h"
+#include "ompl_deform/cost/MovingBody.h"
 #include "ompl_deform/planning/RobotGeometry.h"
 
 namespace ompl_deform::arm {
@@ -57,6 +58,16 @@ class ArmGeometry : public planning::RobotGeometry {
   /** \brief True if two non-adjacent, non-allowed links touch in state \p s. */
   bool selfCollides(const ompl::base::State* s) const override;
 
+  /** \brief The links as the contact simulation's moving body: one capsule per collision
+      shape, fixed to body i (bodyPoses()) and enclosing the shape (see capsuleAround()). */
+  cost::MovingBodyConstPtr contactBody() const override { return contact_; }
+  /** \brief The capsule the contact simulation uses for \p shape, and its pose in the shape's
+      frame: around the shape's main axis (BodyPointOptions), enclosing it. A cylinder of
+      radius r and length l gives radius r, half length l / 2 (its caps reach r past the
+      flat ends, as a link's rounded joint housing does); a box its longest side as the axis,
+      the half diagonal of the other two sides as the radius; a sphere itself (half length 0);
+      a mesh the capsule of its bounding box. */
+  static std::pair<cost::RobotShape, Eigen::Isometry3d> capsuleAround(const CollisionShape& shape);
   /** \brief The robot model. */
   const RobotModel& model() const { return *model_; }
   /** \brief World pose of the base link. */
@@ -81,6 +92,7 @@ class ArmGeometry : public planning::RobotGeometry {
   std::vector<const CollisionShape*> bodyShapes_;
   std::vector<std::pair<std::string, std::string>> allowed_;
   SelfCollisionChecker self_;
+  cost::MovingBodyConstPtr contact_;
 };
 
 /** \brief Shared pointer to an immutable arm geometry. */

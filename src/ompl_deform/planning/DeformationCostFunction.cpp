@@ -1,8 +1,15 @@
 #include "ompl_deform/planning/DeformationCostFunction.h"
+#include "ompl_deform/planning/PlanningError.h"
 
 #include <algorithm>
 
 namespace ompl_deform::planning {
+
+gp::Prediction DeformationCostFunction::bodyMotionCost(
+    const cost::MovingBody&, const std::vector<std::vector<Eigen::Isometry3d>>&) const {
+  throw PlanningError("deformation cost '" + name_ +
+                      "' cannot cost body motions (only a simulated cost can)");
+}
 
 bool DeformationCostFunction::mayAffectAt(const Eigen::Isometry3d& pose, const Eigen::Vector3d& a,
                                           const Eigen::Vector3d& b) const {

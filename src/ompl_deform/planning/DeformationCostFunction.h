@@ -2,6 +2,9 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "ompl_deform/cost/MovingBody.h"
 
 #include "ompl_deform/gp/Prediction.h"
 
@@ -22,6 +25,15 @@ class DeformationCostFunction {
       its variance (0 for simulation). Exactly {0, 0} when the segment misses the bounding
       sphere. */
   virtual gp::Prediction segmentCost(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const = 0;
+  /** \brief True if bodyMotionCost() is implemented (SimulatedDeformationCost): the function
+      can cost a whole robot body's motion instead of one point's segment. */
+  virtual bool simulatesBodies() const { return false; }
+  /** \brief Cost of \p body moving through the world poses \p shapePoses (shapePoses[w][i]:
+      shape i at waypoint w) from rest, variance 0. Throws PlanningError unless
+      simulatesBodies(). */
+  virtual gp::Prediction bodyMotionCost(
+      const cost::MovingBody& body,
+      const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses) const;
   /** \brief Fast conservative test: false only if the segment cannot touch the object (it
       misses the bounding sphere / circle). */
   bool mayAffect(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {

@@ -1,4 +1,5 @@
 #include "ompl_deform/planning/DeformationCostObjective.h"
+#include "ompl_deform/planning/BodyPath.h"
 #include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/StateGeometry.h"
 
@@ -33,6 +34,11 @@ DeformationCostObjective::DeformationCostObjective(const ob::SpaceInformationPtr
   if (!geometry_) geometry_ = std::make_shared<StateGeometry>(si->getStateSpace().get());
   if (geometry_->numBodyPoints() < 1)
     throw PlanningError("DeformationCostObjective: the robot has no body points");
+  body_ = geometry_->contactBody();
+  for (const auto& o : objects_) {
+    bodyObjects_.push_back(body_ && o->simulatesBodies() ? 1 : 0);
+    anyBodyObject_ = anyBodyObject_ || bodyObjects_.back();
+  }
   description_ = "Deformation cost (alpha * C_def + (1 - alpha) * C_travel)";
   setCostToGoHeuristic([this](const ob::State* s, const ob::Goal* goal) {
     return ob::Cost((1 - alpha_) * ob::goalRegionCostToGo(s, goal).value());
@@ -61,7 +67,7 @@ DeformationCostObjective::DeformationParts DeformationCostObjective::deformation
   DeformationParts sum;
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     const double w = weights_[i];
-    if (w == 0 || !objects_[i]->mayAffect(a, b)) continue;
+    if (w == 0 || bodyObjects_[i] || !objects_[i]->mayAffect(a, b)) continue;
     const gp::Prediction p = objects_[i]->segmentCost(a, b);
     sum.mean += w * p.mean;
     sum.stddev += w * std::sqrt(std::max(0.0, p.variance));
@@ -117,6 +123,7 @@ void DeformationCostObjective::edgeParts(const ob::State* s1, const ob::State* s
     geometry_->bodyPoints(s2, &b);
     forward = deformationParts(a, b);
     reverse = deformationParts(b, a);
+    if (anyBodyObject_) addBodyParts(s1, s2, forward, reverse);
     return;
   }
   const std::vector<Eigen::Vector3d> pts = edgePoints(s1, s2);
@@ -137,6 +144,21 @@ void DeformationCostObjective::edgeParts(const ob::State* s1, const ob::State* s
     }
     if (b == 0 || f.mean > forward.mean) forward = f;
     if (b == 0 || r.mean > reverse.mean) reverse = r;
+  }
+  if (anyBodyObject_) addBodyParts(s1, s2, forward, reverse);
+}
+
+void DeformationCostObjective::addBodyParts(const ob::State* s1, const ob::State* s2,
+                                            DeformationParts& forward,
+                                            DeformationParts& reverse) const {
+  std::vector<std::vector<Eigen::Isometry3d>> poses =
+      BodyPath::shapePoses(*geometry_, *si_->getStateSpace(), {s1, s2}, bodyResolution_);
+  std::vector<std::vector<Eigen::Isometry3d>> back(poses.rbegin(), poses.rend());
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const double w = weights_[i];
+    if (!bodyObjects_[i] || w == 0) continue;
+    forward.mean += w * objects_[i]->bodyMotionCost(*body_, poses).mean;
+    reverse.mean += w * objects_[i]->bodyMotionCost(*body_, back).mean;
   }
 }
 
@@ -169,6 +191,12 @@ void DeformationCostObjective::setEdgePieces(int pieces) {
     throw PlanningError("DeformationCostObjective: edge pieces must be >= 1, got " +
                         std::to_string(pieces));
   pieces_ = pieces;
+}
+
+void DeformationCostObjective::setBodyResolution(double resolution) {
+  if (!(resolution > 0) || !std::isfinite(resolution))
+    throw PlanningError("DeformationCostObjective: body resolution must be finite and > 0");
+  bodyResolution_ = resolution;
 }
 
 void DeformationCostObjective::setAlpha(double alpha) {

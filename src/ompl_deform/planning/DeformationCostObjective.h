@@ -22,6 +22,12 @@ namespace ompl_deform::planning {
     motion's C_def is that of the body point of the largest summed mean, with that point's
     standard deviation and variance. One body point and one piece is Eq. 6.2 itself.
 
+    If the robot has a contact body (RobotGeometry::contactBody(), an arm's link capsules),
+    objects that simulate bodies (SimulatedDeformationCost, the online-simulation baseline)
+    are not costed by body points: their C_def is the simulated cost of the whole body moving
+    through the motion's configurations, interpolated at bodyResolution() (BodyPath), added to
+    the body-point part. Point, disc and box robots have no contact body.
+
     motionCostHeuristic and costToGo are (1 - alpha) * distance, admissible since C_def >= 0.
     Works with any OMPL planner (PRMstar, RRTstar, BITstar, ...) and with DeformationPRMstar,
     which uses travelCost/deformationCost directly to cache them per edge. All const methods
@@ -117,6 +123,13 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   int edgePieces() const { return pieces_; }
   /** \brief Set the number of pieces, >= 1 (not thread safe). */
   void setEdgePieces(int pieces);
+  /** \brief Largest state-space distance between the configurations at which a contact body
+      is posed for simulation (see the class comment; default 0.05). */
+  double bodyResolution() const { return bodyResolution_; }
+  /** \brief Set the body resolution, > 0 (not thread safe). */
+  void setBodyResolution(double resolution);
+  /** \brief True if object \p index is costed by simulating the robot's contact body. */
+  bool costsBody(std::size_t index) const { return bodyObjects_.at(index) != 0; }
   /** \brief Body points of states. */
   const RobotGeometry& geometry() const { return *geometry_; }
 
@@ -124,8 +137,14 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   std::vector<DeformationCostFunctionPtr> objects_;
   std::vector<double> weights_;
   double alpha_ = 0.5, riskFactor_ = 0;
+  void addBodyParts(const ompl::base::State* s1, const ompl::base::State* s2,
+                    DeformationParts& forward, DeformationParts& reverse) const;
   int pieces_ = 1;
   RobotGeometryConstPtr geometry_;
+  cost::MovingBodyConstPtr body_;  // the robot's contact body, if any
+  std::vector<char> bodyObjects_;  // per object: costed by simulating body_
+  bool anyBodyObject_ = false;
+  double bodyResolution_ = 0.05;
 };
 
 /** \brief Shared pointer to a deformation cost objective. */

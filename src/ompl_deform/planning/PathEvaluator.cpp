@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ompl_deform/planning/BodyPath.h"
 #include "ompl_deform/planning/DeformationCostObjective.h"
 
 namespace ompl_deform::planning {
@@ -29,14 +30,15 @@ double fractionInside(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
 
 }  // namespace
 
-PathEvaluator::PathEvaluator(StateGeometryConstPtr geometry,
+PathEvaluator::PathEvaluator(RobotGeometryConstPtr geometry,
                              std::vector<DeformationCostFunctionPtr> objects,
                              std::vector<SimulatedDeformationCostPtr> simulators,
-                             PathPricing pricing)
+                             PathPricing pricing, double bodyResolution)
     : geometry_(std::move(geometry)),
       objects_(std::move(objects)),
       simulators_(std::move(simulators)),
-      pricing_(std::move(pricing)) {
+      pricing_(std::move(pricing)),
+      bodyResolution_(bodyResolution) {
   if (!geometry_) throw PlanningError("PathEvaluator: state geometry is null");
   for (size_t i = 0; i < objects_.size(); ++i)
     if (!objects_[i])
@@ -54,6 +56,8 @@ PathEvaluator::PathEvaluator(StateGeometryConstPtr geometry,
       throw PlanningError("PathEvaluator: object weights must be finite and >= 0");
   if (!(pricing_.riskFactor >= 0) || !std::isfinite(pricing_.riskFactor))
     throw PlanningError("PathEvaluator: the risk factor must be finite and >= 0");
+  if (!(bodyResolution_ > 0) || !std::isfinite(bodyResolution_))
+    throw PlanningError("PathEvaluator: the body resolution must be finite and > 0");
 }
 
 PathCost PathEvaluator::evaluate(const ompl::geometric::PathGeometric& path) const {
@@ -64,23 +68,40 @@ PathCost PathEvaluator::evaluate(const ompl::geometric::PathGeometric& path) con
 
 PathCost PathEvaluator::evaluate(const std::vector<const ompl::base::State*>& states,
                                  const ompl::base::StateSpace& space) const {
-  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> points, bodyPoints(geometry_->numBodyPoints());
   points.reserve(states.size());
   double travel = 0;
   for (size_t i = 0; i < states.size(); ++i) {
-    points.push_back(geometry_->position(states[i]));
+    geometry_->bodyPoints(states[i], bodyPoints.data());
+    points.push_back(bodyPoints[0]);
     if (i > 0) travel += space.distance(states[i - 1], states[i]);
   }
-  return evaluatePoints(points, travel);
+  if (!geometry_->contactBody() || simulators_.empty() || states.size() < 2)
+    return evaluatePoints(points, travel);
+  const auto poses = BodyPath::shapePoses(*geometry_, space, states, bodyResolution_);
+  return evaluateWith(points, travel, &poses);
+}
+
+const SimulatedDeformationCost& PathEvaluator::simulatorOf(std::size_t index) const {
+  const SimulatedDeformationCostPtr& sim = simulators_.empty() ? nullptr : simulators_.at(index);
+  if (!sim)
+    throw PlanningError("PathEvaluator: object '" + objects_.at(index)->name() +
+                        "' has no simulator");
+  return *sim;
+}
+
+double PathEvaluator::simulateObjectBody(
+    std::size_t index, const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses) const {
+  const SimulatedDeformationCost& sim = simulatorOf(index);
+  const cost::MovingBodyConstPtr body = geometry_->contactBody();
+  if (!body) throw PlanningError("PathEvaluator: the robot has no contact body");
+  return sim.simulateBody(*body, shapePoses).cost;
 }
 
 double PathEvaluator::simulateObject(std::size_t index, const std::vector<Eigen::Vector3d>& points,
                                      double* wholePath) const {
   if (wholePath) *wholePath = 0;
-  const SimulatedDeformationCostPtr& sim = simulators_.empty() ? nullptr : simulators_.at(index);
-  if (!sim)
-    throw PlanningError("PathEvaluator: object '" + objects_.at(index)->name() +
-                        "' has no simulator");
+  const SimulatedDeformationCost* sim = &simulatorOf(index);
   if (points.size() < 2) return 0;
   const Eigen::Isometry3d inv = sim->pose().inverse();
   std::vector<Eigen::Vector3d> local;
@@ -110,6 +131,12 @@ double PathEvaluator::simulateObject(std::size_t index, const std::vector<Eigen:
 
 PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& points,
                                        double travelLength) const {
+  return evaluateWith(points, travelLength, nullptr);
+}
+
+PathCost PathEvaluator::evaluateWith(
+    const std::vector<Eigen::Vector3d>& points, double travelLength,
+    const std::vector<std::vector<Eigen::Isometry3d>>* shapePoses) const {
   PathCost c;
   c.travelLength = travelLength;
   for (size_t i = 1; i < points.size(); ++i)
@@ -136,7 +163,10 @@ PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& point
     c.predicted.variance += o.predicted.variance;
     if (!simulators_.empty() && simulators_[k]) {
       o.simulated = true;
-      o.simulatedCost = simulateObject(k, points, &o.simulatedWholePath);
+      if (shapePoses)
+        o.simulatedCost = o.simulatedWholePath = simulateObjectBody(k, *shapePoses);
+      else
+        o.simulatedCost = simulateObject(k, points, &o.simulatedWholePath);
       c.simulatedCost += o.simulatedCost;
       c.simulatedWholePath += o.simulatedWholePath;
     } else {

@@ -9,6 +9,7 @@
 
 #include "ompl_deform/gp/Prediction.h"
 #include "ompl_deform/planning/DeformationCostFunction.h"
+#include "ompl_deform/planning/RobotGeometry.h"
 #include "ompl_deform/planning/SimulatedDeformationCost.h"
 #include "ompl_deform/planning/StateGeometry.h"
 
@@ -83,16 +84,29 @@ struct PathPricing {
 
     The simulation of object i uses simulators[i] (its pose and simulator); for dimension 2
     objects the path's points are projected onto the object frame's z = 0 plane, where the 2D
-    data sets' trajectories lie. Immutable after construction; evaluate() is thread safe if
-    the cost functions are (all of this module's are). */
+    data sets' trajectories lie.
+
+    A robot with a contact body (RobotGeometry::contactBody(), an arm's link capsules) is
+    simulated as that body: evaluate() poses its shapes at the path's configurations
+    interpolated at the body resolution (BodyPath) and simulates them through the whole path
+    (ContactSimulator::simulateBody); simulatedCost and simulatedWholePath are then both the
+    whole motion's cost (no bounding sphere: every link may push). The predicted cost and the
+    workspace length are those of body point 0 (the end effector). evaluatePoints() has no
+    configurations and simulates the simulators' own robot shape along the points.
+
+    Immutable after construction; evaluate() is thread safe if the cost functions are (all of
+    this module's are). */
 class PathEvaluator {
  public:
   /** \brief Evaluator of paths whose states \p geometry maps to the world, with predictors
       \p objects, either no simulators or one per object (nullptr: that object is not
       simulated), and \p pricing. Throws PlanningError for a null geometry or object,
-      a simulator or weight list of another length, or a negative weight or risk factor. */
-  PathEvaluator(StateGeometryConstPtr geometry, std::vector<DeformationCostFunctionPtr> objects,
-                std::vector<SimulatedDeformationCostPtr> simulators = {}, PathPricing pricing = {});
+      a simulator or weight list of another length, a negative weight or risk factor, or a
+      \p bodyResolution (state-space distance between the configurations a contact body is
+      posed at, BodyPath) that is not > 0. */
+  PathEvaluator(RobotGeometryConstPtr geometry, std::vector<DeformationCostFunctionPtr> objects,
+                std::vector<SimulatedDeformationCostPtr> simulators = {}, PathPricing pricing = {},
+                double bodyResolution = 0.05);
 
   /** \brief Costs of \p path (travel from its space information's distance). */
   PathCost evaluate(const ompl::geometric::PathGeometric& path) const;
@@ -109,16 +123,27 @@ class PathEvaluator {
   double simulateObject(std::size_t index, const std::vector<Eigen::Vector3d>& points,
                         double* wholePath = nullptr) const;
 
+  /** \brief Simulated cost of object \p index for the robot's contact body moving through
+      the world shape poses \p shapePoses (BodyPath::shapePoses), from rest (throws
+      PlanningError if the object has no simulator or the robot no contact body). */
+  double simulateObjectBody(std::size_t index,
+                            const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses) const;
+  /** \brief The body resolution. */
+  double bodyResolution() const { return bodyResolution_; }
   /** \brief The predictors. */
   const std::vector<DeformationCostFunctionPtr>& objects() const { return objects_; }
   /** \brief The simulators (empty or one per object). */
   const std::vector<SimulatedDeformationCostPtr>& simulators() const { return simulators_; }
 
  private:
-  StateGeometryConstPtr geometry_;
+  const SimulatedDeformationCost& simulatorOf(std::size_t index) const;
+  PathCost evaluateWith(const std::vector<Eigen::Vector3d>& points, double travelLength,
+                        const std::vector<std::vector<Eigen::Isometry3d>>* shapePoses) const;
+  RobotGeometryConstPtr geometry_;
   std::vector<DeformationCostFunctionPtr> objects_;
   std::vector<SimulatedDeformationCostPtr> simulators_;
   PathPricing pricing_;
+  double bodyResolution_ = 0.05;
 };
 
 /** \brief Shared pointer to a path evaluator. */

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <memory>
 
+#include "ompl_deform/cost/MovingBody.h"
+
 namespace ompl_deform::planning {
 
 /** \brief How a state places a robot in the world: the poses of its rigid collision bodies and
@@ -25,6 +27,11 @@ class RobotGeometry {
   virtual void bodyPoints(const ompl::base::State* s, Eigen::Vector3d* points) const = 0;
   /** \brief True if the robot touches itself in state \p s (never for a single body). */
   virtual bool selfCollides(const ompl::base::State* s) const { return false; }
+  /** \brief The rigid body the contact simulation moves for this robot: shapes fixed to the
+      bodies (cost::MovingBody::body() indexes bodyPoses()). nullptr (the default, point, disc
+      and box robots): the robot is the simulator's own RobotShape translating with body
+      point 0. */
+  virtual cost::MovingBodyConstPtr contactBody() const { return nullptr; }
 };
 
 /** \brief Shared pointer to an immutable robot geometry. */

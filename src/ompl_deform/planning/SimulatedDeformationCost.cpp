@@ -114,6 +114,25 @@ SimulatedDeformationCost::ResultConstPtr SimulatedDeformationCost::chordResult(
   return r;
 }
 
+cost::TrajectoryResult SimulatedDeformationCost::simulateBody(
+    const cost::MovingBody& body,
+    const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses) const {
+  const Eigen::Isometry3d inv = pose().inverse();
+  std::vector<std::vector<Eigen::Isometry3d>> local(shapePoses.size());
+  for (std::size_t w = 0; w < shapePoses.size(); ++w)
+    for (const Eigen::Isometry3d& q : shapePoses[w]) local[w].push_back(inv * q);
+  return simulator_->simulateBody(body, local);
+}
+
+gp::Prediction SimulatedDeformationCost::bodyMotionCost(
+    const cost::MovingBody& body,
+    const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses) const {
+  const cost::TrajectoryResult r = simulateBody(body, shapePoses);
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++simulations_;
+  return {r.cost, 0.0};
+}
+
 gp::Prediction SimulatedDeformationCost::segmentCost(const Eigen::Vector3d& a,
                                                      const Eigen::Vector3d& b) const {
   const Eigen::Isometry3d inv = pose().inverse();

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "ompl_deform/cost/ContactSimulator.h"
 #include "ompl_deform/cost/TrajectoryParametrisation.h"
@@ -34,7 +35,13 @@ using SimulatedDeformationCostPtr = std::shared_ptr<SimulatedDeformationCost>;
     telescope exactly). Least recently used entries are dropped beyond the capacity. With
     capacity 0 the exact chord is simulated for every query. segmentCost() is thread safe: the
     simulator is const, the cache is mutex protected and no lock is held while simulating (two
-    threads may simulate the same new chord; both get the same result). */
+    threads may simulate the same new chord; both get the same result).
+
+    Robots of several links (RobotGeometry::contactBody(), an arm) are costed as a whole body:
+    bodyMotionCost() simulates the body's shapes through the motion's poses from rest
+    (ContactSimulator::simulateBody in the object frame) and returns the whole motion's cost,
+    uncached and unclipped (no bounding sphere: any link may push the object). The simulator's
+    own RobotShape is not used then. */
 class SimulatedDeformationCost : public DeformationCostFunction {
  public:
   /** \brief Cost of \p simulator's object placed as \p name at world \p pose, clipped with
@@ -63,6 +70,18 @@ class SimulatedDeformationCost : public DeformationCostFunction {
 
   /** \brief costAt(l1) - costAt(l2) of the simulated chord; exactly {0, 0} if it misses. */
   gp::Prediction segmentCost(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
+  /** \brief True: whole robot bodies can be simulated. */
+  bool simulatesBodies() const override { return true; }
+  /** \brief {simulateBody(body, shapePoses).cost, 0}. */
+  gp::Prediction bodyMotionCost(
+      const cost::MovingBody& body,
+      const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses) const override;
+  /** \brief \p body moving through the world poses \p shapePoses (shapePoses[w][i]: shape i at
+      waypoint w, e.g. BodyPath::shapePoses()) simulated from rest in the object frame. Throws
+      as ContactSimulator::simulateBody(). */
+  cost::TrajectoryResult simulateBody(
+      const cost::MovingBody& body,
+      const std::vector<std::vector<Eigen::Isometry3d>>& shapePoses) const;
   /** \brief The simulator (object frame). */
   const cost::ContactSimulator& simulator() const { return *simulator_; }
   /** \brief The parametrisation (dimension, radius, plane z = 0). */
