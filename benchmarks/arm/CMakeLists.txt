@@ -7,3 +7,10 @@ add_executable(bench_arm bench_arm.cpp)
 target_link_libraries(bench_arm PRIVATE ompl_deform::arm)
 target_include_directories(bench_arm PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 target_compile_definitions(bench_arm PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The online simulation of arm edges against the GP edge cost, body points against accuracy:
+# build/benchmarks/arm/bench_arm_simulation [EDGES] [SAMPLE].
+add_executable(bench_arm_simulation bench_arm_simulation.cpp)
+target_link_libraries(bench_arm_simulation PRIVATE ompl_deform::arm)
+target_include_directories(bench_arm_simulation PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
+target_compile_definitions(bench_arm_simulation PRIVATE
+  OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

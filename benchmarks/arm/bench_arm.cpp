@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "arm/ArmBenchSetup.h"
 #include "common/Timing.h"
 #include "ompl_deform/arm/ArmGeometry.h"
 #include "ompl_deform/planning/DeformationCostObjective.h"
@@ -25,12 +26,10 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const int edges = argc > 1 ? std::max(1, std::atoi(argv[1])) : 2000;
   const std::string root = OMPL_DEFORM_SOURCE_DIR;
-  const auto model = std::make_shared<const arm::RobotModel>(
-      arm::RobotModel::readFile(root + "/demos/robots/arm7.urdf", "base_link", "tcp"));
-  const auto space = arm::ArmGeometry::makeStateSpace(*model);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([](const ob::State*) { return true; });
-  si->setup();
+  const bench::ArmBenchSetup arm(root);
+  const auto& model = arm.model;
+  const auto& space = arm.space;
+  const auto& si = arm.si;
 
   std::mt19937 rng(1);
   std::vector<std::vector<double>> qs(2 * edges, std::vector<double>(7));
