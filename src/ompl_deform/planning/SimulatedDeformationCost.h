@@ -90,7 +90,7 @@ class SimulatedDeformationCost : public DeformationCostFunction {
   void setCacheQuantum(double metres);
   /** \brief Grid of the cache keys in m. */
   double cacheQuantum() const { return quantum_; }
-  /** \brief Chords simulated so far (cache misses). */
+  /** \brief Chords (cache misses) and body motions simulated so far. */
   std::size_t simulations() const;
   /** \brief Queries answered from the cache. */
   std::size_t cacheHits() const;
