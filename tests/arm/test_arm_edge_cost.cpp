@@ -16,6 +16,7 @@
 #include "ompl_deform/arm/ArmGeometry.h"
 #include "ompl_deform/planning/DeformationCostObjective.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
+#include "ompl_deform/planning/PathEvaluator.h"
 
 namespace ob = ompl::base;
 using ompl_deform::arm::ArmGeometry;
@@ -230,4 +231,53 @@ TEST(ArmEdgeCost, DeformationPrmStarCachesTheArmEdgeCosts) {
   obj->setEdgePieces(1);  // other polylines: the next roadmap step re-costs every edge
   planner->growRoadmap(1);
   EXPECT_GT(check(0.2), 5);
+}
+
+// PathEvaluator prices an arm path as the objective charges it (Eq. 6.3 per segment, the same
+// pieces, weights and risk factor), and its per-object predictions are those of the chosen body
+// point.
+TEST(ArmEdgeCost, PathEvaluatorPricesArmPathsAsTheObjective) {
+  std::shared_ptr<const RobotModel> model;
+  ob::StateSpacePtr space;
+  ob::SpaceInformationPtr si;
+  std::tie(model, space, si) = arm7Space();
+  ompl_deform::arm::BodyPointOptions opt;
+  opt.spacing = 0.1;
+  const auto geometry =
+      std::make_shared<const ArmGeometry>(model, space.get(), Eigen::Isometry3d::Identity(), opt);
+  const std::vector<DeformationCostFunctionPtr> objects{
+      std::make_shared<BallCost>(Eigen::Vector3d(0.5, 0.1, 0.7), 0.35),
+      std::make_shared<BallCost>(Eigen::Vector3d(-0.3, -0.4, 0.9), 0.3)};
+  for (int pieces : {1, 3}) {
+    DeformationCostObjective obj(si, objects, 0.5, geometry);
+    obj.setObjectWeight(1, 2.0);
+    obj.setRiskFactor(1.5);
+    obj.setEdgePieces(pieces);
+    ompl_deform::planning::PathPricing pricing;
+    pricing.weights = {1.0, 2.0};
+    pricing.riskFactor = 1.5;
+    pricing.edgePieces = pieces;
+    const ompl_deform::planning::PathEvaluator evaluator(geometry, objects, {}, pricing);
+    std::mt19937 rng(7 + pieces);
+    std::vector<ob::ScopedState<>> states;
+    for (int i = 0; i < 8; ++i) {
+      std::vector<double> q(7);
+      for (int v = 0; v < 7; ++v)
+        q[v] = std::uniform_real_distribution<double>(-1.2, 1.2)(rng) * (v % 2 ? 0.8 : 1.0);
+      states.emplace_back(space);
+      geometry->setConfiguration(states.back().get(), q.data());
+    }
+    std::vector<const ob::State*> raw;
+    for (const auto& s : states) raw.push_back(s.get());
+    double priced = 0, weightedMean = 0;
+    for (std::size_t i = 1; i < raw.size(); ++i) {
+      priced += obj.deformationCost(raw[i - 1], raw[i]);
+      weightedMean += obj.edgeParts(raw[i - 1], raw[i]).mean;
+    }
+    const ompl_deform::planning::PathCost c = evaluator.evaluate(raw, *space);
+    ASSERT_GT(priced, 0) << "the path must touch the balls";
+    EXPECT_NEAR(c.pricedDeformation, priced, 1e-9 * priced);
+    EXPECT_NEAR(c.objects[0].predicted.mean + 2.0 * c.objects[1].predicted.mean, weightedMean,
+                1e-9 * weightedMean);
+  }
 }

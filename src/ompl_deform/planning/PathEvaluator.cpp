@@ -58,6 +58,7 @@ PathEvaluator::PathEvaluator(RobotGeometryConstPtr geometry,
     throw PlanningError("PathEvaluator: the risk factor must be finite and >= 0");
   if (!(bodyResolution_ > 0) || !std::isfinite(bodyResolution_))
     throw PlanningError("PathEvaluator: the body resolution must be finite and > 0");
+  if (pricing_.edgePieces < 1) throw PlanningError("PathEvaluator: edge pieces must be >= 1");
 }
 
 PathCost PathEvaluator::evaluate(const ompl::geometric::PathGeometric& path) const {
@@ -76,10 +77,31 @@ PathCost PathEvaluator::evaluate(const std::vector<const ompl::base::State*>& st
     points.push_back(bodyPoints[0]);
     if (i > 0) travel += space.distance(states[i - 1], states[i]);
   }
+  SegmentPolylines polylines;
+  const bool eq63 = geometry_->numBodyPoints() > 1 || pricing_.edgePieces > 1;
+  if (eq63) polylines = bodyPolylines(states, space);
   if (!geometry_->contactBody() || simulators_.empty() || states.size() < 2)
-    return evaluatePoints(points, travel);
+    return evaluateWith(points, travel, nullptr, eq63 ? &polylines : nullptr);
   const auto poses = BodyPath::shapePoses(*geometry_, space, states, bodyResolution_);
-  return evaluateWith(points, travel, &poses);
+  return evaluateWith(points, travel, &poses, eq63 ? &polylines : nullptr);
+}
+
+PathEvaluator::SegmentPolylines PathEvaluator::bodyPolylines(
+    const std::vector<const ompl::base::State*>& states,
+    const ompl::base::StateSpace& space) const {
+  const int m = geometry_->numBodyPoints(), pieces = pricing_.edgePieces;
+  SegmentPolylines out(states.size() > 1 ? states.size() - 1 : 0,
+                       std::vector<std::vector<Eigen::Vector3d>>(m));
+  std::vector<Eigen::Vector3d> at(m);
+  ompl::base::State* t = space.allocState();
+  for (std::size_t i = 0; i + 1 < states.size(); ++i)
+    for (int k = 0; k <= pieces; ++k) {
+      space.interpolate(states[i], states[i + 1], static_cast<double>(k) / pieces, t);
+      geometry_->bodyPoints(k == 0 ? states[i] : k == pieces ? states[i + 1] : t, at.data());
+      for (int b = 0; b < m; ++b) out[i][b].push_back(at[b]);
+    }
+  space.freeState(t);
+  return out;
 }
 
 const SimulatedDeformationCost& PathEvaluator::simulatorOf(std::size_t index) const {
@@ -131,34 +153,62 @@ double PathEvaluator::simulateObject(std::size_t index, const std::vector<Eigen:
 
 PathCost PathEvaluator::evaluatePoints(const std::vector<Eigen::Vector3d>& points,
                                        double travelLength) const {
-  return evaluateWith(points, travelLength, nullptr);
+  return evaluateWith(points, travelLength, nullptr, nullptr);
 }
 
-PathCost PathEvaluator::evaluateWith(
-    const std::vector<Eigen::Vector3d>& points, double travelLength,
-    const std::vector<std::vector<Eigen::Isometry3d>>* shapePoses) const {
+PathCost PathEvaluator::evaluateWith(const std::vector<Eigen::Vector3d>& points,
+                                     double travelLength,
+                                     const std::vector<std::vector<Eigen::Isometry3d>>* shapePoses,
+                                     const SegmentPolylines* polylines) const {
   PathCost c;
   c.travelLength = travelLength;
   for (size_t i = 1; i < points.size(); ++i)
     c.workspaceLength += (points[i] - points[i - 1]).norm();
   c.simulated = !objects_.empty() && !simulators_.empty();
-  // Per segment, the weighted sums that DeformationCostObjective prices.
-  std::vector<double> segMean(points.size(), 0.0), segSd(points.size(), 0.0);
-  for (size_t k = 0; k < objects_.size(); ++k) {
-    const DeformationCostFunction& f = *objects_[k];
-    ObjectPathCost o;
-    o.name = f.name();
-    for (size_t i = 1; i < points.size(); ++i) {
-      if (!f.mayAffect(points[i - 1], points[i])) continue;
-      const gp::Prediction p = f.segmentCost(points[i - 1], points[i]);
-      o.predicted.mean += p.mean;
-      o.predicted.variance += p.variance;
-      ++o.segmentsAffected;
-      const double w = pricing_.weights[k];
-      if (w == 0) continue;  // as the objective: an object of weight 0 is not evaluated
-      segMean[i] += w * p.mean;
-      segSd[i] += w * std::sqrt(std::max(0.0, p.variance));
+  const size_t n = objects_.size();
+  c.objects.resize(n);
+  for (size_t k = 0; k < n; ++k) c.objects[k].name = objects_[k]->name();
+  // Per segment, the candidate polylines (one per body point; the chord of points without
+  // polylines) and the one whose weighted mean is largest (Eq. 6.3), priced as the objective.
+  struct Candidate {
+    std::vector<gp::Prediction> perObject;
+    std::vector<int> affected;
+    double mean = 0, stddev = 0;
+  };
+  for (size_t i = 1; i < points.size(); ++i) {
+    const std::vector<std::vector<Eigen::Vector3d>> chord{{points[i - 1], points[i]}};
+    const auto& candidates = polylines ? (*polylines)[i - 1] : chord;
+    Candidate best;
+    for (size_t b = 0; b < candidates.size(); ++b) {
+      const std::vector<Eigen::Vector3d>& line = candidates[b];
+      Candidate cand{std::vector<gp::Prediction>(n), std::vector<int>(n, 0)};
+      for (size_t k = 0; k < n; ++k) {
+        const DeformationCostFunction& f = *objects_[k];
+        const double w = pricing_.weights[k];
+        for (size_t j = 1; j < line.size(); ++j) {
+          if (!f.mayAffect(line[j - 1], line[j])) continue;
+          const gp::Prediction p = f.segmentCost(line[j - 1], line[j]);
+          cand.perObject[k].mean += p.mean;
+          cand.perObject[k].variance += p.variance;
+          cand.affected[k] = 1;
+          if (w == 0) continue;  // as the objective: an object of weight 0 is not evaluated
+          cand.mean += w * p.mean;
+          cand.stddev += w * std::sqrt(std::max(0.0, p.variance));
+        }
+      }
+      if (b == 0 || cand.mean > best.mean) best = std::move(cand);
     }
+    for (size_t k = 0; k < n; ++k) {
+      c.objects[k].predicted.mean += best.perObject[k].mean;
+      c.objects[k].predicted.variance += best.perObject[k].variance;
+      c.objects[k].segmentsAffected += best.affected[k];
+    }
+    if (best.mean != 0 || best.stddev != 0)
+      c.pricedDeformation +=
+          DeformationCostObjective::riskAdjusted(best.mean, best.stddev, pricing_.riskFactor);
+  }
+  for (size_t k = 0; k < n; ++k) {
+    ObjectPathCost& o = c.objects[k];
     c.predicted.mean += o.predicted.mean;
     c.predicted.variance += o.predicted.variance;
     if (!simulators_.empty() && simulators_[k]) {
@@ -172,12 +222,7 @@ PathCost PathEvaluator::evaluateWith(
     } else {
       c.simulated = false;
     }
-    c.objects.push_back(std::move(o));
   }
-  for (size_t i = 1; i < points.size(); ++i)
-    if (segMean[i] != 0 || segSd[i] != 0)
-      c.pricedDeformation +=
-          DeformationCostObjective::riskAdjusted(segMean[i], segSd[i], pricing_.riskFactor);
   return c;
 }
 

@@ -73,6 +73,9 @@ struct PathPricing {
   std::vector<double> weights;
   /** \brief k of max(0, mean + k sd). */
   double riskFactor = 0;
+  /** \brief Polyline pieces per body point and path segment, as the objective's edgePieces()
+      (used for robots with several body points or more than one piece). */
+  int edgePieces = 1;
 };
 
 /** \brief Reports a plan's cost as predicted (the planner's cost functions summed over the
@@ -90,9 +93,12 @@ struct PathPricing {
     simulated as that body: evaluate() poses its shapes at the path's configurations
     interpolated at the body resolution (BodyPath) and simulates them through the whole path
     (ContactSimulator::simulateBody); simulatedCost and simulatedWholePath are then both the
-    whole motion's cost (no bounding sphere: every link may push). The predicted cost and the
-    workspace length are those of body point 0 (the end effector). evaluatePoints() has no
-    configurations and simulates the simulators' own robot shape along the points.
+    whole motion's cost (no bounding sphere: every link may push). For a robot with several
+    body points the predicted cost of a segment is Eq. 6.3, as the objective charges it: that
+    of the body point whose polyline through the segment's edgePieces + 1 interpolated
+    configurations has the largest weighted mean. The workspace length is that of body point 0
+    (the end effector). evaluatePoints() has no configurations and simulates the simulators'
+    own robot shape along the points.
 
     Immutable after construction; evaluate() is thread safe if the cost functions are (all of
     this module's are). */
@@ -137,8 +143,13 @@ class PathEvaluator {
 
  private:
   const SimulatedDeformationCost& simulatorOf(std::size_t index) const;
+  /** Per path segment, per body point, the polyline that body point traces. */
+  using SegmentPolylines = std::vector<std::vector<std::vector<Eigen::Vector3d>>>;
+  SegmentPolylines bodyPolylines(const std::vector<const ompl::base::State*>& states,
+                                 const ompl::base::StateSpace& space) const;
   PathCost evaluateWith(const std::vector<Eigen::Vector3d>& points, double travelLength,
-                        const std::vector<std::vector<Eigen::Isometry3d>>* shapePoses) const;
+                        const std::vector<std::vector<Eigen::Isometry3d>>* shapePoses,
+                        const SegmentPolylines* polylines) const;
   RobotGeometryConstPtr geometry_;
   std::vector<DeformationCostFunctionPtr> objects_;
   std::vector<SimulatedDeformationCostPtr> simulators_;
