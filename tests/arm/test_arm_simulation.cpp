@@ -7,6 +7,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -197,4 +198,56 @@ TEST(ArmSimulation, ToolOnlyContactAgreesWithTheToolsOwnTrajectory) {
   // step length counts the tool's rotation about the base axis), so the step grids differ:
   // agreement within 2 % (the step-length convergence of tests/cost/test_contact.cpp).
   EXPECT_NEAR(arm.cost, single.cost, 0.02 * single.cost);
+}
+
+// An object costed by simulating the links is flagged as affected by every edge on which the
+// simulation finds contact, also when only a link (not the tool, the only body point here)
+// comes near it: moved objects re-cost what the arm's links touch.
+TEST(ArmSimulation, EdgesWhoseLinksTouchABodyObjectAffectIt) {
+  ArmScene scene;
+  ompl_deform::arm::BodyPointOptions toolOnly;
+  toolOnly.alongShapes = false;
+  const auto geometry = std::make_shared<const ArmGeometry>(
+      scene.model, scene.space.get(), Eigen::Isometry3d::Identity(), toolOnly);
+  auto si = std::make_shared<ob::SpaceInformation>(scene.space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  planning::DeformationCostObjective objective(si, {scene.simulated()}, 0.5, geometry);
+  objective.setBodyResolution(0.1);
+  ASSERT_TRUE(objective.costsBody(0));
+  const cost::MovingBody& body = *geometry->contactBody();
+  std::mt19937 rng(5);
+  int touched = 0, linkOnly = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    std::vector<double> qa(7), qb(7), qm(7);
+    for (int v = 0; v < 7; ++v) {
+      const auto& j = scene.model->variableJoint(v);
+      qa[v] = std::uniform_real_distribution<double>(j.lower * 0.6, j.upper * 0.6)(rng);
+      qb[v] = std::clamp(qa[v] + std::uniform_real_distribution<double>(-0.5, 0.5)(rng), j.lower,
+                         j.upper);
+      qm[v] = 0.5 * (qa[v] + qb[v]);
+    }
+    // The cube's centre where a middle link's shape is half way along the edge.
+    const int link = 2 + trial % (geometry->numBodies() - 3);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    const auto [lo, hi] = scene.cube->mesh.bounds();
+    pose.translation() = scene.shapePoses(qm)[link].translation() - 0.5 * (lo + hi);
+    ob::ScopedState<> a(scene.space), b(scene.space);
+    geometry->setConfiguration(a.get(), qa.data());
+    geometry->setConfiguration(b.get(), qb.data());
+    const auto sim = planning::SimulatedDeformationCost::create(
+        scene.cube, cost::RobotShape::sphere(0.04), scene.settings, 3, 0.35, "cube", pose);
+    const auto poses =
+        planning::BodyPath::shapePoses(*geometry, *scene.space, {a.get(), b.get()}, 0.1);
+    if (sim->simulateBody(body, poses).contactSteps == 0) continue;
+    ++touched;
+    Eigen::Vector3d ta, tb;
+    geometry->bodyPoints(a.get(), &ta);
+    geometry->bodyPoints(b.get(), &tb);
+    linkOnly += !sim->mayAffect(ta, tb);
+    EXPECT_TRUE(objective.affectsAt(0, pose, a.get(), b.get())) << "trial " << trial;
+  }
+  std::printf("%d of 24 edges touch the cube, %d of them with a link only\n", touched, linkOnly);
+  EXPECT_GT(touched, 10);
+  EXPECT_GT(linkOnly, 0) << "no edge where only a link touches: the test checks nothing new";
 }

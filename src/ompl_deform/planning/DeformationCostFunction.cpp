@@ -12,7 +12,7 @@ gp::Prediction DeformationCostFunction::bodyMotionCost(
 }
 
 bool DeformationCostFunction::mayAffectAt(const Eigen::Isometry3d& pose, const Eigen::Vector3d& a,
-                                          const Eigen::Vector3d& b) const {
+                                          const Eigen::Vector3d& b, double margin) const {
   const Eigen::Isometry3d inv = pose.inverse();
   Eigen::Vector3d p = inv * a;
   Eigen::Vector3d d = inv * b - p;
@@ -23,7 +23,8 @@ bool DeformationCostFunction::mayAffectAt(const Eigen::Isometry3d& pose, const E
   // Distance from the centre (origin) to the closest point of the segment p + t d, t in [0, 1].
   const double dd = d.squaredNorm();
   const double t = dd > 0 ? std::clamp(-p.dot(d) / dd, 0.0, 1.0) : 0.0;
-  return (p + t * d).squaredNorm() < radius_ * radius_;
+  const double reach = radius_ + margin;
+  return (p + t * d).squaredNorm() < reach * reach;
 }
 
 }  // namespace ompl_deform::planning

@@ -39,9 +39,10 @@ class DeformationCostFunction {
   bool mayAffect(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     return mayAffectAt(pose_, a, b);
   }
-  /** \brief mayAffect for the object placed at \p pose instead of pose(). */
+  /** \brief mayAffect for the object placed at \p pose instead of pose(), for a segment
+      that stands for a shape reaching \p margin (>= 0) beyond it. */
   bool mayAffectAt(const Eigen::Isometry3d& pose, const Eigen::Vector3d& a,
-                   const Eigen::Vector3d& b) const;
+                   const Eigen::Vector3d& b, double margin = 0) const;
   /** \brief Name of the placed instance. */
   const std::string& name() const { return name_; }
   /** \brief World pose of the object frame. */

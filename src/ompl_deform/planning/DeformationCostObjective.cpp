@@ -170,6 +170,7 @@ bool DeformationCostObjective::affects(std::size_t index, const ob::State* s1,
 bool DeformationCostObjective::affectsAt(std::size_t index, const Eigen::Isometry3d& pose,
                                          const ob::State* s1, const ob::State* s2) const {
   const DeformationCostFunction& f = *objects_.at(index);
+  if (bodyObjects_[index] && bodyTouches(f, pose, s1, s2)) return true;
   const int m = geometry_->numBodyPoints();
   if (m == 1 && pieces_ == 1) {
     Eigen::Vector3d a, b;
@@ -183,6 +184,21 @@ bool DeformationCostObjective::affectsAt(std::size_t index, const Eigen::Isometr
       if (f.mayAffectAt(pose, pts[static_cast<std::size_t>(k) * m + b],
                         pts[static_cast<std::size_t>(k + 1) * m + b]))
         return true;
+  return false;
+}
+
+bool DeformationCostObjective::bodyTouches(const DeformationCostFunction& f,
+                                           const Eigen::Isometry3d& pose, const ob::State* s1,
+                                           const ob::State* s2) const {
+  // Each shape's centre between consecutive poses, inflated by the shape's bounding radius and
+  // the centre's step (the centre's true path between the poses is not straight).
+  const std::vector<std::vector<Eigen::Isometry3d>> poses =
+      BodyPath::shapePoses(*geometry_, *si_->getStateSpace(), {s1, s2}, bodyResolution_);
+  for (std::size_t k = 1; k < poses.size(); ++k)
+    for (int j = 0; j < body_->numShapes(); ++j) {
+      const Eigen::Vector3d &a = poses[k - 1][j].translation(), &b = poses[k][j].translation();
+      if (f.mayAffectAt(pose, a, b, body_->shape(j).boundingRadius() + (b - a).norm())) return true;
+    }
   return false;
 }
 

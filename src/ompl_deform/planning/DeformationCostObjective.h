@@ -98,7 +98,8 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
   std::vector<Eigen::Vector3d> edgePoints(const ompl::base::State* s1,
                                           const ompl::base::State* s2) const;
   /** \brief True if the motion s1 -> s2 may touch object \p index (bounding-sphere test of
-      every body point's polyline). */
+      every body point's polyline and, for an object costed by simulating the contact body, of
+      every body shape's centre inflated by its bounding radius). */
   bool affects(std::size_t index, const ompl::base::State* s1, const ompl::base::State* s2) const;
   /** \brief As affects(), with object \p index placed at \p pose. */
   bool affectsAt(std::size_t index, const Eigen::Isometry3d& pose, const ompl::base::State* s1,
@@ -141,6 +142,8 @@ class DeformationCostObjective : public ompl::base::OptimizationObjective {
                     DeformationParts& forward, DeformationParts& reverse) const;
   int pieces_ = 1;
   RobotGeometryConstPtr geometry_;
+  bool bodyTouches(const DeformationCostFunction& f, const Eigen::Isometry3d& pose,
+                   const ompl::base::State* s1, const ompl::base::State* s2) const;
   cost::MovingBodyConstPtr body_;  // the robot's contact body, if any
   std::vector<char> bodyObjects_;  // per object: costed by simulating body_
   bool anyBodyObject_ = false;
