@@ -334,8 +334,8 @@ void print(const char* what, const Agreement& a) {
 // and neighboring angles differed by hundreds of J. So: the GP must explain most of the
 // variance (SMSE < 0.2, 1 being the trivial mean predictor), its variance must be honest
 // (>= 85 % within 2 sigma) and its mean unbiased within 3 standard errors.
-void expectAgreement(const Agreement& a) {
-  EXPECT_LT(a.smse, 0.2);
+void expectAgreement(const Agreement& a, double maxSmse = 0.2) {
+  EXPECT_LT(a.smse, maxSmse);
   EXPECT_GE(a.within2Sigma, 0.85);
   EXPECT_NEAR(a.meanGp, a.meanSim, 3 * a.biasStandardError());
 }
@@ -364,20 +364,33 @@ TEST(GpVsSimulation, HeldOutChordsOfTheShippedModel) {
   expectAgreement(a);
 }
 
-TEST(GpVsSimulation, HeldOutChordsOfTheShippedFoamCubeModel) {
-  // The 3D foam-cube model of demos/models (sphere robot of 5 cm, 1 cm steps).
-  std::string path = std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/models/foam_cube_3d.gpm";
-  if (!std::filesystem::exists(path)) path = "/tmp/data/foam_cube_3d.gpm";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no foam_cube_3d.gpm";
-  const auto gpCost =
-      GpDeformationCost::read(path, "cube", Eigen::Isometry3d::Identity(), "foam_cube");
-  auto cube = std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make("foam_cube"));
-  const auto robot = cost::DataSetGenerator::defaultRobot(*cube, 3);
-  const auto simCost = SimulatedDeformationCost::forModel(gpCost->model(), cube, robot, {}, "cube",
+// A shipped 3D model of demos/models (sphere robot of 5 cm, 1 cm steps) of the built-in
+// \p object against its simulation on 40 held-out chords, SMSE below \p maxSmse; skipped
+// when the file is not there.
+void expectShipped3dAgreement(const std::string& file, const std::string& object,
+                              double maxSmse = 0.2) {
+  std::string path = std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/models/" + file;
+  if (!std::filesystem::exists(path)) path = "/tmp/data/" + file;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << file;
+  const auto gpCost = GpDeformationCost::read(path, object, Eigen::Isometry3d::Identity(), object);
+  auto obj = std::make_shared<cost::DeformableObject>(cost::ObjectLibrary::make(object));
+  const auto robot = cost::DataSetGenerator::defaultRobot(*obj, 3);
+  const auto simCost = SimulatedDeformationCost::forModel(gpCost->model(), obj, robot, {}, object,
                                                           Eigen::Isometry3d::Identity(), 0);
   const Agreement a = heldOut(*gpCost, *simCost, 40, 1234);
   print(path.c_str(), a);
-  expectAgreement(a);
+  expectAgreement(a, maxSmse);
+}
+
+TEST(GpVsSimulation, HeldOutChordsOfTheShippedFoamCubeModel) {
+  expectShipped3dAgreement("foam_cube_3d.gpm", "foam_cube");
+}
+
+// The 5 cm thin foam mat is harder: chords that graze its faces or its free top edge cost
+// anything from 0 to a few J. Measured SMSE 0.28 (mean 1.67 J simulated, 1.76 J predicted);
+// with 6,000 trajectories or 1,000 training rows it was 0.39-0.43.
+TEST(GpVsSimulation, HeldOutChordsOfTheShippedFoamMatModel) {
+  expectShipped3dAgreement("foam_mat_3d.gpm", "foam_mat", 0.35);
 }
 
 }  // namespace
