@@ -3,7 +3,7 @@ find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
 ompl_deform_add_test(test_arm_model arm test_robot_model.cpp test_urdf_errors.cpp
   test_kinematics_kdl.cpp test_arm_geometry.cpp
-  test_arm_edge_cost.cpp test_arm_validity.cpp)
+  test_arm_edge_cost.cpp test_arm_validity.cpp test_arm_scene.cpp)
 if(TARGET test_arm_model)
   target_include_directories(test_arm_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
     ${orocos_kdl_INCLUDE_DIRS})

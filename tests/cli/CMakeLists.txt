@@ -115,6 +115,12 @@ foreach(mode plan bench)
       -DMODE=${mode} -P ${plan_bench_script})
   set_tests_properties(cli_${mode}_outputs PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
+# The arm scene (robot type urdf): table, SVG projections, VTK time series, CSV.
+add_test(NAME cli_plan_arm
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plan_arm -DSRC=${PROJECT_SOURCE_DIR} -DMODE=arm
+    -P ${plan_bench_script})
+set_tests_properties(cli_plan_arm PROPERTIES LABELS cli TIMEOUT 1200)
 # Bench config errors: an unknown key is named, an unknown planner lists the known ones.
 foreach(case "bad_key|unknown key \\[problem\\] colour"
              "bad_planner|unknown planner 'no_such_planner' \\(known: deformation_prmstar, .*prmstar")

@@ -11,22 +11,31 @@ function(check msg)
   endif()
 endfunction()
 
-if(MODE STREQUAL "plan")
-  set(scene ${SRC}/demos/scenes/curtain_corridor_2d.yaml)
-  execute_process(COMMAND ${EXE} plan ${scene} --views ignore,rigid,aware@0.2 --milestones 800
-                    --time 1 --svg ${WORK}/plan.svg --csv ${WORK}/plan.csv
+# plan_views(<alpha> <plan args...>): run `ompl-deform plan` with views ignore,rigid,aware@alpha
+# and check its table: rigid unsolved, ignore and aware solved; the output goes to `out`.
+function(plan_views alpha)
+  execute_process(COMMAND ${EXE} plan ${ARGN} --views ignore,rigid,aware@${alpha}
                   WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                   ERROR_VARIABLE err)
   message("${out}")
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "plan exited with ${rc}: ${err}")
   endif()
-  # The table: rigid unsolved, the other two solved.
   string(REGEX MATCH "\nrigid +no " rigid_no "${out}")
   check("rigid view not reported as 'no'" rigid_no)
-  string(REGEX MATCHALL "\n(ignore|aware \\(alpha 0\\.2\\)) +yes " solved "${out}")
+  string(REPLACE "." "\\." alpha_re "${alpha}")
+  string(REGEX MATCHALL "\n(ignore|aware \\(alpha ${alpha_re}\\)) +yes " solved "${out}")
   list(LENGTH solved n_solved)
   check("expected ignore and aware solved, got ${n_solved}" n_solved EQUAL 2)
+  set(out "${out}" PARENT_SCOPE)
+  set(n_solved ${n_solved} PARENT_SCOPE)
+endfunction()
+
+if(MODE STREQUAL "plan")
+  # The table: rigid unsolved, the other two solved.
+  set(scene ${SRC}/demos/scenes/curtain_corridor_2d.yaml)
+  plan_views(0.2 ${scene} --milestones 800 --time 1
+    --svg ${WORK}/plan.svg --csv ${WORK}/plan.csv)
 
   # SVG: one document, one polyline per solved view.
   check("no SVG written" EXISTS ${WORK}/plan.svg)
@@ -81,6 +90,32 @@ if(MODE STREQUAL "plan")
   list(GET rows -1 last_row)
   message("plan: ok; first row ${first_row}, last row ${last_row}")
 
+elseif(MODE STREQUAL "arm")
+  # The arm scene: the table (rigid unsolved), a two-projection SVG, a VTK time series per
+  # solved view whose collection names frame files that exist, and the end-effector CSV.
+  plan_views(0.9 ${SRC}/demos/scenes/arm_foam_mat.yaml --milestones 300 --set threads=2
+    --time 30 --svg ${WORK}/arm.svg --csv ${WORK}/arm.csv --vtk ${WORK}/arm)
+  file(READ ${WORK}/arm.svg svg)
+  string(FIND "${svg}" "top view (x, y)" top)
+  string(FIND "${svg}" "side view (x, z)" side)
+  check("SVG lacks the two projections" top GREATER -1 AND side GREATER -1)
+  foreach(view ignore_0 aware_2)
+    check("no ${view}.pvd" EXISTS ${WORK}/arm_${view}.pvd)
+    file(READ ${WORK}/arm_${view}.pvd pvd)
+    string(REGEX MATCHALL "file='[^']+'" files "${pvd}")
+    list(LENGTH files n_frames)
+    check("${view}: fewer than 2 frames" n_frames GREATER 1)
+    foreach(f ${files})
+      string(REGEX REPLACE "file='([^']+)'" "\\1" name "${f}")
+      check("${view}: frame ${name} missing" EXISTS ${WORK}/${name})
+    endforeach()
+    file(READ ${WORK}/arm_${view}_0000.vtp vtp)
+    string(FIND "${vtp}" "<VTKFile type='PolyData'" head)
+    check("${view}: frame 0 is not VTK PolyData" head EQUAL 0 OR head GREATER 0)
+  endforeach()
+  file(STRINGS ${WORK}/arm.csv csv)
+  list(GET csv 0 header)
+  check("CSV header" header STREQUAL "view,index,x,y,z")
 elseif(MODE STREQUAL "bench")
   execute_process(COMMAND ${EXE} bench ${SRC}/tests/data/cli/bench_tiny.cfg --output ${WORK}/tiny
                   WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out

@@ -460,3 +460,71 @@ TEST(Scene, HugeSceneFilesFailFromTheirSize) {
   }
   fs::remove(path);
 }
+
+// A urdf robot: its keys round-trip, joint values of any length are kept for the arm module to
+// check, the roadmap section is read, and errors name file, line and key.
+TEST(Scene, UrdfRobotAndRoadmapAreReadAndChecked) {
+  const fs::path dir = sceneDir("urdf");
+  const std::string urdf = std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/robots/arm7.urdf";
+  const std::vector<std::string> lines = {
+      "dimension: 3",                                                          // 1
+      "bounds: {min: [-1, -1, 0], max: [1, 1, 2]}",                            // 2
+      "robot: {type: urdf, file: '" + urdf + "', base: base_link, tip: tcp,",  // 3
+      "  position: [0.1, 0.2, 0.3], yaw_deg: 90,",                             // 4
+      "  body_points: {spacing: 0.05, pieces: 3, max: 40},",                   // 5
+      "  disable_collisions: [[link5, link7]]}",                               // 6
+      "roadmap: {milestones: 1000, neighbors: 50, edge_checks: 50}",           // 7
+      "start: [0, 0, 0, 0, 0, 0, 0]",                                          // 8
+      "goal: [0.1, 0.2, 0, 1, 0, 0, 0]"};                                      // 9
+  const std::string src = (dir / "arm.yaml").string();
+  const Scene s = Scene::parse(text(lines), src);
+  EXPECT_EQ(s.robot.kind, RobotKind::Urdf);
+  const UrdfRobotSpec& u = s.robot.urdf;
+  EXPECT_EQ(u.file, fs::path(urdf).lexically_normal().string());
+  EXPECT_EQ(u.baseLink, "base_link");
+  EXPECT_EQ(u.tipLink, "tcp");
+  EXPECT_TRUE(u.basePose.translation().isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+  EXPECT_TRUE(u.basePose.linear().isApprox(
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
+  EXPECT_DOUBLE_EQ(u.bodyPointSpacing, 0.05);
+  EXPECT_EQ(u.edgePieces, 3);
+  EXPECT_EQ(u.maxBodyPoints, 40);
+  EXPECT_TRUE(u.bodyPointsAlongShapes);
+  ASSERT_EQ(u.disableCollisions.size(), 1u);
+  EXPECT_EQ(u.disableCollisions[0].second, "link7");
+  EXPECT_EQ(s.roadmap.milestones, 1000u);
+  EXPECT_EQ(s.roadmap.neighbors, 50u);
+  EXPECT_EQ(s.roadmap.edgeChecks, 50u);
+  EXPECT_EQ(s.start.size(), 7u);
+  EXPECT_DOUBLE_EQ(s.goal[3], 1.0);
+  EXPECT_THROW(SceneSpace{s}, PlanningError);  // the arm module builds its space
+
+  auto replace = [&](std::size_t line, const std::string& with) {
+    std::vector<std::string> l = lines;
+    l[line - 1] = with;
+    return text(l);
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {replace(2, "dimension: 2\nbounds: {min: [-1, -1], max: [1, 1]}").substr(13),
+       ":3: 'robot.type' 'urdf' needs dimension 3"},
+      {replace(3, "robot: {type: urdf, file: nowhere.urdf, tip: tcp,"),
+       ":3: 'robot.file' names a missing file"},
+      {replace(3, "robot: {type: urdf, file: '" + urdf + "',"), "missing key 'robot.tip'"},
+      {replace(4, "  radius: 0.1,"), "unknown key 'robot.radius'"},
+      {replace(5, "  body_points: {spacing: 0, pieces: 3},"), ":5: 'robot.body_points.spacing'"},
+      {replace(5, "  body_points: {pieces: 0},"),
+       ":5: 'robot.body_points.pieces' must be in [1, 1000]"},
+      {replace(5, "  body_points: {spacing: 0.1, count: 3},"),
+       "unknown key 'robot.body_points.count'"},
+      {replace(6, "  disable_collisions: [[link5]]}"),
+       ":6: 'robot.disable_collisions[0]' must be a pair"},
+      {replace(7, "roadmap: {milestones: -1}"), ":7: 'roadmap.milestones' must be >= 0"},
+      {replace(7, "roadmap: {nodes: 5}"), "unknown key 'roadmap.nodes'"},
+      {replace(8, "start: []"), ":8: 'start' must be a list of joint values"},
+      {replace(8, "start: [0, .nan]"), "'start[1]'"}};
+  for (const auto& [yaml, expected] : cases) {
+    const std::string e = errorOf(yaml, src);
+    EXPECT_NE(e.find(src), std::string::npos) << e;
+    EXPECT_NE(e.find(expected), std::string::npos) << "expected '" << expected << "' in: " << e;
+  }
+}

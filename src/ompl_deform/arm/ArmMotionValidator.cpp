@@ -31,8 +31,9 @@ double ArmMotionValidator::sweepBound(const RobotModel& model) {
 }
 
 ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si,
-                                       std::shared_ptr<const ArmValidityChecker> inflated)
-    : ob::MotionValidator(si), checker_(std::move(inflated)) {
+                                       std::shared_ptr<const ArmValidityChecker> inflated,
+                                       unsigned minChecks)
+    : ob::MotionValidator(si), checker_(std::move(inflated)), minChecks_(minChecks) {
   if (!checker_ || !(checker_->margin() > 0))
     throw ArmError("ArmMotionValidator: needs a checker with a positive margin");
   sweep_ = sweepBound(checker_->arm().model());
@@ -47,7 +48,8 @@ bool ArmMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) c
 bool ArmMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                      std::pair<ob::State*, double>& lastValid) const {
   const double d = si_->distance(s1, s2);
-  const int n = std::max(1, static_cast<int>(std::ceil(d / step_)));
+  const int n =
+      std::max({1, static_cast<int>(std::ceil(d / step_)), static_cast<int>(minChecks_) - 1});
   ob::State* t = si_->allocState();
   bool ok = true;
   for (int k = 0; k <= n && ok; ++k) {

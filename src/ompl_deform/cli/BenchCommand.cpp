@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "ompl_deform/cli/ArmPlanReport.h"
 #include "ompl_deform/cli/Commands.h"
 #include "ompl_deform/cli/PlanReport.h"
 #include "ompl_deform/planning/BenchmarkConfig.h"
@@ -99,10 +100,11 @@ void runBench(const BenchArgs& a) {
     o.alpha = c.alpha;
     o.riskFactor = c.riskFactor;
     o.collision = c.collision;
-    planning::SceneSetup setup(scene, o);
+    const std::unique_ptr<planning::SceneSetup> setupPtr = makeSceneSetup(scene, o);
+    planning::SceneSetup& setup = *setupPtr;
     og::SimpleSetup& ss = *setup.simpleSetup();
     const bool canEvaluate = setup.predictors().size() == scene.deformables.size();
-    const planning::PathEvaluator evaluator = setup.evaluator(c.simulate && canEvaluate);
+    std::string note;  // why an arm's paths are not simulated
     ot::Benchmark b(ss, c.name + "." + viewName);
     b.addExperimentParameter("view", "VARCHAR(16)", viewName);
     b.addExperimentParameter("alpha", "REAL", std::to_string(c.alpha));
@@ -117,7 +119,7 @@ void runBench(const BenchArgs& a) {
     // simplifier's result separately, as "simplified ..." properties.
     auto record = [&](ot::Benchmark::RunProperties& run, const std::string& prefix,
                       const og::PathGeometric& path) {
-      const planning::PathCost cost = evaluator.evaluate(path);
+      const planning::PathCost cost = pathCost(setup, path, c.simulate && canEvaluate, &note);
       run[prefix + "travel cost REAL"] = std::to_string(cost.travelLength);
       run[prefix + "deformation cost REAL"] = std::to_string(cost.predicted.mean);
       run[prefix + "deformation cost stddev REAL"] =
@@ -161,7 +163,8 @@ void runBench(const BenchArgs& a) {
     if (!b.saveResultsToStream(text)) throw std::runtime_error(log + ": cannot format the results");
     util::AtomicFileWriter::write(log, [&](std::ostream& out) { out << text.str(); });
     std::cout << "view " << viewName << ": wrote " << log << "\n";
-    printSummary(b.getRecordedExperimentData(), c.simulate && canEvaluate);
+    if (!note.empty()) std::cout << "view " << viewName << ": not simulated: " << note << "\n";
+    printSummary(b.getRecordedExperimentData(), c.simulate && canEvaluate && note.empty());
   }
 }
 

@@ -3,11 +3,15 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "ompl_deform/cli/ArmPicture.h"
+#include "ompl_deform/cli/ArmPlanReport.h"
+#include "ompl_deform/cli/ArmTrajectoryVtk.h"
 #include "ompl_deform/cli/Commands.h"
 #include "ompl_deform/cli/PlanReport.h"
 #include "ompl_deform/cli/ScenePicture.h"
@@ -21,7 +25,7 @@ namespace {
 
 struct PlanArgs {
   std::string scene, planner = "deformation_prmstar", views = "aware", collision = "bullet";
-  std::string svg, csv, roadmapIn, roadmapOut;
+  std::string svg, csv, vtk, roadmapIn, roadmapOut;
   std::vector<std::string> params;
   double alpha = 0.5, risk = 0, time = 2, simplify = 0;
   unsigned milestones = 0;
@@ -34,10 +38,24 @@ const char* colourOf(std::size_t i) {
   return c[i % 7];
 }
 
+// True if start and goal are valid states (else a roadmap would be grown for nothing).
+bool endsValid(const planning::SceneSetup& setup) {
+  const auto& si = *setup.simpleSetup()->getSpaceInformation();
+  return si.isValid(setup.space().start().get()) && si.isValid(setup.space().goal().get());
+}
+
 void runPlan(const PlanArgs& a) {
   if (!a.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   ompl::RNG::setSeed(a.seed);
   const planning::Scene scene = planning::Scene::read(a.scene);
+  if (!a.vtk.empty() && scene.robot.kind != planning::RobotKind::Urdf)
+    throw std::runtime_error("--vtk: the scene's robot is not an arm (robot type urdf)");
+  if (!a.vtk.empty()) {
+    const std::filesystem::path folder = std::filesystem::path(a.vtk).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+      throw std::runtime_error("--vtk: folder '" + folder.string() + "' does not exist");
+  }
   util::OutputFile::checkAll(
       {{"--svg", a.svg}, {"--csv", a.csv}, {"--roadmap-out", a.roadmapOut}},
       sceneInputs(scene, {{"scene", a.scene}, {"--roadmap-in", a.roadmapIn}}));
@@ -48,7 +66,12 @@ void runPlan(const PlanArgs& a) {
       throw std::runtime_error("--set '" + p + "': expected NAME=VALUE");
     params[p.substr(0, eq)] = p.substr(eq + 1);
   }
+  // The scene's roadmap parameters unless the command line sets them.
+  const unsigned milestones = a.milestones > 0 ? a.milestones : scene.roadmap.milestones;
+  if (scene.roadmap.neighbors > 0 && a.planner == "deformation_prmstar")
+    params.emplace("max_nearest_neighbors", std::to_string(scene.roadmap.neighbors));
   ScenePicture picture(scene);
+  std::unique_ptr<ArmPicture> armPicture;
   std::vector<PlanRow> rows;
   // With deformation_prmstar, the aware and ignore views query one roadmap (multi-query: the
   // ignore view is alpha = 0 on it, the shortest path with deformables invisible); rigid and
@@ -79,7 +102,7 @@ void runPlan(const PlanArgs& a) {
       setup->simpleSetup()->getProblemDefinition()->clearSolutionPaths();
       planner->params().setParam("alpha", std::to_string(o.alpha));
     } else {
-      own = std::make_unique<planning::SceneSetup>(scene, o);
+      own = makeSceneSetup(scene, o);
       setup = own.get();
       planner = setup->setPlanner(a.planner, params);
       setup->simpleSetup()->setup();
@@ -94,10 +117,10 @@ void runPlan(const PlanArgs& a) {
                     << " edges invalid in this scene)";
         std::cerr << "\n";
         prebuilt = true;
-      } else if (prm && a.milestones > 0) {
-        std::cerr << "plan: building a roadmap of " << a.milestones << " milestones ..."
+      } else if (prm && milestones > 0 && endsValid(*setup)) {
+        std::cerr << "plan: building a roadmap of " << milestones << " milestones ..."
                   << std::flush;
-        prm->growRoadmap(a.milestones);
+        prm->growRoadmap(milestones);
         prebuilt = true;
         std::cerr << " " << prm->edgeCount() << " edges, deformation costs in " << std::fixed
                   << std::setprecision(3) << prm->edgeCostSeconds() << " s\n";
@@ -120,10 +143,20 @@ void runPlan(const PlanArgs& a) {
                                status, seconds, !a.noSimulate);
     std::cerr << " " << row.status << " in " << std::fixed << std::setprecision(2) << seconds
               << " s\n";
-    for (std::size_t i = 0; i < setup->predictors().size(); ++i)
-      picture.setBoundingRadius(i, setup->predictors()[i]->radius());
-    if (share && !shared) picture.setRoadmap(roadmapEdges(*planner, *setup->space().geometry()));
-    picture.addPath(v.label, colourOf(rows.size()), row.points);
+    if (const arm::ArmGeometryConstPtr arm = armOf(*setup)) {
+      if (!armPicture) armPicture = std::make_unique<ArmPicture>(scene, arm);
+      armPicture->addPath(v.label, colourOf(rows.size()), row.configurations);
+      if (!a.vtk.empty() && row.solved) {
+        std::string slug =
+            a.vtk + "_" + planning::viewName(v.view) + "_" + std::to_string(rows.size());
+        std::cout << "wrote " << ArmTrajectoryVtk::write(slug, *arm, row.configurations) << "\n";
+      }
+    } else {
+      for (std::size_t i = 0; i < setup->predictors().size(); ++i)
+        picture.setBoundingRadius(i, setup->predictors()[i]->radius());
+      if (share && !shared) picture.setRoadmap(roadmapEdges(*planner, *setup->space().geometry()));
+      picture.addPath(v.label, colourOf(rows.size()), row.points);
+    }
     rows.push_back(std::move(row));
     if (share && !shared && !a.roadmapOut.empty()) {
       auto* prm = dynamic_cast<planning::DeformationPRMstar*>(planner.get());
@@ -137,7 +170,11 @@ void runPlan(const PlanArgs& a) {
     }
   }
   printPlanTable(std::cout, rows, !a.noSimulate);
-  writePlanOutputs(picture, a.svg, a.csv, rows);
+  if (armPicture && !a.svg.empty()) {
+    armPicture->write(a.svg);
+    std::cout << "wrote " << a.svg << "\n";
+  }
+  writePlanOutputs(picture, armPicture ? "" : a.svg, a.csv, rows);
 }
 
 }  // namespace
@@ -182,7 +219,8 @@ void addPlanCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   c->add_option("--milestones", a->milestones,
-                "deformation_prmstar: grow the roadmap to this many milestones before the query")
+                "deformation_prmstar: grow the roadmap to this many milestones before the query "
+                "(default: the scene's roadmap.milestones, else none)")
       ->capture_default_str();
   c->add_option("--collision", a->collision, "rigid collision backend")
       ->check(CLI::IsMember({"bullet", "fcl"}))
@@ -190,6 +228,10 @@ void addPlanCommand(CLI::App& app) {
   c->add_option("--seed", a->seed, "OMPL random seed")->capture_default_str();
   c->add_option("--svg", a->svg,
                 "write a top view of scene, roadmap and paths (SVG; default: not written)");
+  c->add_option("--vtk", a->vtk,
+                "arm scenes: write each solved view's joint trajectory as a VTK time series of "
+                "link poses for ParaView, PREFIX_<view>_<n>.pvd with one .vtp per frame "
+                "(default: not written)");
   c->add_option("--csv", a->csv,
                 "write the paths' world points (CSV: view,index,x,y,z; default: not written)");
   c->add_option(

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ompl_deform/cli/ArmPlanReport.h"
 #include "ompl_deform/cli/ScenePicture.h"
 #include "ompl_deform/cost/ObjectLibrary.h"
 #include "ompl_deform/util/AtomicFileWriter.h"
@@ -57,10 +58,19 @@ PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label
   row.solved = status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
   if (!row.solved) return row;
   const og::PathGeometric& path = ss.getSolutionPath();
-  row.cost = setup.evaluator(simulate).evaluate(path);
-  const auto& geometry = *setup.space().geometry();
-  for (std::size_t i = 0; i < path.getStateCount(); ++i)
-    row.points.push_back(geometry.position(path.getState(i)));
+  row.cost = pathCost(setup, path, simulate, &row.simulationNote);
+  if (const arm::ArmGeometryConstPtr arm = armOf(setup)) {
+    std::vector<Eigen::Vector3d> points(arm->numBodyPoints());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+      arm->bodyPoints(path.getState(i), points.data());
+      row.points.push_back(points[0]);
+    }
+    row.configurations = denseConfigurations(*arm, path);
+  } else {
+    const auto& geometry = *setup.space().geometry();
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+      row.points.push_back(geometry.position(path.getState(i)));
+  }
   row.objective = row.cost.predictedObjective(alpha);
   return row;
 }
@@ -104,11 +114,16 @@ void printPlanTable(std::ostream& out, const std::vector<PlanRow>& rows, bool si
     out << std::setw(11) << std::setprecision(3) << r.cost.travelLength << std::setw(15)
         << std::setprecision(2) << r.cost.predicted.mean << std::setw(11)
         << std::sqrt(r.cost.predicted.variance);
-    if (simulated)
+    if (simulated && r.simulationNote.empty())
       out << std::setw(14) << r.cost.simulatedCost << std::setw(14) << r.cost.simulatedWholePath;
+    else if (simulated)
+      out << std::setw(14) << "n/a" << std::setw(14) << "n/a";
     out << std::setw(12) << std::setprecision(3) << r.objective << "\n";
   }
   out.unsetf(std::ios::fixed);
+  for (const auto& r : rows)
+    if (!r.simulationNote.empty())
+      out << r.label << ": not simulated: " << r.simulationNote << "\n";
   if (simulated)
     out << "C_def sim: the path simulated continuously, energy counted while the robot is inside "
            "an object's bounding circle (sphere) as the data sets count a chord's (what C_def "
@@ -140,6 +155,8 @@ void writePlanOutputs(const ScenePicture& picture, const std::string& svg, const
 
 std::vector<util::OutputFile::Named> sceneInputs(const planning::Scene& scene,
                                                  std::vector<util::OutputFile::Named> extra) {
+  if (scene.robot.kind == planning::RobotKind::Urdf)
+    extra.emplace_back("robot file", scene.robot.urdf.file);
   for (const auto& d : scene.deformables) {
     const std::string what = "deformable '" + d.name + "'";
     if (!d.modelFile.empty()) extra.emplace_back(what + " model", scene.resolve(d.modelFile));

@@ -39,12 +39,18 @@ struct PlanRow {
   planning::PathCost cost;
   /** \brief Eq. 6.1 summed over the path with the predicted costs and the scene's weights. */
   double objective = 0;
-  /** \brief Robot reference points of the path (world). */
+  /** \brief Robot reference points of the path (world; an arm's end effector). */
   std::vector<Eigen::Vector3d> points;
+  /** \brief An arm's joint values along the path, densely interpolated (empty otherwise). */
+  std::vector<std::vector<double>> configurations;
+  /** \brief Why the path could not be simulated ("" if it was, or was not asked to be). */
+  std::string simulationNote;
 };
 
 /** \brief Costs of the solution of \p setup (if \p status is an exact solution), simulated too
-    if \p simulate; the objective column uses \p alpha. */
+    if \p simulate; the objective column uses \p alpha. An arm's path is predicted by
+    armPredictedCost() and simulated through SceneSetup::evaluator(); if that cannot simulate
+    it, PlanRow::simulationNote says why. */
 PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label, double alpha,
                      const ompl::base::PlannerStatus& status, double seconds, bool simulate);
 

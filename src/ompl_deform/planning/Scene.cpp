@@ -108,11 +108,67 @@ void readBounds(const Reader& r, const YAML::Node& node, Scene& s) {
   }
 }
 
+/** A non-negative integer below 2^31. */
+unsigned count(const Reader& r, const YAML::Node& node, const std::string& key) {
+  const int v = r.integer(node, key);
+  if (v < 0) r.fail(node, key, "must be >= 0");
+  return static_cast<unsigned>(v);
+}
+
+void readBodyPoints(const Reader& r, const YAML::Node& node, UrdfRobotSpec& arm) {
+  const std::string ctx = "robot.body_points";
+  r.checkKeys(node, ctx, {"spacing", "pieces", "max", "end_effector_only"});
+  if (const YAML::Node n = node["spacing"]) arm.bodyPointSpacing = r.positive(n, ctx + ".spacing");
+  if (const YAML::Node n = node["pieces"]) {
+    arm.edgePieces = r.integer(n, ctx + ".pieces");
+    if (arm.edgePieces < 1 || arm.edgePieces > 1000)
+      r.fail(n, ctx + ".pieces", "must be in [1, 1000]");
+  }
+  if (const YAML::Node n = node["max"])
+    arm.maxBodyPoints = static_cast<int>(count(r, n, ctx + ".max"));
+  if (const YAML::Node n = node["end_effector_only"]) {
+    const std::string v = r.string(n, ctx + ".end_effector_only");
+    if (v != "true" && v != "false") r.fail(n, ctx + ".end_effector_only", "must be true or false");
+    arm.bodyPointsAlongShapes = v == "false";
+  }
+}
+
+void readUrdfRobot(const Reader& r, const YAML::Node& node, Scene& s) {
+  r.checkKeys(node, "robot",
+              {"type", "file", "base", "tip", "position", "yaw_deg", "rpy_deg", "body_points",
+               "disable_collisions"});
+  UrdfRobotSpec& arm = s.robot.urdf;
+  arm.file = existingFile(r, s, r.required(node, "file", "robot"), "robot.file");
+  if (const YAML::Node n = node["base"]) arm.baseLink = r.string(n, "robot.base");
+  arm.tipLink = r.string(r.required(node, "tip", "robot"), "robot.tip");
+  if (const YAML::Node n = node["position"])
+    arm.basePose.translation() = readPosition(r, n, "robot.position", s, false);
+  arm.basePose.linear() = readOrientation(r, node, "robot", s.dimension);
+  if (const YAML::Node n = node["body_points"]) readBodyPoints(r, n, arm);
+  if (const YAML::Node list = node["disable_collisions"]) {
+    if (!list.IsSequence())
+      r.fail(list, "robot.disable_collisions", "must be a list of [link, link] pairs");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string key = "robot.disable_collisions[" + std::to_string(i) + "]";
+      if (!list[i].IsSequence() || list[i].size() != 2)
+        r.fail(list[i], key, "must be a pair [link, link]");
+      arm.disableCollisions.emplace_back(r.string(list[i][0], key + "[0]"),
+                                         r.string(list[i][1], key + "[1]"));
+    }
+  }
+}
+
 void readRobot(const Reader& r, const YAML::Node& node, Scene& s) {
-  r.checkKeys(node, "robot", {"type", "radius", "size", "height"});
   const YAML::Node typeNode = r.required(node, "type", "robot");
   const std::string type = r.string(typeNode, "robot.type");
   RobotSpec& robot = s.robot;
+  if (type == "urdf") {
+    if (s.dimension != 3) r.fail(typeNode, "robot.type", "'urdf' needs dimension 3");
+    robot.kind = RobotKind::Urdf;
+    readUrdfRobot(r, node, s);
+    return;
+  }
+  r.checkKeys(node, "robot", {"type", "radius", "size", "height"});
   std::vector<std::string> keys;  // keys the type takes besides `type`
   if (type == "point") {
     robot.kind = RobotKind::Point;
@@ -128,8 +184,9 @@ void readRobot(const Reader& r, const YAML::Node& node, Scene& s) {
     robot.kind = RobotKind::RigidBody;
     keys = {"size"};
   } else {
-    r.fail(typeNode, "robot.type",
-           "has an unknown value '" + type + "' (expected point, sphere, disc or rigid_body)");
+    r.fail(
+        typeNode, "robot.type",
+        "has an unknown value '" + type + "' (expected point, sphere, disc, rigid_body or urdf)");
   }
   if (s.dimension == 2) keys.push_back("height");
   for (const auto& kv : node) {
@@ -281,6 +338,13 @@ size_t stateSize(const Scene& s) {
 
 std::vector<double> readState(const Reader& r, const YAML::Node& node, const std::string& key,
                               const Scene& s) {
+  if (s.robot.kind == RobotKind::Urdf) {  // joint values; their count is the arm's to check
+    if (!node.IsSequence() || node.size() == 0) r.fail(node, key, "must be a list of joint values");
+    std::vector<double> q;
+    for (std::size_t i = 0; i < node.size(); ++i)
+      q.push_back(r.number(node[i], key + "[" + std::to_string(i) + "]"));
+    return q;
+  }
   const auto v = r.numbers(node, key, {stateSize(s)});
   for (int i = 0; i < s.dimension; ++i) {
     if (v[i] < s.boundsMin[i] || v[i] > s.boundsMax[i]) {
@@ -332,7 +396,7 @@ Scene parseYaml(const std::string& text, const std::string& sourceName) {
   if (!root || root.IsNull()) throw PlanningError(sourceName + ": empty scene file");
   r.checkKeys(root, "",
               {"dimension", "bounds", "plane_height", "extrusion_height", "robot", "obstacles",
-               "deformables", "start", "goal", "goal_tolerance", "map"});
+               "deformables", "start", "goal", "goal_tolerance", "map", "roadmap"});
   Scene s;
   s.source = sourceName;
   const YAML::Node dimNode = r.required(root, "dimension", "");
@@ -368,6 +432,12 @@ Scene parseYaml(const std::string& text, const std::string& sourceName) {
         r.fail(defs[i]["name"], ctx + ".name",
                "repeats the deformable name '" + s.deformables.back().name + "'");
     }
+  }
+  if (const YAML::Node n = root["roadmap"]) {
+    r.checkKeys(n, "roadmap", {"milestones", "neighbors", "edge_checks"});
+    if (n["milestones"]) s.roadmap.milestones = count(r, n["milestones"], "roadmap.milestones");
+    if (n["neighbors"]) s.roadmap.neighbors = count(r, n["neighbors"], "roadmap.neighbors");
+    if (n["edge_checks"]) s.roadmap.edgeChecks = count(r, n["edge_checks"], "roadmap.edge_checks");
   }
   s.start = readState(r, r.required(root, "start", ""), "start", s);
   s.goal = readState(r, r.required(root, "goal", ""), "goal", s);

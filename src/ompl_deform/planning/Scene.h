@@ -2,16 +2,40 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ompl_deform::planning {
 
 /** \brief Robot models of a scene; each maps to one OMPL state space. */
 enum class RobotKind {
-  Point,     ///< point robot: R^2 (dimension 2) or R^3 (dimension 3), radius 0
-  Sphere,    ///< sphere of a radius: R^2 or R^3 (a disc in the plane for dimension 2)
-  Disc,      ///< disc (vertical cylinder) robot in SE(2); dimension 2 only
-  RigidBody  ///< box-shaped rigid body in SE(3); dimension 3 only
+  Point,      ///< point robot: R^2 (dimension 2) or R^3 (dimension 3), radius 0
+  Sphere,     ///< sphere of a radius: R^2 or R^3 (a disc in the plane for dimension 2)
+  Disc,       ///< disc (vertical cylinder) robot in SE(2); dimension 2 only
+  RigidBody,  ///< box-shaped rigid body in SE(3); dimension 3 only
+  Urdf        ///< serial arm read from URDF (arm module): its joint space; dimension 3 only
+};
+
+/** \brief The arm of a `robot: {type: urdf}` scene (docs/scene-format.md). */
+struct UrdfRobotSpec {
+  /** \brief URDF file (absolute; resolved against the scene's folder). */
+  std::string file;
+  /** \brief Base link of the chain ("" = the URDF's root link). */
+  std::string baseLink;
+  /** \brief Tip link of the chain. */
+  std::string tipLink;
+  /** \brief World pose of the base link. */
+  Eigen::Isometry3d basePose = Eigen::Isometry3d::Identity();
+  /** \brief Body points along the link shapes (false: the end effector only). */
+  bool bodyPointsAlongShapes = true;
+  /** \brief Largest distance in m between body points on a shape's axis. */
+  double bodyPointSpacing = 0.1;
+  /** \brief Most body points (0: no limit). */
+  int maxBodyPoints = 0;
+  /** \brief Polyline pieces per body point and edge in Eq. 6.3 (1: the chord). */
+  int edgePieces = 1;
+  /** \brief Link pairs excluded from self-collision (as an SRDF's disable_collisions). */
+  std::vector<std::pair<std::string, std::string>> disableCollisions;
 };
 
 /** \brief The robot of a scene. */
@@ -25,6 +49,21 @@ struct RobotSpec {
   /** \brief Height in m of the cylinder used for collision checks of Disc and of Sphere and
       Point robots in dimension 2 (centred at Scene::planeHeight). */
   double height = 0.1;
+  /** \brief The arm (Urdf). */
+  UrdfRobotSpec urdf;
+};
+
+/** \brief Roadmap parameters of a scene (YAML `roadmap`; 0 = not given, the tool's default):
+    the thesis's arm roadmap is 1,000 milestones, 50 nearest neighbours, 50 collision checks
+    per edge. */
+struct RoadmapSpec {
+  /** \brief Milestones to grow before the query. */
+  unsigned milestones = 0;
+  /** \brief Nearest neighbours a new milestone is connected to. */
+  unsigned neighbors = 0;
+  /** \brief Least number of configurations checked per edge (arms: on top of the certified
+      sweep bound of arm::ArmMotionValidator). */
+  unsigned edgeChecks = 0;
 };
 
 /** \brief Shapes of rigid obstacles. */
@@ -98,7 +137,11 @@ struct Scene {
   std::vector<RigidObstacle> obstacles;
   /** \brief Deformable objects. */
   std::vector<DeformableInstance> deformables;
-  /** \brief Start state: x y [theta] (R^2 / SE(2)) or x y z [qx qy qz qw] (R^3 / SE(3)). */
+  /** \brief Roadmap parameters. */
+  RoadmapSpec roadmap;
+  /** \brief Start state: x y [theta] (R^2 / SE(2)), x y z [qx qy qz qw] (R^3 / SE(3)) or
+      the joint values of an arm (Urdf; their number is checked against the URDF by the arm
+      module). */
   std::vector<double> start;
   /** \brief Goal state, same layout as start. */
   std::vector<double> goal;

@@ -76,7 +76,7 @@ std::vector<DeformationCostFunctionPtr> SceneSetup::readPredictors(const Scene& 
 DeformationCostObjectivePtr SceneSetup::makeObjective(
     const ob::SpaceInformationPtr& si, const Scene& scene,
     const std::vector<DeformationCostFunctionPtr>& costs, double alpha, double riskFactor,
-    const StateGeometryConstPtr& geometry) {
+    const RobotGeometryConstPtr& geometry) {
   if (costs.size() != scene.deformables.size())
     throw PlanningError(scene.source + ": " + std::to_string(costs.size()) +
                         " cost functions for " + std::to_string(scene.deformables.size()) +
@@ -89,21 +89,33 @@ DeformationCostObjectivePtr SceneSetup::makeObjective(
 }
 
 SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
+    : SceneSetup(scene, options, nullptr) {}
+
+SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options, SceneRobotConstPtr robot)
     : scene_(scene), options_(options) {
   if (!scene_.map.empty())
     throw PlanningError(scene_.source + ": the scene names a map ('" + scene_.map +
                         "'): plan it on the grid with `ompl-deform navigate-plan`");
-  space_ = std::make_shared<SceneSpace>(scene_);
+  const bool urdf = scene_.robot.kind == RobotKind::Urdf;
+  if (urdf != (robot != nullptr))
+    throw PlanningError(scene_.source + (urdf ? ": a urdf robot needs its arm::ArmSceneRobot"
+                                              : ": an external robot needs a urdf scene"));
+  space_ =
+      robot ? std::make_shared<SceneSpace>(scene_, robot) : std::make_shared<SceneSpace>(scene_);
   setup_ = std::make_shared<og::SimpleSetup>(space_->space());
   const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
 
   const Scene collisionScene = options_.view == PlanningView::Rigid ? scene_.rigidView() : scene_;
-  world_ = makeCollisionWorld(collisionScene, options_.collision);
-  setup_->setStateValidityChecker(
-      std::make_shared<DeformableStateValidityChecker>(si, world_, space_->geometry()));
   si->setStateValidityCheckingResolution(options_.validityResolution);
-  si->setMotionValidator(
-      std::make_shared<ClearanceMotionValidator>(si, world_, space_->geometry()));
+  if (robot) {
+    robot->attachCollisionChecking(si, collisionScene, options_.collision);
+  } else {
+    world_ = makeCollisionWorld(collisionScene, options_.collision);
+    setup_->setStateValidityChecker(
+        std::make_shared<DeformableStateValidityChecker>(si, world_, space_->geometry()));
+    si->setMotionValidator(
+        std::make_shared<ClearanceMotionValidator>(si, world_, space_->geometry()));
+  }
 
   predictors_ = readPredictors(scene_);
 
@@ -118,8 +130,9 @@ SceneSetup::SceneSetup(const Scene& scene, const SetupOptions& options)
     } else {
       for (const auto& s : simulators()) costs.push_back(s);
     }
-    deformation_ =
-        makeObjective(si, scene_, costs, options_.alpha, options_.riskFactor, space_->geometry());
+    deformation_ = makeObjective(si, scene_, costs, options_.alpha, options_.riskFactor,
+                                 space_->robotGeometry());
+    if (robot) deformation_->setEdgePieces(robot->edgePieces());
     objective = deformation_;
   } else {
     objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);

@@ -61,6 +61,10 @@ class SceneSetup {
   /** \brief Setup of \p scene under \p options; loads every deformable's model file (errors
       name the scene and instance). */
   SceneSetup(const Scene& scene, const SetupOptions& options);
+  /** \brief As above with the externally defined robot \p robot (required for, and only
+      used with, a `robot: {type: urdf}` scene): its space, geometry and collision checking;
+      the objective costs its body points by Eq. 6.3 with robot->edgePieces() pieces. */
+  SceneSetup(const Scene& scene, const SetupOptions& options, SceneRobotConstPtr robot);
   /** \brief The OMPL setup (set a planner on it, or use setPlanner). */
   const ompl::geometric::SimpleSetupPtr& simpleSetup() const { return setup_; }
   /** \brief Use planner \p name (PlannerFactory) with parameters \p params. */
@@ -101,7 +105,7 @@ class SceneSetup {
   static DeformationCostObjectivePtr makeObjective(
       const ompl::base::SpaceInformationPtr& si, const Scene& scene,
       const std::vector<DeformationCostFunctionPtr>& costs, double alpha, double riskFactor,
-      const StateGeometryConstPtr& geometry = nullptr);
+      const RobotGeometryConstPtr& geometry = nullptr);
   /** \brief Deformable object of instance \p d (ObjectLibrary name or mesh file). */
   static cost::DeformableObjectConstPtr readObject(const Scene& scene, const DeformableInstance& d);
 

@@ -27,6 +27,8 @@ SpaceKind SceneSpace::kindOf(const Scene& scene) {
       if (scene.dimension != 3)
         throw PlanningError("a rigid_body robot needs a scene of dimension 3");
       return SpaceKind::SE3;
+    case RobotKind::Urdf:
+      throw PlanningError("a urdf robot's space is the arm module's (arm::ArmSceneRobot)");
   }
   throw PlanningError("unknown robot kind");
 }
@@ -92,11 +94,29 @@ SceneSpace::SceneSpace(const Scene& scene)
   geometry_ = std::make_shared<const StateGeometry>(space_.get(), scene.planeHeight);
 }
 
+SceneSpace::SceneSpace(const Scene& scene, SceneRobotConstPtr robot)
+    : source_(scene.source.empty() ? "scene" : scene.source),
+      robot_(robot ? std::move(robot) : throw PlanningError("SceneSpace: null robot")),
+      start_(scene.start),
+      goal_(scene.goal) {
+  space_ = robot_->stateSpace();
+}
+
+RobotGeometryConstPtr SceneSpace::robotGeometry() const {
+  if (robot_) return robot_->geometry();
+  return geometry_;
+}
+
 ob::ScopedState<> SceneSpace::start() const { return state(start_, "start"); }
 
 ob::ScopedState<> SceneSpace::goal() const { return state(goal_, "goal"); }
 
 ob::ScopedState<> SceneSpace::state(const std::vector<double>& v, const std::string& what) const {
+  if (robot_) {
+    ob::ScopedState<> s(space_);
+    robot_->setState(v, source_ + ": " + what, s.get());
+    return s;
+  }
   const size_t n = stateSize(kind_);
   if (v.size() != n)
     throw PlanningError(source_ + ": " + what + " has " + std::to_string(v.size()) +

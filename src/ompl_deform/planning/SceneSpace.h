@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ompl_deform/planning/Scene.h"
+#include "ompl_deform/planning/SceneRobot.h"
 #include "ompl_deform/planning/StateGeometry.h"
 
 namespace ompl_deform::planning {
@@ -18,6 +19,9 @@ class SceneSpace {
   /** \brief Space of \p scene's robot; throws PlanningError for a robot the dimension does not
       allow or for invalid bounds. */
   explicit SceneSpace(const Scene& scene);
+  /** \brief Space of an externally defined robot (a urdf scene's arm::ArmSceneRobot): its
+      state space and geometry; start and goal from the scene's joint values. */
+  SceneSpace(const Scene& scene, SceneRobotConstPtr robot);
   /** \brief Kind of space a scene's robot plans in. */
   static SpaceKind kindOf(const Scene& scene);
   /** \brief Number of values of a state of \p kind in Scene::start / goal (R2 2, SE2 3: x y
@@ -25,10 +29,15 @@ class SceneSpace {
   static size_t stateSize(SpaceKind kind);
   /** \brief The bounded state space. */
   const ompl::base::StateSpacePtr& space() const { return space_; }
-  /** \brief Its kind. */
+  /** \brief Its kind (meaningless with an external robot()). */
   SpaceKind kind() const { return kind_; }
-  /** \brief State-to-pose geometry of the space (plane height of the scene). */
+  /** \brief State-to-pose geometry of the space (plane height of the scene); nullptr with an
+      external robot(). */
   const StateGeometryConstPtr& geometry() const { return geometry_; }
+  /** \brief Body points and link poses of states: geometry() or the external robot's. */
+  RobotGeometryConstPtr robotGeometry() const;
+  /** \brief The external robot, nullptr for the built-in ones. */
+  const SceneRobotConstPtr& robot() const { return robot_; }
   /** \brief Start state from Scene::start. */
   ompl::base::ScopedState<> start() const;
   /** \brief Goal state from Scene::goal. */
@@ -43,6 +52,7 @@ class SceneSpace {
   SpaceKind kind_ = SpaceKind::R2;
   ompl::base::StateSpacePtr space_;
   StateGeometryConstPtr geometry_;
+  SceneRobotConstPtr robot_;
   std::vector<double> start_, goal_;
 };
 

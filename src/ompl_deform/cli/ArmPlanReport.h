@@ -1,0 +1,40 @@
+#pragma once
+#include <ompl/geometric/PathGeometric.h>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ompl_deform/arm/ArmGeometry.h"
+#include "ompl_deform/planning/PathEvaluator.h"
+#include "ompl_deform/planning/SceneSetup.h"
+
+namespace ompl_deform::cli {
+
+/** \brief A SceneSetup of \p scene: with its arm::ArmSceneRobot for a urdf scene. */
+std::unique_ptr<planning::SceneSetup> makeSceneSetup(const planning::Scene& scene,
+                                                     const planning::SetupOptions& options);
+
+/** \brief The arm of \p setup, nullptr unless it plans a urdf scene. */
+arm::ArmGeometryConstPtr armOf(const planning::SceneSetup& setup);
+
+/** \brief Costs of an arm path as the planner's objective predicts them: travel in joint space,
+    the end effector's workspace length, and per edge the Eq. 6.3 parts (the body point of
+    the largest mean, the setup's edge pieces, the scene's weights and risk factor) summed:
+    predicted mean and variance, pricedDeformation. Nothing simulated. */
+planning::PathCost armPredictedCost(const planning::SceneSetup& setup,
+                                    const ompl::geometric::PathGeometric& path);
+
+/** \brief Costs of \p path of \p setup, simulated too if \p simulate: for a built-in robot
+    SceneSetup::evaluator()'s; for an arm armPredictedCost() plus the simulated figures of
+    SceneSetup::evaluator() if it can simulate the arm, else \p note (if given) says why. */
+planning::PathCost pathCost(const planning::SceneSetup& setup,
+                            const ompl::geometric::PathGeometric& path, bool simulate,
+                            std::string* note = nullptr);
+
+/** \brief Joint values along \p path, its segments cut into pieces of at most \p step of
+    joint-space distance (both ends included). */
+std::vector<std::vector<double>> denseConfigurations(const arm::ArmGeometry& arm,
+                                                     const ompl::geometric::PathGeometric& path,
+                                                     double step = 0.02);
+
+}  // namespace ompl_deform::cli
