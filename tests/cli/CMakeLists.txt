@@ -5,6 +5,13 @@ endif()
 # ProgressBar is compiled into the test directly (the CLI has no library).
 ompl_deform_add_test(test_cli_progress cli test_progress_bar.cpp
   ${PROJECT_SOURCE_DIR}/src/ompl_deform/cli/ProgressBar.cpp)
+# The arm outputs of plan (compiled in directly, like ProgressBar).
+ompl_deform_add_test(test_cli_arm_outputs arm test_arm_outputs.cpp
+  ${PROJECT_SOURCE_DIR}/src/ompl_deform/cli/ArmTrajectoryVtk.cpp
+  ${PROJECT_SOURCE_DIR}/src/ompl_deform/cli/ArmPicture.cpp)
+if(TARGET test_cli_arm_outputs)
+  target_link_libraries(test_cli_arm_outputs PRIVATE ompl_deform::cost)
+endif()
 # ompl-deform predict against gp::CostModel::predict (the binary is run as a user runs it).
 ompl_deform_add_test(test_cli_predict gp test_cli_predict.cpp)
 if(TARGET test_cli_predict)  # not in ThreadSanitizer builds
