@@ -249,3 +249,35 @@ TEST(ArmValidity, MotionValidatorRejectsMotionsThroughTheWall) {
   EXPECT_THROW(ompl_deform::planning::makeCollisionWorld(scene, bad, "fcl"),
                ompl_deform::planning::PlanningError);
 }
+
+// A checker that counts the configurations it is asked about.
+class CountingChecker : public ArmValidityChecker {
+ public:
+  using ArmValidityChecker::ArmValidityChecker;
+  bool isValid(const ob::State* s) const override {
+    ++calls;
+    return ArmValidityChecker::isValid(s);
+  }
+  mutable int calls = 0;
+};
+
+TEST(ArmValidity, MotionValidatorChecksAtLeastMinChecksConfigurations) {
+  Arm a;
+  const Scene scene = wallScene(-0.7);
+  auto counting = std::make_shared<CountingChecker>(a.si, a.geometry, scene, "fcl", 0.02);
+  ob::ScopedState<> from(a.space), to(a.space);
+  std::vector<double> q(7, 0.0);
+  a.geometry->setConfiguration(from.get(), q.data());
+  q[0] = 0.05;  // a short free motion: one or two certified steps
+  a.geometry->setConfiguration(to.get(), q.data());
+  const ArmMotionValidator certified(a.si, counting);
+  ASSERT_TRUE(certified.checkMotion(from.get(), to.get()));
+  const int n =
+      static_cast<int>(std::ceil(a.si->distance(from.get(), to.get()) / certified.step()));
+  EXPECT_EQ(counting->calls, std::max(1, n) + 1);
+  counting->calls = 0;
+  const ArmMotionValidator fifty(a.si, counting, 50);
+  EXPECT_EQ(fifty.minChecks(), 50u);
+  ASSERT_TRUE(fifty.checkMotion(from.get(), to.get()));
+  EXPECT_EQ(counting->calls, 50);
+}
