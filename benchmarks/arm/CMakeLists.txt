@@ -7,3 +7,9 @@ add_executable(bench_arm bench_arm.cpp)
 target_link_libraries(bench_arm PRIVATE ompl_deform::arm)
 target_include_directories(bench_arm PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 target_compile_definitions(bench_arm PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The thesis-sized roadmap of the foam-mat scene: build/benchmarks/arm/bench_arm_roadmap.
+add_executable(bench_arm_roadmap bench_arm_roadmap.cpp)
+target_link_libraries(bench_arm_roadmap PRIVATE ompl_deform::arm)
+target_include_directories(bench_arm_roadmap PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
+target_compile_definitions(bench_arm_roadmap PRIVATE
+  OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
