@@ -5,6 +5,13 @@ endif()
 # ProgressBar is compiled into the test directly (the CLI has no library).
 ompl_deform_add_test(test_cli_progress cli test_progress_bar.cpp
   ${PROJECT_SOURCE_DIR}/src/ompl_deform/cli/ProgressBar.cpp)
+# The arm outputs of plan (compiled in directly, like ProgressBar).
+ompl_deform_add_test(test_cli_arm_outputs arm test_arm_outputs.cpp
+  ${PROJECT_SOURCE_DIR}/src/ompl_deform/cli/ArmTrajectoryVtk.cpp
+  ${PROJECT_SOURCE_DIR}/src/ompl_deform/cli/ArmPicture.cpp)
+if(TARGET test_cli_arm_outputs)
+  target_link_libraries(test_cli_arm_outputs PRIVATE ompl_deform::cost)
+endif()
 # ompl-deform predict against gp::CostModel::predict (the binary is run as a user runs it).
 ompl_deform_add_test(test_cli_predict gp test_cli_predict.cpp)
 if(TARGET test_cli_predict)  # not in ThreadSanitizer builds
@@ -115,6 +122,12 @@ foreach(mode plan bench)
       -DMODE=${mode} -P ${plan_bench_script})
   set_tests_properties(cli_${mode}_outputs PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
+# The arm scene (robot type urdf): table, SVG projections, VTK time series, CSV.
+add_test(NAME cli_plan_arm
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ompl-deform>
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plan_arm -DSRC=${PROJECT_SOURCE_DIR} -DMODE=arm
+    -P ${plan_bench_script})
+set_tests_properties(cli_plan_arm PROPERTIES LABELS cli TIMEOUT 1200)
 # Bench config errors: an unknown key is named, an unknown planner lists the known ones.
 foreach(case "bad_key|unknown key \\[problem\\] colour"
              "bad_planner|unknown planner 'no_such_planner' \\(known: deformation_prmstar, .*prmstar")
