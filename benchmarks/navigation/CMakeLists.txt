@@ -7,3 +7,9 @@ add_executable(bench_grid bench_grid.cpp)
 target_link_libraries(bench_grid PRIVATE ompl_deform::navigation)
 target_include_directories(bench_grid PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 target_compile_definitions(bench_grid PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Randomised closed-loop runs (issue 17, thesis 6.5.2): run
+# build/benchmarks/navigation/bench_navigation_runs [SCENE] [RUNS] [SENSOR_MODEL].
+add_executable(bench_navigation_runs bench_navigation_runs.cpp)
+target_link_libraries(bench_navigation_runs PRIVATE ompl_deform::navigation)
+target_compile_definitions(bench_navigation_runs
+                           PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -22,6 +22,9 @@ void addPlanCommand(CLI::App& app);
 /** \brief Register `ompl-deform navigate-plan` (grid-map planning, thesis 6.3). */
 void addNavigatePlanCommand(CLI::App& app);
 
+/** \brief Register `ompl-deform navigate` (closed-loop navigation simulation, thesis 6.5.2). */
+void addNavigateCommand(CLI::App& app);
+
 /** \brief Register `ompl-deform bench` (OMPL benchmark configs, OMPL .log files). */
 void addBenchCommand(CLI::App& app);
 

@@ -1,5 +1,6 @@
 // `ompl-deform navigate-plan`: plan on the grid map of navigation scenes (thesis 6.3, Figures
 // 6.16 and 6.17) for several alphas, print each plan's costs and draw them over the map.
+// `ompl-deform navigate`: the closed-loop navigation simulation (thesis 6.4.2, 6.5.2).
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -11,10 +12,15 @@
 #include <sstream>
 
 #include "ompl_deform/cli/Commands.h"
+#include "ompl_deform/cli/NavigationReport.h"
 #include "ompl_deform/cli/PlanReport.h"
+#include "ompl_deform/cli/ProgressBar.h"
 #include "ompl_deform/cli/ScenePicture.h"
+#include "ompl_deform/navigation/DeformableSensorModel.h"
 #include "ompl_deform/navigation/NavigationError.h"
+#include "ompl_deform/navigation/NavigationScenario.h"
 #include "ompl_deform/navigation/NavigationSetup.h"
+#include "ompl_deform/navigation/RunSummary.h"
 #include "ompl_deform/planning/PathEvaluator.h"
 #include "ompl_deform/util/OutputFile.h"
 
@@ -109,7 +115,109 @@ void runNavigatePlan(const NavigatePlanArgs& a) {
   writePlanOutputs(picture, a.svg, a.csv, rows);
 }
 
+struct NavigateArgs {
+  std::string scene, scenario = "curtain", sensorModel, svg, csv;
+  unsigned runs = 1;
+  std::uint32_t seed = 1;
+  double alpha = 0, maxTime = 60;
+  unsigned particles = 200;
+};
+
+void runNavigate(const NavigateArgs& a) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const auto kind = navigation::NavigationScenario::fromName(a.scenario);
+  auto setup = navigation::NavigationSetup::read(a.scene, a.alpha);
+  std::vector<util::OutputFile::Named> inputs = sceneInputs(setup->scene(), {});
+  inputs.emplace_back("scene", a.scene);
+  inputs.emplace_back("map", setup->scene().map);
+  if (!a.sensorModel.empty()) inputs.emplace_back("--sensor-model", a.sensorModel);
+  util::OutputFile::checkAll({{"--svg", a.svg}, {"--csv", a.csv}}, inputs);
+  navigation::NavigationSimulation::Settings settings;
+  settings.alpha = a.alpha;
+  settings.maxTime = a.maxTime;
+  settings.localization.particles = a.particles;
+  settings.localization.beamStride = 6;
+  std::vector<navigation::BeamClassifier::PlacedModel> models;
+  if (!a.sensorModel.empty()) {
+    auto model = std::make_shared<const navigation::DeformableSensorModel>(
+        navigation::DeformableSensorModel::read(a.sensorModel));
+    if (model->beams() != settings.laser.beams)
+      throw navigation::NavigationError(a.sensorModel + ": the model has " +
+                                        std::to_string(model->beams()) + " beams, the laser " +
+                                        std::to_string(settings.laser.beams));
+    for (const auto& d : setup->scene().deformables) models.push_back({model, d.pose});
+  }
+  const navigation::NavigationSimulation sim(setup, models, settings);
+  std::vector<navigation::NavigationSimulation::Run> runs;
+  std::vector<std::uint32_t> seeds;
+  ProgressBar progress(a.runs, a.scenario);
+  progress.start();
+  for (unsigned r = 0; r < a.runs; ++r) {
+    seeds.push_back(a.seed + r);
+    runs.push_back(
+        sim.run(navigation::NavigationScenario::people(kind, sim, seeds.back()), seeds.back()));
+    progress.update(r + 1);
+  }
+  progress.finish();
+  std::cout << "first plan: " << sim.plan().size() << " points; runs from seed " << a.seed << "\n"
+            << navigation::RunSummary::header() << "\n"
+            << navigation::RunSummary::of(runs).row(a.scenario) << "\n"
+            << "(goal: runs that reached it; coll.: collisions with people; needless: runs with a "
+               "stop without a person within 0.5 m, and their share; time: mean (max) time to "
+               "goal; loc. err.: mean (max) localisation error in m within 1 m of a curtain, "
+               "deformable beams left out / all beams used; def. ok: curtain beams classified "
+               "deformable; false def.: other returns classified deformable)\n";
+  if (!a.svg.empty()) {
+    ScenePicture picture(setup->scene(), 100);
+    picture.setMap(*setup->map());
+    drawNavigationRun(picture, runs.front(), settings.laser);
+    picture.write(a.svg);
+    std::cout << "wrote " << a.svg << " (run 1)\n";
+  }
+  if (!a.csv.empty()) {
+    writeNavigationCsv(a.csv, a.scenario, runs, seeds);
+    std::cout << "wrote " << a.csv << "\n";
+  }
+}
+
 }  // namespace
+
+void addNavigateCommand(CLI::App& app) {
+  auto a = std::make_shared<NavigateArgs>();
+  CLI::App* c = app.add_subcommand(
+      "navigate",
+      "Closed-loop navigation simulation (thesis 6.4.2, 6.5.2): plan on the scene's map, follow "
+      "the path (pure pursuit), scan with a simulated laser, classify beams as deformable with "
+      "the learnt sensor model (Eq. 6.4), stop for people closer than 0.5 m, replan around "
+      "other unexpected returns, and localise (Monte Carlo) with and without the deformable "
+      "beams; prints a summary over the runs.");
+  c->add_option("scene", a->scene, "navigation scene file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--scenario", a->scenario, "curtain, person-behind-curtain or person-on-path")
+      ->check(CLI::IsMember({"curtain", "person-behind-curtain", "person-on-path"}))
+      ->capture_default_str();
+  c->add_option("--runs", a->runs, "randomised runs (seeds seed, seed + 1, ...)")
+      ->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  c->add_option("--seed", a->seed, "first seed")->capture_default_str();
+  c->add_option("--sensor-model", a->sensorModel,
+                "learnt sensor model file (ompl-deform learn-sensor), placed at every deformable")
+      ->check(CLI::ExistingFile);
+  c->add_option("--alpha", a->alpha, "alpha of Eq. 6.1 for planning")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  c->add_option("--max-time", a->maxTime, "simulated time limit per run in s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c->add_option("--particles", a->particles, "particles of each localisation")
+      ->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  c->add_option("--svg", a->svg,
+                "write the map, the plan, the robot's trace and one scan of run 1 (SVG)");
+  c->add_option("--csv", a->csv, "write every step of every run (CSV)");
+  c->callback([a] { runNavigate(*a); });
+}
 
 void addNavigatePlanCommand(CLI::App& app) {
   auto a = std::make_shared<NavigatePlanArgs>();

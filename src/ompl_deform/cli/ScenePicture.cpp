@@ -74,9 +74,15 @@ void ScenePicture::addPath(const std::string& label, const std::string& colour,
   paths_.push_back({label, colour, std::move(points)});
 }
 
+void ScenePicture::addSegments(const std::string& label, const std::string& colour,
+                               std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments,
+                               double width) {
+  segments_.push_back({label, colour, std::move(segments), width});
+}
+
 std::string ScenePicture::svg() const {
   const Eigen::Vector3d lo = scene_.boundsMin, hi = scene_.boundsMax;
-  const double m = 20, legend = 24.0 * (paths_.size() + 2);
+  const double m = 20, legend = 24.0 * (paths_.size() + segments_.size() + 2);
   const double w = (hi.x() - lo.x()) * scale_ + 2 * m, h = (hi.y() - lo.y()) * scale_ + 2 * m;
   auto X = [&](double x) { return m + (x - lo.x()) * scale_; };
   auto Y = [&](double y) { return m + (hi.y() - y) * scale_; };  // y up
@@ -149,6 +155,16 @@ std::string ScenePicture::svg() const {
       << (p.points.size() < 2 ? " stroke-dasharray='3 3'" : "") << "/>\n<text x='" << m + 38
       << "' y='" << ly << "'>" << p.label << (p.points.size() < 2 ? " (no solution)" : "")
       << "</text>\n";
+    ly += 22;
+  }
+  for (const auto& g : segments_) {
+    for (const auto& [a, b] : g.lines)
+      s << "<line x1='" << X(a.x()) << "' y1='" << Y(a.y()) << "' x2='" << X(b.x()) << "' y2='"
+        << Y(b.y()) << "' stroke='" << g.colour << "' stroke-width='" << g.width << "'/>\n";
+    if (g.label.empty()) continue;
+    s << "<line x1='" << m << "' y1='" << ly - 4 << "' x2='" << m + 30 << "' y2='" << ly - 4
+      << "' stroke='" << g.colour << "' stroke-width='3'/>\n<text x='" << m + 38 << "' y='" << ly
+      << "'>" << g.label << "</text>\n";
     ly += 22;
   }
   auto marker = [&](const std::vector<double>& q, const char* label, const char* colour) {

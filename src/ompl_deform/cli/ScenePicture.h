@@ -31,6 +31,11 @@ class ScenePicture {
       listed in the legend as "no solution". */
   void addPath(const std::string& label, const std::string& colour,
                std::vector<Eigen::Vector3d> points);
+  /** \brief Add line segments (world xy end points, e.g. laser beams) in a CSS colour and
+      stroke width in pixels, with one legend entry \p label (none if empty). */
+  void addSegments(const std::string& label, const std::string& colour,
+                   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments,
+                   double width = 1.0);
   /** \brief The SVG document. */
   std::string svg() const;
   /** \brief Write the SVG to \p path atomically (errors name the file). */
@@ -47,6 +52,12 @@ class ScenePicture {
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> roadmap_;
   std::size_t roadmapTotal_ = 0;
   std::vector<Path> paths_;
+  struct Segments {
+    std::string label, colour;
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> lines;
+    double width = 1;
+  };
+  std::vector<Segments> segments_;
   std::vector<std::pair<std::array<Eigen::Vector2d, 4>, bool>> mapRuns_;  // (corners, occupied)
 };
 

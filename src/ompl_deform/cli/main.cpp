@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   ompl_deform::cli::addEstimateCommand(app);
   ompl_deform::cli::addPredictCommand(app);
   ompl_deform::cli::addNavigatePlanCommand(app);
+  ompl_deform::cli::addNavigateCommand(app);
   // CLI11 would show the main help for `ompl-deform estimate --help` and exit 0.
   const auto subcommands = app.get_subcommands([](const CLI::App*) { return true; });
   auto known = [&](const std::string& name) {

@@ -39,7 +39,9 @@ void LaserSettings::validate() const {
 
 std::pair<Eigen::Vector2d, Eigen::Vector2d> Person::legs() const {
   const Eigen::Vector2d side(-std::sin(heading), std::cos(heading));
-  return {position + side * (legSeparation / 2), position - side * (legSeparation / 2)};
+  const Eigen::Vector2d ahead(std::cos(heading), std::sin(heading));
+  const Eigen::Vector2d d = side * (legSeparation / 2) + ahead * legOffset;
+  return {position + d, position - d};
 }
 
 LaserSimulator::LaserSimulator(OccupancyGridConstPtr map, const LaserSettings& settings)

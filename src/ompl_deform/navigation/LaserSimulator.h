@@ -72,8 +72,11 @@ struct Person {
   double heading = 0;
   /** \brief Leg radius in m. */
   double legRadius = 0.06;
-  /** \brief Distance between the leg centres in m. */
+  /** \brief Distance between the leg centres across the heading in m. */
   double legSeparation = 0.25;
+  /** \brief How far the left leg stands ahead of the midpoint along the heading (the right
+      leg as far behind) in m; 0: side by side (a walking person alternates its sign). */
+  double legOffset = 0;
   /** \brief Centres of the two legs. */
   std::pair<Eigen::Vector2d, Eigen::Vector2d> legs() const;
 };
@@ -97,6 +100,8 @@ class LaserSimulator {
   void setPeople(std::vector<Person> people) { people_ = std::move(people); }
   /** \brief The current sections of the deformable objects at the scan height. */
   void setDeformableSections(std::vector<Segment> sections) { sections_ = std::move(sections); }
+  /** \brief The current sections of the deformable objects. */
+  const std::vector<Segment>& deformableSections() const { return sections_; }
   /** \brief A scan from the robot at world (x, y, yaw) \p robotPose; range noise from \p rng
       (nullptr: exact ranges). */
   LaserScan scan(const Eigen::Vector3d& robotPose, std::mt19937* rng = nullptr) const;

@@ -60,12 +60,6 @@ NavigationSetup::NavigationSetup(const planning::Scene& scene, double alpha, uns
                             "), which is occupied or unknown in the map or within the robot " +
                             "radius of an occupied cell");
   }
-  setup_ = std::make_shared<ompl::geometric::SimpleSetup>(space_->space());
-  const ob::SpaceInformationPtr& si = setup_->getSpaceInformation();
-  setup_->setStateValidityChecker(std::make_shared<GridValidityChecker>(si, inflated_));
-  // Motions between neighboring cells are checked at a quarter cell.
-  si->setStateValidityCheckingResolution(map_->resolution() / 4 /
-                                         space_->space()->getMaximumExtent());
   for (const auto& d : scene_.deformables) {
     try {
       costs_.push_back(planning::GpDeformationCost::read(d.modelFile, d.name, d.pose));
@@ -76,19 +70,48 @@ NavigationSetup::NavigationSetup(const planning::Scene& scene, double alpha, uns
       throw NavigationError(file + ": deformable '" + d.name + "': '" + d.modelFile +
                             "' is not a 2D model");
   }
+  connectivity_ = connectivity;
+  setup_ = build(map_, inflated_, space_->start(), alpha, &planner_);
+  objective_ = std::dynamic_pointer_cast<planning::DeformationCostObjective>(
+      setup_->getOptimizationObjective());
+}
+
+ompl::geometric::SimpleSetupPtr NavigationSetup::build(const OccupancyGridConstPtr& map,
+                                                       const OccupancyGridConstPtr& inflated,
+                                                       const ob::ScopedState<>& start, double alpha,
+                                                       GridPlannerPtr* planner) const {
+  auto setup = std::make_shared<ompl::geometric::SimpleSetup>(space_->space());
+  const ob::SpaceInformationPtr& si = setup->getSpaceInformation();
+  setup->setStateValidityChecker(std::make_shared<GridValidityChecker>(si, inflated));
+  // Motions between neighboring cells are checked at a quarter cell.
+  si->setStateValidityCheckingResolution(map->resolution() / 4 /
+                                         space_->space()->getMaximumExtent());
   if (!costs_.empty()) {
-    objective_ =
+    auto objective =
         std::make_shared<planning::DeformationCostObjective>(si, costs_, alpha, space_->geometry());
     for (std::size_t i = 0; i < costs_.size(); ++i)
-      objective_->setObjectWeight(i, scene_.deformables[i].costWeight);
-    setup_->setOptimizationObjective(objective_);
+      objective->setObjectWeight(i, scene_.deformables[i].costWeight);
+    setup->setOptimizationObjective(objective);
   } else {
-    setup_->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+    setup->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   }
-  setup_->setStartAndGoalStates(space_->start(), space_->goal(), scene_.goalTolerance);
-  planner_ = std::make_shared<GridPlanner>(si, map_, scene_.robot.radius);
-  planner_->setConnectivity(connectivity);
-  setup_->setPlanner(planner_);
+  setup->setStartAndGoalStates(start, space_->goal(), scene_.goalTolerance);
+  auto gp = std::make_shared<GridPlanner>(si, map, scene_.robot.radius);
+  gp->setConnectivity(connectivity_);
+  setup->setPlanner(gp);
+  if (planner) *planner = gp;
+  return setup;
+}
+
+ompl::geometric::SimpleSetupPtr NavigationSetup::makeSetup(OccupancyGridConstPtr map,
+                                                           const Eigen::Vector3d& start,
+                                                           double alpha,
+                                                           GridPlannerPtr* planner) const {
+  if (!map) throw NavigationError("navigation setup: null map");
+  auto inflated = std::make_shared<const OccupancyGrid>(map->inflated(scene_.robot.radius));
+  ob::ScopedState<> s(space_->space());
+  space_->geometry()->setPosition(s.get(), {start.x(), start.y(), scene_.planeHeight}, start.z());
+  return build(map, inflated, s, alpha, planner);
 }
 
 std::shared_ptr<NavigationSetup> NavigationSetup::read(const std::string& path, double alpha,

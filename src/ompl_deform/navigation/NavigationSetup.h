@@ -50,12 +50,23 @@ class NavigationSetup {
   const std::vector<planning::DeformationCostFunctionPtr>& costs() const { return costs_; }
   /** \brief Robot radius in m (0 for a point robot). */
   double robotRadius() const { return scene_.robot.radius; }
+  /** \brief A new OMPL setup like simpleSetup() but on \p map (e.g. the map with inserted
+      obstacles, inflated here by the robot radius) from world (x, y, yaw) \p start to the
+      scene's goal, with its own objective (alpha \p alpha, the scene's weights) and its own
+      GridPlanner (returned in \p planner if not null) of this setup's connectivity. */
+  ompl::geometric::SimpleSetupPtr makeSetup(OccupancyGridConstPtr map, const Eigen::Vector3d& start,
+                                            double alpha, GridPlannerPtr* planner = nullptr) const;
 
  private:
+  ompl::geometric::SimpleSetupPtr build(const OccupancyGridConstPtr& map,
+                                        const OccupancyGridConstPtr& inflated,
+                                        const ompl::base::ScopedState<>& start, double alpha,
+                                        GridPlannerPtr* planner) const;
   planning::Scene scene_;
   OccupancyGridConstPtr map_, inflated_;
   std::shared_ptr<planning::SceneSpace> space_;
   ompl::geometric::SimpleSetupPtr setup_;
+  unsigned connectivity_ = 4;
   GridPlannerPtr planner_;
   planning::DeformationCostObjectivePtr objective_;
   std::vector<planning::DeformationCostFunctionPtr> costs_;

@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "TempFolderTest.h"
+#include "ompl_deform/navigation/NavigationError.h"
+#include "ompl_deform/navigation/NavigationScenario.h"
+
+using namespace ompl_deform::navigation;
+
+namespace {
+
+const std::string kDemos = std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/";
+
+/** Smallest clearance between the robot's disc and any leg over the run (independent of the
+    simulation's own collision flags: the people are re-evaluated at the step times). */
+double minClearance(const NavigationSimulation::Run& run, const std::vector<WalkingPerson>& people,
+                    double robotRadius) {
+  double best = 1e9;
+  for (const auto& s : run.steps)
+    for (const auto& w : people) {
+      const Person p = w.at(s.time);
+      for (const Eigen::Vector2d& leg : {p.legs().first, p.legs().second})
+        best = std::min(best, (leg - s.truePose.head<2>()).norm() - robotRadius - p.legRadius);
+    }
+  return best;
+}
+
+NavigationSimulation::Settings fastSettings() {
+  NavigationSimulation::Settings s;
+  s.localization.particles = 100;
+  s.localization.beamStride = 10;
+  return s;
+}
+
+/** The corridor without curtains: a plain map scene in a temporary folder. */
+class EmptyCorridor : public TempFolderTest {
+ protected:
+  NavigationSetupPtr setup() const {
+    const std::string path = (dir_ / "corridor.yaml").string();
+    std::ofstream(path) << "dimension: 2\nmap: " << kDemos
+                        << "maps/corridor.yaml\nbounds: {min: [0, 0], max: [8, 5]}\n"
+                           "robot: {type: disc, radius: 0.15, height: 0.1}\n"
+                           "start: [0.8, 2.6, 0]\ngoal: [7.2, 2.6, 0]\ngoal_tolerance: 0.05\n";
+    return NavigationSetup::read(path);
+  }
+};
+
+}  // namespace
+
+TEST_F(EmptyCorridor, APersonCrossingThePathIsAvoidedAndTheGoalReached) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  const NavigationSimulation sim(setup(), {}, fastSettings());
+  ASSERT_GE(sim.plan().size(), 2u);
+  // Nobody: straight to the goal without a stop or a replan.
+  NavigationSimulation::Run r = sim.run({}, 1);
+  EXPECT_TRUE(r.reachedGoal);
+  EXPECT_EQ(r.stops, 0u);
+  EXPECT_EQ(r.replans, 0u);
+  // 6.4 m at 0.5 m/s.
+  EXPECT_GT(r.time, 12.8);
+  EXPECT_LT(r.time, 16.0);
+  EXPECT_LT(r.meanError, 0.1);
+  const double plainTime = r.time;
+  unsigned stopsOrReplans = 0;
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    const auto people =
+        NavigationScenario::people(NavigationScenario::Kind::PersonOnPath, sim, seed);
+    ASSERT_EQ(people.size(), 1u);
+    r = sim.run(people, seed);
+    EXPECT_TRUE(r.reachedGoal) << seed;
+    EXPECT_EQ(r.collisions, 0u) << seed;
+    EXPECT_GT(minClearance(r, people, 0.15), 0.0) << seed;
+    EXPECT_EQ(r.needlessStops, 0u) << seed;
+    stopsOrReplans += r.stops + r.replans;
+    EXPECT_GE(r.time, plainTime - 0.5) << seed;
+  }
+  EXPECT_GT(stopsOrReplans, 0u);  // the person was met
+}
