@@ -3,6 +3,8 @@
 // space): collisions with people (target 0), needless stops in the curtain scenario (target
 // <= 2 % of the runs), time to goal, and the localisation error within 1 m of a curtain with
 // the beams classified deformable left out and with all beams.
+// The sensor model is learnt first from 12 simulated traversals of the robot's typical
+// trajectory (NavigationSimulation::learnModels, seed 1) unless a model file is given.
 // Usage: bench_navigation_runs [SCENE] [RUNS] [SENSOR_MODEL]
 #include <ompl/util/Console.h>
 
@@ -27,13 +29,12 @@ int main(int argc, char** argv) {
   settings.localization.particles = 200;
   settings.localization.beamStride = 6;
   settings.recordBeams = false;
-  std::vector<BeamClassifier::PlacedModel> models;
-  if (argc > 3) {
-    auto model =
-        std::make_shared<const DeformableSensorModel>(DeformableSensorModel::read(argv[3]));
-    for (const auto& d : setup->scene().deformables) models.push_back({model, d.pose});
-  }
-  const NavigationSimulation sim(setup, models, settings);
+  NavigationSimulation sim(setup, {}, settings);
+  if (argc > 3)
+    sim.useModel(
+        std::make_shared<const DeformableSensorModel>(DeformableSensorModel::read(argv[3])));
+  else
+    sim.learnModels(12, 1);
   std::cout << runs << " runs per scenario (seeds 1-" << runs << ") on " << scene << "\n"
             << RunSummary::header() << "\n";
   for (auto kind : NavigationScenario::all()) {

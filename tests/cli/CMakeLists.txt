@@ -147,3 +147,20 @@ foreach(case "plan|plan;no_such_scene.yaml" "train|train;--data;no_such.ds;--out
     COMMAND sh -c "\"$0\" \"$@\"; test $? -eq 1" $<TARGET_FILE:ompl-deform> ${args})
   set_tests_properties(cli_exit_status_${name} PROPERTIES LABELS cli)
 endforeach()
+# ompl-deform navigate: help, a bad scenario, and one learnt-model curtain run (reaches the goal,
+# no collision) writing the picture and the CSV.
+add_test(NAME cli_navigate_help COMMAND $<TARGET_FILE:ompl-deform> navigate --help)
+set_tests_properties(cli_navigate_help PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--scenario.*--runs.*--seed.*--svg.*--csv")
+add_test(NAME cli_navigate_error_scenario
+  COMMAND $<TARGET_FILE:ompl-deform> navigate
+    ${PROJECT_SOURCE_DIR}/demos/scenes/curtain_corridor_map.yaml --scenario crowd)
+set_tests_properties(cli_navigate_error_scenario PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--scenario: crowd not in")
+add_test(NAME cli_navigate_curtain
+  COMMAND $<TARGET_FILE:ompl-deform> navigate
+    ${PROJECT_SOURCE_DIR}/demos/scenes/curtain_corridor_map.yaml --scenario curtain --runs 1
+    --traversals 6 --particles 50 --svg ${CMAKE_CURRENT_BINARY_DIR}/navigate.svg
+    --csv ${CMAKE_CURRENT_BINARY_DIR}/navigate.csv)
+set_tests_properties(cli_navigate_curtain PROPERTIES LABELS cli TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "curtain +1 +1 +0 .*wrote .*navigate.svg.*wrote .*navigate.csv")

@@ -80,3 +80,65 @@ TEST_F(EmptyCorridor, APersonCrossingThePathIsAvoidedAndTheGoalReached) {
   }
   EXPECT_GT(stopsOrReplans, 0u);  // the person was met
 }
+
+namespace {
+
+/** The corridor scene with the sensor model learnt once for all tests of the suite. */
+class CorridorLoop : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    sim_ = new NavigationSimulation(
+        NavigationSetup::read(kDemos + "scenes/curtain_corridor_map.yaml"), {}, fastSettings());
+    sim_->learnModels(8, 1);
+  }
+  static void TearDownTestSuite() {
+    delete sim_;
+    sim_ = nullptr;
+  }
+  static NavigationSimulation* sim_;
+};
+NavigationSimulation* CorridorLoop::sim_ = nullptr;
+
+}  // namespace
+
+TEST_F(CorridorLoop, CurtainRunsReachTheGoalWithoutStopping) {
+  for (std::uint32_t seed : {2u, 3u}) {
+    const auto r = sim_->run({}, seed);
+    EXPECT_TRUE(r.reachedGoal) << seed;
+    EXPECT_EQ(r.stops, 0u) << seed;
+    EXPECT_EQ(r.replans, 0u) << seed;
+    // The curtain was seen and recognised: most of its beams classified deformable.
+    EXPECT_GT(r.deformableBeams, 1000u) << seed;
+    EXPECT_GT(static_cast<double>(r.deformableHits) / r.deformableBeams, 0.95) << seed;
+    // Leaving the curtain's beams out keeps the localisation within 0.1 m near it.
+    EXPECT_LT(r.curtainMaxError, 0.1) << seed;
+  }
+}
+
+TEST_F(CorridorLoop, APersonBehindTheCurtainIsStoppedForAndNeverTouched) {
+  unsigned stops = 0;
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    const auto people =
+        NavigationScenario::people(NavigationScenario::Kind::PersonBehindCurtain, *sim_, seed);
+    ASSERT_EQ(people.size(), 1u);
+    const auto r = sim_->run(people, seed);
+    EXPECT_EQ(r.collisions, 0u) << seed;
+    EXPECT_GT(minClearance(r, people, 0.15), 0.0) << seed;
+    EXPECT_EQ(r.needlessStops, 0u) << seed;
+    EXPECT_TRUE(r.reachedGoal) << seed;  // the person walks on or away
+    stops += r.stops;
+  }
+  EXPECT_GT(stops, 0u);
+}
+
+TEST(NavigationScenario, NamesRoundTrip) {
+  for (auto k : NavigationScenario::all())
+    EXPECT_EQ(NavigationScenario::fromName(NavigationScenario::name(k)), k);
+  try {
+    NavigationScenario::fromName("crowd");
+    ADD_FAILURE() << "unknown scenario accepted";
+  } catch (const NavigationError& e) {
+    EXPECT_NE(std::string(e.what()).find("person-on-path"), std::string::npos);
+  }
+}

@@ -113,7 +113,8 @@ TEST(WalkingPerson, WalksThePolylineWithAlternatingLegs) {
   EXPECT_NEAR(p.position.x(), 3.0, 1e-12);
   EXPECT_NEAR(p.position.y(), 1.0, 1e-12);
   EXPECT_NEAR(p.heading, M_PI / 2, 1e-12);
-  p = w.at(100.0);  // stands at the end, facing along the last segment
+  p = w.at(100.0);  // stands at the end, facing along the last segment, legs side by side
+  EXPECT_EQ(p.legOffset, 0.0);
   EXPECT_NEAR(p.position.y(), 2.0, 1e-12);
   EXPECT_NEAR(p.heading, M_PI / 2, 1e-12);
   // Legs: 0.2 m walked (half a stride of 0.4 m): the left leg is

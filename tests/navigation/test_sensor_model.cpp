@@ -180,3 +180,26 @@ TEST(ExecutionMonitor, StopsForALegButNotForTheCurtain) {
                      {false, false, false, false, false}, mapScanner);
   EXPECT_EQ(d.action, ExecutionMonitor::Action::Continue);
 }
+
+TEST(ExecutionMonitor, ShortRunsOfUnexpectedBeamsDoNotCountWithAMinimumCluster) {
+  LaserSettings settings;
+  settings.beams = 20;
+  const LaserSimulator mapScanner(nullptr, settings);  // nothing expected within range
+  std::vector<std::pair<double, BeamClass>> beams(20, {8.0, BeamClass::Nothing});
+  beams[3] = {0.3, BeamClass::Deformable};  // one stray curtain beam
+  for (int i = 10; i < 14; ++i) beams[i] = {0.4 + 0.01 * (i - 10), BeamClass::Person};  // a leg
+  const LaserScan scan = scanOf(beams);
+  const std::vector<bool> none(20, false);
+  const ExecutionMonitor single(0.5, 0.2, 1), clustered(0.5, 0.2, 3);
+  auto d = single.decide(scan, none, mapScanner);
+  EXPECT_EQ(d.action, ExecutionMonitor::Action::Stop);
+  EXPECT_EQ(d.nearestBeam, 3);
+  d = clustered.decide(scan, none, mapScanner);
+  EXPECT_EQ(d.action, ExecutionMonitor::Action::Stop);
+  EXPECT_EQ(d.nearestBeam, 10);  // the stray beam dropped, the leg kept
+  EXPECT_EQ(d.obstacles.size(), 4u);
+  beams[10] = beams[11] = {8.0, BeamClass::Nothing};  // the leg's run shrinks to two beams
+  d = clustered.decide(scanOf(beams), none, mapScanner);
+  EXPECT_EQ(d.action, ExecutionMonitor::Action::Continue);
+  EXPECT_THROW(ExecutionMonitor(0.5, 0.2, 0), NavigationError);
+}

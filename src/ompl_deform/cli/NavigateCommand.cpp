@@ -120,7 +120,8 @@ struct NavigateArgs {
   unsigned runs = 1;
   std::uint32_t seed = 1;
   double alpha = 0, maxTime = 60;
-  unsigned particles = 200;
+  unsigned particles = 200, traversals = 12;
+  std::string saveModel;
 };
 
 void runNavigate(const NavigateArgs& a) {
@@ -131,13 +132,14 @@ void runNavigate(const NavigateArgs& a) {
   inputs.emplace_back("scene", a.scene);
   inputs.emplace_back("map", setup->scene().map);
   if (!a.sensorModel.empty()) inputs.emplace_back("--sensor-model", a.sensorModel);
-  util::OutputFile::checkAll({{"--svg", a.svg}, {"--csv", a.csv}}, inputs);
+  util::OutputFile::checkAll({{"--svg", a.svg}, {"--csv", a.csv}, {"--save-model", a.saveModel}},
+                             inputs);
   navigation::NavigationSimulation::Settings settings;
   settings.alpha = a.alpha;
   settings.maxTime = a.maxTime;
   settings.localization.particles = a.particles;
   settings.localization.beamStride = 6;
-  std::vector<navigation::BeamClassifier::PlacedModel> models;
+  navigation::NavigationSimulation sim(setup, {}, settings);
   if (!a.sensorModel.empty()) {
     auto model = std::make_shared<const navigation::DeformableSensorModel>(
         navigation::DeformableSensorModel::read(a.sensorModel));
@@ -145,9 +147,16 @@ void runNavigate(const NavigateArgs& a) {
       throw navigation::NavigationError(a.sensorModel + ": the model has " +
                                         std::to_string(model->beams()) + " beams, the laser " +
                                         std::to_string(settings.laser.beams));
-    for (const auto& d : setup->scene().deformables) models.push_back({model, d.pose});
+    sim.useModel(model);
+  } else if (!setup->scene().deformables.empty()) {
+    std::cerr << "learning the sensor model from " << a.traversals
+              << " simulated traversals of the robot's typical trajectory...\n";
+    const auto learnt = sim.learnModels(a.traversals, a.seed);
+    if (!a.saveModel.empty()) {
+      learnt.model->write(a.saveModel);
+      std::cout << "wrote " << a.saveModel << "\n";
+    }
   }
-  const navigation::NavigationSimulation sim(setup, models, settings);
   std::vector<navigation::NavigationSimulation::Run> runs;
   std::vector<std::uint32_t> seeds;
   ProgressBar progress(a.runs, a.scenario);
@@ -202,8 +211,14 @@ void addNavigateCommand(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--seed", a->seed, "first seed")->capture_default_str();
   c->add_option("--sensor-model", a->sensorModel,
-                "learnt sensor model file (ompl-deform learn-sensor), placed at every deformable")
+                "learnt sensor model file (e.g. --save-model of an earlier run), placed at the "
+                "deformable the path passes; without it the model is learnt first")
       ->check(CLI::ExistingFile);
+  c->add_option("--traversals", a->traversals,
+                "without --sensor-model: simulated traversals to learn the model from")
+      ->check(CLI::Range(1u, 10000u))
+      ->capture_default_str();
+  c->add_option("--save-model", a->saveModel, "write the learnt sensor model to this file");
   c->add_option("--alpha", a->alpha, "alpha of Eq. 6.1 for planning")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();

@@ -7,10 +7,12 @@
 
 namespace ompl_deform::navigation {
 
-ExecutionMonitor::ExecutionMonitor(double stopDistance, double unexpectedMargin)
-    : stopDistance_(stopDistance), margin_(unexpectedMargin) {
+ExecutionMonitor::ExecutionMonitor(double stopDistance, double unexpectedMargin,
+                                   unsigned minCluster)
+    : stopDistance_(stopDistance), margin_(unexpectedMargin), minCluster_(minCluster) {
   if (!(stopDistance >= 0) || !(unexpectedMargin >= 0))
     throw NavigationError("execution monitor: distances must be >= 0");
+  if (minCluster == 0) throw NavigationError("execution monitor: minCluster must be >= 1");
 }
 
 ExecutionMonitor::Decision ExecutionMonitor::decide(const LaserScan& scan,
@@ -21,7 +23,9 @@ ExecutionMonitor::Decision ExecutionMonitor::decide(const LaserScan& scan,
   Decision d;
   d.nearest = std::numeric_limits<double>::infinity();
   const double maxRange = mapScanner.settings().maxRange;
-  for (std::size_t i = 0; i < scan.beams.size(); ++i) {
+  const std::size_t n = scan.beams.size();
+  std::vector<bool> unexpected(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
     if (deformable[i]) continue;
     const Beam& b = scan.beams[i];
     if (b.range >= maxRange) continue;  // no return
@@ -29,8 +33,29 @@ ExecutionMonitor::Decision ExecutionMonitor::decide(const LaserScan& scan,
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
     const double expected =
         std::min(maxRange, mapScanner.rayMap(scan.pose.head<2>(), dir, maxRange));
-    if (!(b.range < expected - margin_)) continue;  // the static map explains it
-    d.obstacles.push_back(scan.pose.head<2>() + dir * b.range);
+    unexpected[i] = b.range < expected - margin_;  // else the static map explains it
+  }
+  // Runs of adjacent unexpected beams with close ranges; shorter runs than minCluster drop.
+  std::vector<bool> kept(n, false);
+  for (std::size_t i = 0; i < n;) {
+    if (!unexpected[i]) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i + 1;
+    while (end < n && unexpected[end] &&
+           std::abs(scan.beams[end].range - scan.beams[end - 1].range) < 0.15)
+      ++end;
+    if (end - i >= minCluster_)
+      for (std::size_t j = i; j < end; ++j) kept[j] = true;
+    i = end;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!kept[i]) continue;
+    const Beam& b = scan.beams[i];
+    const double a = scan.pose.z() + b.angle;
+    d.obstacles.push_back(scan.pose.head<2>() +
+                          Eigen::Vector2d(std::cos(a), std::sin(a)) * b.range);
     if (b.range < d.nearest) {
       d.nearest = b.range;
       d.nearestBeam = static_cast<long>(i);

@@ -34,8 +34,13 @@ class ExecutionMonitor {
     std::vector<Eigen::Vector2d> obstacles;
   };
   /** \brief Monitor that stops below \p stopDistance m and calls a beam unexpected when it
-      ends more than \p unexpectedMargin m short of the static map's expected range. */
-  explicit ExecutionMonitor(double stopDistance = 0.5, double unexpectedMargin = 0.2);
+      ends more than \p unexpectedMargin m short of the static map's expected range. With
+      \p minCluster > 1 an unexpected beam counts only within a run of at least minCluster
+      adjacent unexpected beams whose neighbouring ranges differ by less than 0.15 m (a leg
+      within 0.5 m spans more than ten 1-degree beams; single misclassified beams of a
+      deformable object do not stop the robot). */
+  explicit ExecutionMonitor(double stopDistance = 0.5, double unexpectedMargin = 0.2,
+                            unsigned minCluster = 1);
   /** \brief Decide for \p scan with per-beam \p deformable flags (BeamClassifier::classify)
       and the static-map scanner \p mapScanner (expected ranges). */
   Decision decide(const LaserScan& scan, const std::vector<bool>& deformable,
@@ -49,6 +54,7 @@ class ExecutionMonitor {
 
  private:
   double stopDistance_, margin_;
+  unsigned minCluster_;
 };
 
 }  // namespace ompl_deform::navigation

@@ -71,15 +71,16 @@ std::vector<WalkingPerson> NavigationScenario::people(Kind kind,
   PurePursuit path(simulation.settings().follower);
   path.setPath(simulation.plan());
   const double speed = simulation.settings().follower.maxSpeed;
-  if (kind == Kind::PersonOnPath) {
-    const double s = std::min(uniform(1.5, 2.2), path.length() / 2);
-    return {crossing(simulation, path, s, s / speed - uniform(1.0, 3.0), uniform(0.6, 1.2), rng)};
-  }
   // Where the path passes the deformable nearest to it.
   const auto& deformables = simulation.setup().scene().deformables;
-  if (deformables.empty())
+  if (deformables.empty()) {
+    if (kind == Kind::PersonOnPath) {  // no curtain: anywhere in the first half of the path
+      const double s = std::min(uniform(1.5, 2.2), path.length() / 2);
+      return {crossing(simulation, path, s, s / speed - uniform(1.0, 3.0), uniform(0.6, 1.2), rng)};
+    }
     throw NavigationError(simulation.setup().scene().source +
                           ": scenario person-behind-curtain needs a deformable");
+  }
   double best = std::numeric_limits<double>::infinity(), sCurtain = 0;
   for (double s = 0; s <= path.length(); s += 0.02)
     for (const auto& d : deformables) {
@@ -89,13 +90,17 @@ std::vector<WalkingPerson> NavigationScenario::people(Kind kind,
         sCurtain = s;
       }
     }
-  const double s = sCurtain + uniform(0.7, 1.1), arrival = sCurtain / speed;
+  if (kind == Kind::PersonOnPath) {  // beyond the curtain's reach, before the goal
+    const double s = std::min(sCurtain + uniform(1.3, 2.0), path.length() - 0.5);
+    return {crossing(simulation, path, s, s / speed - uniform(1.0, 3.0), uniform(0.6, 1.2), rng)};
+  }
+  const double s = sCurtain + uniform(1.5, 2.0), arrival = sCurtain / speed;
   if (std::uniform_int_distribution<int>(0, 1)(rng))
     return {crossing(simulation, path, s, s / speed - uniform(0.5, 2.5), uniform(0.5, 1.0), rng)};
-  // Standing on the path, then walking off sideways at 1 m/s.
-  WalkingPerson w = crossing(simulation, path, s, 0, 1.0, rng);
-  const auto& p = w.waypoints();
-  return {WalkingPerson({p[1], p[2]}, 1.0, arrival + uniform(2.0, 6.0))};
+  // Standing on the path, then walking off sideways at 1 m/s, to the side with more room.
+  const auto& p = crossing(simulation, path, s, 0, 1.0, rng).waypoints();
+  const Eigen::Vector2d end = (p[2] - p[1]).norm() >= (p[0] - p[1]).norm() ? p[2] : p[0];
+  return {WalkingPerson({p[1], end}, 1.0, arrival + uniform(2.0, 6.0))};
 }
 
 }  // namespace ompl_deform::navigation

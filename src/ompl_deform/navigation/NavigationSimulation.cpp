@@ -6,7 +6,6 @@
 #include <random>
 
 #include "ompl_deform/navigation/NavigationError.h"
-#include "ompl_deform/planning/SceneSetup.h"
 
 namespace ompl_deform::navigation {
 namespace {
@@ -24,14 +23,15 @@ Eigen::Vector2d scannerPosition(const Eigen::Vector3d& pose, const LaserSettings
                                           sn * s.mountOffset.x() + c * s.mountOffset.y());
 }
 
-// Whether any of \p points lies within \p clearance of the path after arc length \p from.
-bool blocks(const std::vector<Eigen::Vector2d>& points, const PurePursuit& follower, double from,
-            double clearance) {
+// Whether any of \p points within \p range of \p robot lies within \p clearance of the path
+// after arc length \p from.
+bool blocks(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& robot, double range,
+            const PurePursuit& follower, double from, double clearance) {
   const double step = 0.05;
   for (double s = from; s <= follower.length() + step; s += step) {
     const Eigen::Vector2d q = follower.pointAt(s);
     for (const auto& p : points)
-      if ((p - q).norm() < clearance) return true;
+      if ((p - q).norm() < clearance && (p - robot).norm() < range) return true;
   }
   return false;
 }
@@ -52,22 +52,58 @@ NavigationSimulation::NavigationSimulation(NavigationSetupPtr setup,
   planTrack_.setPath(plan_);
   std::vector<Eigen::Vector3d> path3;
   for (const auto& p : plan_) path3.emplace_back(p.x(), p.y(), scene.planeHeight);
-  // Objects hang down to the floor: the scan plane lies mountHeight above their lowest point.
-  double floor = std::numeric_limits<double>::infinity();
-  std::vector<cost::DeformableObjectConstPtr> objects;
-  for (const auto& d : scene.deformables) {
-    objects.push_back(planning::SceneSetup::readObject(scene, d));
-    for (const auto& x : objects.back()->mesh.nodes()) floor = std::min(floor, (d.pose * x).z());
-  }
-  scanHeight_ = (objects.empty() ? 0.0 : floor) + settings_.laser.mountHeight;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    auto sim = std::make_shared<const cost::ContactSimulator>(
-        objects[i], planning::SceneSetup::simulationRobot(scene, *objects[i]));
-    sections_.emplace_back(sim, scene.deformables[i].pose, path3, scanHeight_);
+  if (!scene.deformables.empty()) {
+    const TraversalRecorder objects = TraversalRecorder::fromSetup(*setup_, plan_, settings_.laser);
+    for (const auto& o : objects.objects())
+      sections_.emplace_back(o.simulator, o.pose, path3,
+                             TraversalRecorder::scanHeight(o.simulator->object(), o.pose,
+                                                           settings_.laser.mountHeight));
   }
   mapScanner_ = std::make_shared<const LaserSimulator>(setup_->map(), settings_.laser);
+  setModels(std::move(models));
+}
+
+void NavigationSimulation::setModels(std::vector<BeamClassifier::PlacedModel> models) {
   classifier_ = std::make_shared<const BeamClassifier>(
       mapScanner_, BeamModel(settings_.beamModel, settings_.laser.maxRange), std::move(models));
+}
+
+std::vector<Eigen::Vector2d> NavigationSimulation::typicalTrajectory(NavigationSetupPtr setup,
+                                                                     Settings settings,
+                                                                     std::uint32_t seed) {
+  settings.oracle = true;
+  settings.runLocalization = false;
+  settings.recordBeams = false;
+  const NavigationSimulation sim(std::move(setup), {}, settings);
+  std::vector<Eigen::Vector2d> trace;
+  for (const auto& s : sim.run({}, seed).steps)
+    if (trace.empty() || (s.truePose.head<2>() - trace.back()).norm() > 1e-6)
+      trace.push_back(s.truePose.head<2>());
+  return trace;
+}
+
+BeamClassifier::PlacedModel NavigationSimulation::learnModel(
+    const NavigationSetup& setup, const std::vector<Eigen::Vector2d>& plan,
+    const LaserSettings& laser, unsigned traversals, unsigned seed,
+    const TraversalSettings& variation, double halfSize) {
+  const TraversalRecorder recorder = TraversalRecorder::fromSetup(setup, plan, laser, variation);
+  auto model = std::make_shared<const DeformableSensorModel>(learnSensorModel(
+      recorder.record(plan, traversals, seed), setup.map()->resolution(), halfSize));
+  return {model, recorder.objects().at(recorder.reference()).pose};
+}
+
+BeamClassifier::PlacedModel NavigationSimulation::learnModels(unsigned traversals,
+                                                              std::uint32_t seed) {
+  const auto typical = typicalTrajectory(setup_, settings_, seed);
+  BeamClassifier::PlacedModel m =
+      learnModel(*setup_, typical, settings_.laser, traversals, seed, {});
+  setModels({m});
+  return m;
+}
+
+void NavigationSimulation::useModel(DeformableSensorModelConstPtr model) {
+  const TraversalRecorder r = TraversalRecorder::fromSetup(*setup_, plan_, settings_.laser);
+  setModels({{std::move(model), r.objects().at(r.reference()).pose}});
 }
 
 std::vector<Eigen::Vector2d> NavigationSimulation::planFrom(const OccupancyGridConstPtr& map,
@@ -107,12 +143,13 @@ NavigationSimulation::Run NavigationSimulation::run(const std::vector<WalkingPer
   PurePursuit follower(st.follower), track = planTrack_;
   follower.setPath(plan_);
   run.paths.push_back(plan_);
-  const ExecutionMonitor monitor(st.stopDistance, st.unexpectedMargin);
+  const ExecutionMonitor monitor(st.stopDistance, st.unexpectedMargin, st.minCluster);
   const BeamModel beamModel(st.beamModel, st.laser.maxRange);
   MonteCarloLocalization mcl(mapScanner_, beamModel, st.localization, seed + 1);
   MonteCarloLocalization mclAll(mapScanner_, beamModel, st.localization, seed + 2);
-  mcl.initialise(pose, st.startNoise);
-  mclAll.initialise(pose, st.startNoise);
+  const Eigen::Vector3d spread = st.startNoise.cwiseMax(Eigen::Vector3d::Constant(0.02));
+  mcl.initialise(pose, spread);
+  mclAll.initialise(pose, spread);
   LaserSimulator world(setup_->map(), st.laser);
   const double r = setup_->robotRadius();
   bool stopped = false, inCollision = false;
@@ -125,12 +162,26 @@ NavigationSimulation::Run NavigationSimulation::run(const std::vector<WalkingPer
     step.time = k * st.timeStep;
     step.truePose = pose;
     std::vector<Person> now;
-    for (const auto& p : people) now.push_back(p.at(step.time));
+    for (const auto& w : people) {
+      Person p = w.at(step.time);
+      // A walking person steps around a robot that stopped (keeping 0.1 m off its disc).
+      const Eigen::Vector2d off = p.position - pose.head<2>();
+      const double keep = r + 0.1 + p.legRadius + std::hypot(p.legSeparation / 2, p.legOffset);
+      if (stopped && off.norm() < keep && off.norm() > 0 &&
+          (w.at(step.time - st.timeStep).position - p.position).norm() > 0)
+        p.position = pose.head<2>() + off.normalized() * keep;
+      now.push_back(p);
+    }
     const double progress = track.project(pose.head<2>());
     world.setPeople(now);
     world.setDeformableSections(sections(pose.head<2>(), progress));
     const LaserScan scan = world.scan(pose, &rng);
-    const std::vector<bool> deformable = classifier_->classify(scan, pose);
+    std::vector<bool> deformable(scan.beams.size());
+    if (st.oracle)
+      for (std::size_t i = 0; i < deformable.size(); ++i)
+        deformable[i] = scan.beams[i].label == BeamClass::Deformable;
+    else
+      deformable = classifier_->classify(scan, pose);
     for (std::size_t i = 0; i < scan.beams.size(); ++i) {
       const Beam& b = scan.beams[i];
       if (b.label == BeamClass::Deformable) {
@@ -166,9 +217,10 @@ NavigationSimulation::Run NavigationSimulation::run(const std::vector<WalkingPer
     const ExecutionMonitor::Decision d = monitor.decide(scan, deformable, *mapScanner_);
     step.decision = d.action;
     step.nearest = d.nearest;
+    step.nearestBeam = d.nearestBeam;
     bool stopNow = d.action == Action::Stop;
-    if (d.action == Action::Replan &&
-        blocks(d.obstacles, follower, follower.progress(), r + st.replanMargin)) {
+    if (d.action == Action::Replan && blocks(d.obstacles, pose.head<2>(), st.replanRange, follower,
+                                             follower.progress(), r + st.replanMargin)) {
       auto map = std::make_shared<OccupancyGrid>(*setup_->map());
       ExecutionMonitor::insertObstacles(*map, d.obstacles);
       auto path = planFrom(map, pose);

@@ -12,6 +12,7 @@
 #include "ompl_deform/navigation/MonteCarloLocalization.h"
 #include "ompl_deform/navigation/NavigationSetup.h"
 #include "ompl_deform/navigation/PurePursuit.h"
+#include "ompl_deform/navigation/TraversalRecorder.h"
 #include "ompl_deform/navigation/WalkingPerson.h"
 
 namespace ompl_deform::navigation {
@@ -26,7 +27,9 @@ namespace ompl_deform::navigation {
     within the robot radius plus a margin of the remaining path (each replan starts from the
     static map with the current scan's returns, so people who walked on leave no trace). Two
     Monte Carlo localisations run alongside on odometry with noise, one leaving the beams
-    classified deformable out, one using all beams; their errors are logged.
+    classified deformable out, one using all beams; their errors are logged. A walking person
+    steps around a robot that has stopped (keeping 0.1 m off its disc) instead of walking
+    into it; a robot driving into a person, walking or standing, collides.
 
     Simplifications (stated): the controller, the classifier and the monitor use the true pose
     (the localisation is evaluated, not used); the deformed sections come from one contact
@@ -53,14 +56,23 @@ class NavigationSimulation {
     double stopDistance = 0.5;
     /** \brief Margin below the map's expected range at which a return is unexpected, m. */
     double unexpectedMargin = 0.2;
+    /** \brief Least run of adjacent unexpected beams that counts (ExecutionMonitor). */
+    unsigned minCluster = 3;
+    /** \brief Unexpected returns farther than this from the robot do not trigger a replan
+        (m): they are looked at again as the robot comes closer. */
+    double replanRange = 2.0;
+    /** \brief Classify by the ground-truth labels instead of the learnt models (a perfect
+        classifier: e.g. to record the robot's typical trajectory to learn the models on). */
+    bool oracle = false;
     /** \brief Replan when an unexpected return lies within robot radius + this of the
         remaining path, m. */
     double replanMargin = 0.1;
     /** \brief Largest distance of the robot from the first plan at which the precomputed
         deformed section applies, m. */
     double sectionTolerance = 0.25;
-    /** \brief Standard deviations of the initial pose error (x, y in m, yaw in rad). */
-    Eigen::Vector3d startNoise{0.02, 0.02, 0.02};
+    /** \brief Standard deviations of the initial pose error (x, y in m, yaw in rad). No
+        error along x by default: the learnt model's cells start at the path's start. */
+    Eigen::Vector3d startNoise{0.0, 0.02, 0.02};
     /** \brief Odometry noise: standard deviation per m travelled (translation) and per rad
         turned (rotation), as fractions. */
     double odometryTranslationNoise = 0.03, odometryRotationNoise = 0.03;
@@ -87,6 +99,8 @@ class NavigationSimulation {
     bool replanned = false;
     /** \brief Nearest unexpected return in m (infinity if none). */
     double nearest = 0;
+    /** \brief Beam of the nearest unexpected return (-1 if none). */
+    long nearestBeam = -1;
     /** \brief The robot's disc overlaps a leg. */
     bool collision = false;
     /** \brief Per beam: classified deformable, and the ground-truth label (if recorded). */
@@ -135,6 +149,28 @@ class NavigationSimulation {
       (NavigationError if there is none) and simulates each deformable along it. */
   NavigationSimulation(NavigationSetupPtr setup, std::vector<BeamClassifier::PlacedModel> models,
                        const Settings& settings);
+  /** \brief Replace the learnt models (e.g. by learnModel() along plan()). */
+  void setModels(std::vector<BeamClassifier::PlacedModel> models);
+  /** \brief Classify with \p model placed at the deformable nearest the first plan (the
+      reference object of TraversalRecorder::fromSetup). */
+  void useModel(DeformableSensorModelConstPtr model);
+  /** \brief Learn the model this simulation classifies with: learnModel() from \p traversals
+      traversals (seed \p seed) of typicalTrajectory() (seed \p seed); returns it. */
+  BeamClassifier::PlacedModel learnModels(unsigned traversals, std::uint32_t seed);
+  /** \brief The robot's trace (true positions) of one run of \p setup's scene without people
+      and with the perfect classifier (Settings::oracle), seed \p seed: the typical
+      trajectory of the robot through the deformables to learn the models on. */
+  static std::vector<Eigen::Vector2d> typicalTrajectory(NavigationSetupPtr setup, Settings settings,
+                                                        std::uint32_t seed);
+  /** \brief The sensor model learnt (learnSensorModel) from \p traversals simulated
+      traversals (TraversalRecorder::fromSetup, variation \p variation, seed \p seed) of \p plan
+      (e.g. plan() of a simulation without models) with \p laser, on cells of the map's
+      resolution within \p halfSize m of the reference object, placed at that object. */
+  static BeamClassifier::PlacedModel learnModel(const NavigationSetup& setup,
+                                                const std::vector<Eigen::Vector2d>& plan,
+                                                const LaserSettings& laser, unsigned traversals,
+                                                unsigned seed, const TraversalSettings& variation,
+                                                double halfSize = 3.5);
   /** \brief One run with \p people, random numbers from \p seed. */
   Run run(const std::vector<WalkingPerson>& people, std::uint32_t seed) const;
   /** \brief The first planned path (world points). */
@@ -143,9 +179,6 @@ class NavigationSimulation {
   const Settings& settings() const { return settings_; }
   /** \brief The setup. */
   const NavigationSetup& setup() const { return *setup_; }
-  /** \brief World height of the scan plane: the lowest rest point of the deformables (they
-      hang down to the floor) plus the laser's mount height. */
-  double scanHeight() const { return scanHeight_; }
   /** \brief The deformed sections of all deformables when the robot is at \p position with
       progress \p progress along the first plan. */
   std::vector<Segment> sections(const Eigen::Vector2d& position, double progress) const;
@@ -157,7 +190,6 @@ class NavigationSimulation {
   Settings settings_;
   std::vector<Eigen::Vector2d> plan_;
   PurePursuit planTrack_;
-  double scanHeight_ = 0;
   std::vector<DeformedSection> sections_;
   std::shared_ptr<const LaserSimulator> mapScanner_;
   std::shared_ptr<const BeamClassifier> classifier_;

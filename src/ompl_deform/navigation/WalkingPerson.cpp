@@ -57,7 +57,8 @@ Person WalkingPerson::at(double t) const {
       }
     }
   }
-  p.legOffset = stride_ / 2 * std::sin(M_PI * s / stride_);
+  // Standing at the end: legs side by side again.
+  p.legOffset = s < length() ? stride_ / 2 * std::sin(M_PI * s / stride_) : 0.0;
   return p;
 }
 

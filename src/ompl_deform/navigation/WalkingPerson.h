@@ -10,7 +10,7 @@ namespace ompl_deform::navigation {
     until a start time, then walks along it at a constant speed and stands at its end. While
     walking the legs alternate: after s m walked the left leg is (stride / 2) sin(pi s /
     stride) ahead of the midpoint and the right leg as far behind, so they swap places every
-    stride. */
+    stride; standing at either end they stand side by side. */
 class WalkingPerson {
  public:
   /** \brief Person on world polyline \p waypoints (>= 1 point; one point: standing) walking at
