@@ -15,14 +15,18 @@ namespace {
 
 const std::string kDemos = std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/";
 
-/** Smallest clearance between the robot's disc and any leg over the run (independent of the
-    simulation's own collision flags: the people are re-evaluated at the step times). */
+/** Smallest clearance between the robot's disc and any leg over the run, from the recorded
+    people (independent of the simulation's own collision flags); also checks that each
+    recorded person is within 0.5 m of where its walk puts it (stepping around the robot). */
 double minClearance(const NavigationSimulation::Run& run, const std::vector<WalkingPerson>& people,
                     double robotRadius) {
   double best = 1e9;
   for (const auto& s : run.steps)
-    for (const auto& w : people) {
-      const Person p = w.at(s.time);
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      EXPECT_EQ(s.people.size(), people.size());
+      if (s.people.size() != people.size()) return -1;
+      const Person& p = s.people[i];
+      EXPECT_LT((p.position - people[i].at(s.time).position).norm(), 0.5);
       for (const Eigen::Vector2d& leg : {p.legs().first, p.legs().second})
         best = std::min(best, (leg - s.truePose.head<2>()).norm() - robotRadius - p.legRadius);
     }

@@ -95,8 +95,14 @@ BeamClassifier::PlacedModel NavigationSimulation::learnModel(
 BeamClassifier::PlacedModel NavigationSimulation::learnModels(unsigned traversals,
                                                               std::uint32_t seed) {
   const auto typical = typicalTrajectory(setup_, settings_, seed);
+  // The variation of the traversals, fixed here: 3 cm lateral offset, 0.03 rad heading noise,
+  // a scan every 5 cm.
+  TraversalSettings variation;
+  variation.lateralSd = 0.03;
+  variation.headingSd = 0.03;
+  variation.scanSpacing = 0.05;
   BeamClassifier::PlacedModel m =
-      learnModel(*setup_, typical, settings_.laser, traversals, seed, {});
+      learnModel(*setup_, typical, settings_.laser, traversals, seed, variation);
   setModels({m});
   return m;
 }
@@ -153,6 +159,7 @@ NavigationSimulation::Run NavigationSimulation::run(const std::vector<WalkingPer
   LaserSimulator world(setup_->map(), st.laser);
   const double r = setup_->robotRadius();
   bool stopped = false, inCollision = false;
+  std::vector<bool> stepping(people.size(), false);  // stepping around the robot
   double errorSum = 0, errorSumAll = 0, zoneSum = 0, zoneSumAll = 0;
   std::size_t zoneSteps = 0, mostDeformable = 0;
   bool pictureIsStop = false;
@@ -162,14 +169,15 @@ NavigationSimulation::Run NavigationSimulation::run(const std::vector<WalkingPer
     step.time = k * st.timeStep;
     step.truePose = pose;
     std::vector<Person> now;
-    for (const auto& w : people) {
-      Person p = w.at(step.time);
-      // A walking person steps around a robot that stopped (keeping 0.1 m off its disc).
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      Person p = people[i].at(step.time);
+      // A walking person steps around a robot that stopped (keeping 0.1 m off its disc) and
+      // stays clear of it until past it.
       const Eigen::Vector2d off = p.position - pose.head<2>();
       const double keep = r + 0.1 + p.legRadius + std::hypot(p.legSeparation / 2, p.legOffset);
-      if (stopped && off.norm() < keep && off.norm() > 0 &&
-          (w.at(step.time - st.timeStep).position - p.position).norm() > 0)
-        p.position = pose.head<2>() + off.normalized() * keep;
+      const bool walking = (people[i].at(step.time - st.timeStep).position - p.position).norm() > 0;
+      stepping[i] = off.norm() < keep && off.norm() > 0 && walking && (stopped || stepping[i]);
+      if (stepping[i]) p.position = pose.head<2>() + off.normalized() * keep;
       now.push_back(p);
     }
     const double progress = track.project(pose.head<2>());
@@ -249,6 +257,7 @@ NavigationSimulation::Run NavigationSimulation::run(const std::vector<WalkingPer
           std::min((a - pose.head<2>()).norm(), (b - pose.head<2>()).norm()) < r + p.legRadius;
     }
     run.collisions += step.collision && !inCollision;
+    step.people = now;
     inCollision = step.collision;
     // The picture's scan.
     const auto nDef = static_cast<std::size_t>(

@@ -103,6 +103,8 @@ class NavigationSimulation {
     long nearestBeam = -1;
     /** \brief The robot's disc overlaps a leg. */
     bool collision = false;
+    /** \brief The people as they were at this step (after stepping around the robot). */
+    std::vector<Person> people;
     /** \brief Per beam: classified deformable, and the ground-truth label (if recorded). */
     std::vector<bool> deformable;
     /** \brief Ground-truth labels (if recorded). */
@@ -155,7 +157,8 @@ class NavigationSimulation {
       reference object of TraversalRecorder::fromSetup). */
   void useModel(DeformableSensorModelConstPtr model);
   /** \brief Learn the model this simulation classifies with: learnModel() from \p traversals
-      traversals (seed \p seed) of typicalTrajectory() (seed \p seed); returns it. */
+      traversals (seed \p seed; 3 cm lateral offset, 0.03 rad heading noise, a scan every
+      5 cm) of typicalTrajectory() (seed \p seed); returns it. */
   BeamClassifier::PlacedModel learnModels(unsigned traversals, std::uint32_t seed);
   /** \brief The robot's trace (true positions) of one run of \p setup's scene without people
       and with the perfect classifier (Settings::oracle), seed \p seed: the typical
