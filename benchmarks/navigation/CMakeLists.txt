@@ -14,3 +14,9 @@ target_link_libraries(bench_beam_classification PRIVATE ompl_deform::navigation)
 target_include_directories(bench_beam_classification PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 target_compile_definitions(bench_beam_classification PRIVATE
   OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Randomised closed-loop runs (issue 17, thesis 6.5.2): run
+# build/benchmarks/navigation/bench_navigation_runs [SCENE] [RUNS] [SENSOR_MODEL].
+add_executable(bench_navigation_runs bench_navigation_runs.cpp)
+target_link_libraries(bench_navigation_runs PRIVATE ompl_deform::navigation)
+target_compile_definitions(bench_navigation_runs
+                           PRIVATE OMPL_DEFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

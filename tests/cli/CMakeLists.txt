@@ -169,3 +169,20 @@ set_tests_properties(cli_learn_sensor PROPERTIES LABELS cli TIMEOUT 300
 add_test(NAME cli_learn_sensor_help COMMAND $<TARGET_FILE:ompl-deform> learn-sensor --help)
 set_tests_properties(cli_learn_sensor_help PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "--traversals.*--seed.*--out.*--trajectory")
+# ompl-deform navigate: help, a bad scenario, and one learnt-model curtain run (reaches the goal,
+# no collision) writing the picture and the CSV.
+add_test(NAME cli_navigate_help COMMAND $<TARGET_FILE:ompl-deform> navigate --help)
+set_tests_properties(cli_navigate_help PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--scenario.*--runs.*--seed.*--svg.*--csv")
+add_test(NAME cli_navigate_error_scenario
+  COMMAND $<TARGET_FILE:ompl-deform> navigate
+    ${PROJECT_SOURCE_DIR}/demos/scenes/curtain_corridor_map.yaml --scenario crowd)
+set_tests_properties(cli_navigate_error_scenario PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--scenario: crowd not in")
+add_test(NAME cli_navigate_curtain
+  COMMAND $<TARGET_FILE:ompl-deform> navigate
+    ${PROJECT_SOURCE_DIR}/demos/scenes/curtain_corridor_map.yaml --scenario curtain --runs 1
+    --traversals 6 --particles 50 --svg ${CMAKE_CURRENT_BINARY_DIR}/navigate.svg
+    --csv ${CMAKE_CURRENT_BINARY_DIR}/navigate.csv)
+set_tests_properties(cli_navigate_curtain PROPERTIES LABELS cli TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "curtain +1 +1 +0 .*wrote .*navigate.svg.*wrote .*navigate.csv")

@@ -24,6 +24,8 @@ void addNavigatePlanCommand(CLI::App& app);
 
 /** \brief Register `ompl-deform learn-sensor` (sensor model from simulated traversals, 6.4.1). */
 void addLearnSensorCommand(CLI::App& app);
+/** \brief Register `ompl-deform navigate` (closed-loop navigation simulation, thesis 6.5.2). */
+void addNavigateCommand(CLI::App& app);
 
 /** \brief Register `ompl-deform bench` (OMPL benchmark configs, OMPL .log files). */
 void addBenchCommand(CLI::App& app);
