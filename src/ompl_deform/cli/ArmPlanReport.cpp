@@ -22,53 +22,16 @@ arm::ArmGeometryConstPtr armOf(const planning::SceneSetup& setup) {
   return robot ? robot->arm() : nullptr;
 }
 
-planning::PathCost armPredictedCost(const planning::SceneSetup& setup,
-                                    const ompl::geometric::PathGeometric& path) {
-  const ob::SpaceInformationPtr& si = path.getSpaceInformation();
-  const planning::RobotGeometryConstPtr geometry = setup.space().robotGeometry();
-  planning::PathCost cost;
-  planning::DeformationCostObjectivePtr objective;
-  if (setup.predictors().size() == setup.scene().deformables.size()) {
-    objective = planning::SceneSetup::makeObjective(si, setup.scene(), setup.predictors(), 0.5,
-                                                    setup.options().riskFactor, geometry);
-    objective->setEdgePieces(setup.space().robot()->edgePieces());
-  }
-  std::vector<Eigen::Vector3d> points(geometry->numBodyPoints()), previous = points;
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-    geometry->bodyPoints(path.getState(i), points.data());
-    if (i > 0) {
-      const ob::State *a = path.getState(i - 1), *b = path.getState(i);
-      cost.travelLength += si->distance(a, b);
-      cost.workspaceLength += (points[0] - previous[0]).norm();
-      if (objective) {
-        const auto parts = objective->edgeParts(a, b);
-        cost.predicted.mean += parts.mean;
-        cost.predicted.variance += parts.variance;
-        cost.pricedDeformation += planning::DeformationCostObjective::riskAdjusted(
-            parts.mean, parts.stddev, objective->riskFactor());
-      }
-    }
-    previous.swap(points);
-  }
-  return cost;
-}
-
 planning::PathCost pathCost(const planning::SceneSetup& setup,
                             const ompl::geometric::PathGeometric& path, bool simulate,
                             std::string* note) {
-  if (!armOf(setup)) return setup.evaluator(simulate).evaluate(path);
-  planning::PathCost cost = armPredictedCost(setup, path);
-  if (!simulate) return cost;
+  if (!simulate) return setup.evaluator(false).evaluate(path);
   try {
-    const planning::PathCost sim = setup.evaluator(true).evaluate(path);
-    cost.simulated = sim.simulated;
-    cost.simulatedCost = sim.simulatedCost;
-    cost.simulatedWholePath = sim.simulatedWholePath;
-    cost.objects = sim.objects;
+    return setup.evaluator(true).evaluate(path);
   } catch (const std::exception& e) {
     if (note) *note = e.what();
+    return setup.evaluator(false).evaluate(path);
   }
-  return cost;
 }
 
 std::vector<std::vector<double>> denseConfigurations(const arm::ArmGeometry& arm,

@@ -17,16 +17,9 @@ std::unique_ptr<planning::SceneSetup> makeSceneSetup(const planning::Scene& scen
 /** \brief The arm of \p setup, nullptr unless it plans a urdf scene. */
 arm::ArmGeometryConstPtr armOf(const planning::SceneSetup& setup);
 
-/** \brief Costs of an arm path as the planner's objective predicts them: travel in joint space,
-    the end effector's workspace length, and per edge the Eq. 6.3 parts (the body point of
-    the largest mean, the setup's edge pieces, the scene's weights and risk factor) summed:
-    predicted mean and variance, pricedDeformation. Nothing simulated. */
-planning::PathCost armPredictedCost(const planning::SceneSetup& setup,
-                                    const ompl::geometric::PathGeometric& path);
-
-/** \brief Costs of \p path of \p setup, simulated too if \p simulate: for a built-in robot
-    SceneSetup::evaluator()'s; for an arm armPredictedCost() plus the simulated figures of
-    SceneSetup::evaluator() if it can simulate the arm, else \p note (if given) says why. */
+/** \brief Costs of \p path of \p setup (SceneSetup::evaluator(): Eq. 6.3 for arms), simulated
+    too if \p simulate; if the simulation fails, the predicted costs alone and \p note (if
+    given) says why. */
 planning::PathCost pathCost(const planning::SceneSetup& setup,
                             const ompl::geometric::PathGeometric& path, bool simulate,
                             std::string* note = nullptr);

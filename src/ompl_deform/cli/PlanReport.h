@@ -48,9 +48,8 @@ struct PlanRow {
 };
 
 /** \brief Costs of the solution of \p setup (if \p status is an exact solution), simulated too
-    if \p simulate; the objective column uses \p alpha. An arm's path is predicted by
-    armPredictedCost() and simulated through SceneSetup::evaluator(); if that cannot simulate
-    it, PlanRow::simulationNote says why. */
+    if \p simulate (pathCost()); the objective column uses \p alpha. If the path cannot be
+    simulated, PlanRow::simulationNote says why. */
 PlanRow evaluatePlan(const planning::SceneSetup& setup, const std::string& label, double alpha,
                      const ompl::base::PlannerStatus& status, double seconds, bool simulate);
 

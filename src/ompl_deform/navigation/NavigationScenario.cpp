@@ -98,7 +98,7 @@ std::vector<WalkingPerson> NavigationScenario::people(Kind kind,
   if (std::uniform_int_distribution<int>(0, 1)(rng))
     return {crossing(simulation, path, s, s / speed - uniform(0.5, 2.5), uniform(0.5, 1.0), rng)};
   // Standing on the path, then walking off sideways at 1 m/s, to the side with more room.
-  const auto& p = crossing(simulation, path, s, 0, 1.0, rng).waypoints();
+  const std::vector<Eigen::Vector2d> p = crossing(simulation, path, s, 0, 1.0, rng).waypoints();
   const Eigen::Vector2d end = (p[2] - p[1]).norm() >= (p[0] - p[1]).norm() ? p[2] : p[0];
   return {WalkingPerson({p[1], end}, 1.0, arrival + uniform(2.0, 6.0))};
 }

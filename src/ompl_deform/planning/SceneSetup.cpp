@@ -195,7 +195,8 @@ PathEvaluator SceneSetup::evaluator(bool simulate) const {
   if (predictors_.size() == scene_.deformables.size())
     for (const auto& d : scene_.deformables) pricing.weights.push_back(d.costWeight);
   pricing.riskFactor = options_.riskFactor;
-  return PathEvaluator(space_->geometry(), objects, sims, pricing);
+  if (space_->robot()) pricing.edgePieces = space_->robot()->edgePieces();
+  return PathEvaluator(space_->robotGeometry(), objects, sims, pricing);
 }
 
 }  // namespace ompl_deform::planning
