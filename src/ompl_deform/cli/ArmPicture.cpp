@@ -124,8 +124,8 @@ std::string ArmPicture::svg() const {
     for (const auto& d : scene_.deformables) {
       if (!cost::ObjectLibrary::has(d.object)) continue;
       std::vector<Eigen::Vector3d> pts;
-      for (const auto& v : cost::ObjectLibrary::make(d.object).mesh.nodes())
-        pts.push_back(d.pose * v);
+      const cost::DeformableObject object = cost::ObjectLibrary::make(d.object);
+      for (const auto& v : object.mesh.nodes()) pts.push_back(d.pose * v);
       polygon(panel, pts, "#6aa6e8", "#3a76b8");
     }
     for (const auto& p : paths_) {
