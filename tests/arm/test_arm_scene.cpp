@@ -20,6 +20,7 @@
 #include "ompl_deform/arm/ArmSceneRobot.h"
 #include "ompl_deform/arm/ArmValidityChecker.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
+#include "ompl_deform/planning/PathEvaluator.h"
 #include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/SceneSetup.h"
 
@@ -145,6 +146,12 @@ TEST(ArmScene, FoamMatAwareBeatsIgnoreAndRigidFails) {
   EXPECT_LE(ignorePath.length(), awarePath.length() + 1e-9);
   EXPECT_GT(expectDenselyFree(awarePath, *robot, scene), 100);
   EXPECT_GT(expectDenselyFree(ignorePath, *robot, scene), 100);
+  // The simulator's truth: the arm's link capsules pushed through the mat along each path.
+  const PathEvaluator evaluator = aware.evaluator(true);
+  const double ignoreSim = evaluator.evaluate(ignorePath).simulatedCost;
+  const double awareSim = evaluator.evaluate(awarePath).simulatedCost;
+  std::printf("simulated deformation: ignore %.3f J, aware %.3f J\n", ignoreSim, awareSim);
+  EXPECT_GT(ignoreSim, 3 * awareSim);
 
   // The rigid view: the goal has the wrist in the mat, so no path.
   options.view = PlanningView::Rigid;
