@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -161,4 +162,69 @@ TEST(ArmScene, FoamMatAwareBeatsIgnoreAndRigidFails) {
   EXPECT_FALSE(rigid.simpleSetup()->getSpaceInformation()->isValid(rigid.space().goal().get()));
   EXPECT_TRUE(rigid.simpleSetup()->getSpaceInformation()->isValid(rigid.space().start().get()));
   EXPECT_NE(rigid.simpleSetup()->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+// Arm roadmaps survive a file round trip (same milestones, edges and cached Eq. 6.3 costs), and
+// a roadmap loaded into a scene with a new wall keeps no milestone or edge that the wall blocks.
+TEST(ArmScene, RoadmapFilesRoundTripAndAreRevalidated) {
+  const std::string path = std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/scenes/arm_foam_mat.yaml";
+  const Scene scene = Scene::read(path);
+  auto makePlanner = [](SceneSetup& setup) {
+    auto p =
+        setup.setPlanner("deformation_prmstar", {{"threads", "1"}, {"max_nearest_neighbors", "8"}});
+    setup.simpleSetup()->setup();
+    return std::dynamic_pointer_cast<DeformationPRMstar>(p);
+  };
+  ompl::RNG::setSeed(3);
+  SceneSetup a(scene, SetupOptions{}, std::make_shared<const ArmSceneRobot>(scene));
+  const auto pa = makePlanner(a);
+  ASSERT_NE(pa, nullptr);
+  pa->growRoadmap(80);
+  const std::string file = ompl_deform::test::processScratch().file("arm.roadmap");
+  pa->writeRoadmap(file);
+
+  SceneSetup b(scene, SetupOptions{}, std::make_shared<const ArmSceneRobot>(scene));
+  const auto pb = makePlanner(b);
+  pb->readRoadmap(file);
+  EXPECT_EQ(pb->lastReadDropped(), (std::pair<std::size_t, std::size_t>(0, 0)));
+  ASSERT_EQ(pb->milestoneCount(), pa->milestoneCount());
+  const auto ca = pa->edgeCosts(), cb = pb->edgeCosts();
+  ASSERT_EQ(ca.size(), cb.size());
+  ASSERT_GT(ca.size(), 50u);
+  int deformed = 0;
+  for (std::size_t i = 0; i < ca.size(); ++i) {
+    EXPECT_EQ(ca[i].u, cb[i].u);
+    EXPECT_EQ(ca[i].v, cb[i].v);
+    EXPECT_EQ(ca[i].travel, cb[i].travel);
+    EXPECT_EQ(ca[i].deformationMean, cb[i].deformationMean);
+    EXPECT_EQ(ca[i].deformationStddev, cb[i].deformationStddev);
+    EXPECT_EQ(ca[i].deformationMeanReverse, cb[i].deformationMeanReverse);
+    EXPECT_EQ(ca[i].weight, cb[i].weight);
+    deformed += ca[i].deformationMean > 0;
+  }
+  EXPECT_GT(deformed, 0) << "no edge touches the mat: the costs were not checked";
+
+  // A wall beside the arm (y = 0.35 .. 0.45, the arm's left): loaded milestones and edges
+  // that meet it are dropped, and the rest are densely free of it.
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "obstacles:\n";
+  text.insert(text.find(key) + key.size(),
+              "  - {name: wall, type: box, position: [0, 0.4, 0.6], size: [1.2, 0.1, 1.2]}\n");
+  const Scene walled = Scene::parse(text, path);
+  auto robot = std::make_shared<const ArmSceneRobot>(walled);
+  SceneSetup c(walled, SetupOptions{}, robot);
+  const auto pc = makePlanner(c);
+  pc->readRoadmap(file);
+  const auto [droppedMilestones, droppedEdges] = pc->lastReadDropped();
+  EXPECT_GT(droppedMilestones + droppedEdges, 0u);
+  EXPECT_EQ(pc->milestoneCount() + droppedMilestones, pa->milestoneCount());
+  const ob::SpaceInformationPtr& si = c.simpleSetup()->getSpaceInformation();
+  int checked = 0;
+  const auto kept = pc->edgeCosts();
+  for (std::size_t i = 0; i < kept.size(); i += 2) {  // every other edge keeps the test short
+    og::PathGeometric edge(si, pc->milestoneState(kept[i].u), pc->milestoneState(kept[i].v));
+    checked += expectDenselyFree(edge, *robot, walled);
+  }
+  EXPECT_GT(checked, 100);
 }
