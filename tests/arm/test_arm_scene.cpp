@@ -20,10 +20,12 @@
 #include "ompl_deform/arm/ArmMotionValidator.h"
 #include "ompl_deform/arm/ArmSceneRobot.h"
 #include "ompl_deform/arm/ArmValidityChecker.h"
+#include "ompl_deform/planning/BodyPath.h"
 #include "ompl_deform/planning/DeformationPRMstar.h"
 #include "ompl_deform/planning/PathEvaluator.h"
 #include "ompl_deform/planning/PlanningError.h"
 #include "ompl_deform/planning/SceneSetup.h"
+#include "ompl_deform/planning/SimulatedDeformationCost.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -227,4 +229,32 @@ TEST(ArmScene, RoadmapFilesRoundTripAndAreRevalidated) {
     checked += expectDenselyFree(edge, *robot, walled);
   }
   EXPECT_GT(checked, 100);
+}
+
+// The online view of an arm scene costs a motion by simulating the arm's link capsules through
+// the mat: the setup's objective charges exactly the simulator's cost of the body's motion.
+TEST(ArmScene, OnlineViewSimulatesTheLinksThroughTheMat) {
+  const Scene scene =
+      Scene::read(std::string(OMPL_DEFORM_SOURCE_DIR) + "/demos/scenes/arm_foam_mat.yaml");
+  SetupOptions options;
+  options.view = PlanningView::Online;
+  options.alpha = 1.0;
+  SceneSetup online(scene, options, std::make_shared<const ArmSceneRobot>(scene));
+  const auto& objective = *online.deformationObjective();
+  ASSERT_TRUE(objective.costsBody(0));
+  const ob::StateSpacePtr& space = online.space().space();
+  // Start (tool in front of the mat) to goal (forearm on its top edge): through the mat.
+  const ob::ScopedState<> start = online.space().start(), goal = online.space().goal();
+  const auto poses = BodyPath::shapePoses(*online.space().robotGeometry(), *space,
+                                          {start.get(), goal.get()}, objective.bodyResolution());
+  const double simulated = online.simulators()
+                               .at(0)
+                               ->simulateBody(*online.space().robotGeometry()->contactBody(), poses)
+                               .cost;
+  EXPECT_GT(simulated, 0.1);
+  EXPECT_EQ(objective.deformationCost(start.get(), goal.get()), simulated);
+  // The same motion with the base turned to a1 = 1.6 rad, away from the mat: exactly 0.
+  ob::ScopedState<> a = start, b = goal;
+  a[0] = b[0] = 1.6;
+  EXPECT_EQ(objective.deformationCost(a.get(), b.get()), 0.0);
 }
