@@ -96,8 +96,9 @@ PathEvaluator::SegmentPolylines PathEvaluator::bodyPolylines(
   ompl::base::State* t = space.allocState();
   for (std::size_t i = 0; i + 1 < states.size(); ++i)
     for (int k = 0; k <= pieces; ++k) {
-      space.interpolate(states[i], states[i + 1], static_cast<double>(k) / pieces, t);
-      geometry_->bodyPoints(k == 0 ? states[i] : k == pieces ? states[i + 1] : t, at.data());
+      const bool inner = k > 0 && k < pieces;  // the ends are the path's own states
+      if (inner) space.interpolate(states[i], states[i + 1], static_cast<double>(k) / pieces, t);
+      geometry_->bodyPoints(inner ? t : k == 0 ? states[i] : states[i + 1], at.data());
       for (int b = 0; b < m; ++b) out[i][b].push_back(at[b]);
     }
   space.freeState(t);
@@ -176,7 +177,8 @@ PathCost PathEvaluator::evaluateWith(const std::vector<Eigen::Vector3d>& points,
     double mean = 0, stddev = 0;
   };
   for (size_t i = 1; i < points.size(); ++i) {
-    const std::vector<std::vector<Eigen::Vector3d>> chord{{points[i - 1], points[i]}};
+    std::vector<std::vector<Eigen::Vector3d>> chord;  // only without polylines
+    if (!polylines) chord = {{points[i - 1], points[i]}};
     const auto& candidates = polylines ? (*polylines)[i - 1] : chord;
     Candidate best;
     for (size_t b = 0; b < candidates.size(); ++b) {
